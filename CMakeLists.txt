@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.20)
+# C is needed: Debian's VTK config looks for MPI's C component.
+project(Penumbra VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(PENUMBRA_CCACHE ccache)
+if(PENUMBRA_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${PENUMBRA_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${PENUMBRA_CCACHE})
+endif()
+
+option(PENUMBRA_BUILD_TESTS "Build the test suite" ON)
+option(PENUMBRA_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+set(PENUMBRA_WARNINGS -Wall -Wextra -Wpedantic)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(PenumbraDependencies)
+
+add_subdirectory(algorithms)
+add_subdirectory(filters)
+add_subdirectory(app)
+if(PENUMBRA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PENUMBRA_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

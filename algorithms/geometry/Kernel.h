@@ -1,0 +1,31 @@
+#pragma once
+// The one header of exact geometry typedefs. Topology is decided with exact
+// predicates; the reference path also constructs exactly (Epeck), so a
+// projected vertex is the true rational point and labels compare exactly.
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include "geometry/Vec3.h"
+
+namespace penumbra {
+
+/// Exact constructions (lazy, filtered): the reference path and labels.
+using ExactKernel = CGAL::Exact_predicates_exact_constructions_kernel;
+/// Exact predicates on double input: validation and classification.
+using FilteredKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+using ExactFT = ExactKernel::FT;
+using ExactPoint3 = ExactKernel::Point_3;
+using ExactPlane3 = ExactKernel::Plane_3;
+using ExactSegment3 = ExactKernel::Segment_3;
+using ExactPoint2 = ExactKernel::Point_2;
+using ExactSegment2 = ExactKernel::Segment_2;
+
+inline ExactPoint3 toExact(const Vec3& v) { return ExactPoint3(v.x, v.y, v.z); }
+inline Vec3 toVec3(const ExactPoint3& p) {
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
+inline FilteredKernel::Point_3 toFiltered(const Vec3& v) { return {v.x, v.y, v.z}; }
+
+}  // namespace penumbra
