@@ -1,0 +1,217 @@
+// Known answers for the exact reference path: closed forms, quadrature,
+// symmetry, full blocking, horizon clipping, translation invariance, labels.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "SceneBuilders.h"
+#include "irradiance/Lambert.h"
+#include "irradiance/ReferenceIrradiance.h"
+
+namespace penumbra {
+namespace {
+
+using test::SceneBuilder;
+
+// Parallel rectangle a × b at height h over a differential element below one
+// corner (Howell's catalogue, C-11): F = 1/(2π) [X/√(1+X²) atan(Y/√(1+X²)) + (X↔Y)].
+double cornerFormFactor(double a, double b, double h) {
+  const double x = a / h, y = b / h;
+  const double sx = std::sqrt(1 + x * x), sy = std::sqrt(1 + y * y);
+  return (x / sx * std::atan(y / sx) + y / sy * std::atan(x / sy)) / (2 * M_PI);
+}
+
+// A 1×1 light at z = 1 facing down over the origin, a 4×4 floor facing up.
+SceneBuilder lightOverFloor() {
+  SceneBuilder b;
+  b.light(test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 1.0, false), 100.0);
+  b.object({test::horizontalRect(-2, -2, 2, 2, 0.0, true)});
+  return b;
+}
+
+TEST(LambertFormula, ParallelSquareMatchesFormFactor) {
+  const double expected = 100.0 * M_PI * 4 * cornerFormFactor(0.5, 0.5, 1.0);
+  const auto light = test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 1.0, false);
+  EXPECT_NEAR(100.0 * unoccludedPolygonFactor({0, 0, 0}, {0, 0, 1}, light), expected, 1e-12 * expected);
+}
+
+TEST(LambertFormula, HoleWoundBackwardsSubtracts) {
+  const Vec3 x{0, 0, 0}, n{0, 0, 1};
+  auto outer = test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 1.0, true);
+  auto hole = test::horizontalRect(-0.1, -0.1, 0.1, 0.1, 1.0, false);
+  const double whole = lambertLoopFactor(x, n, outer);
+  const double inner = -lambertLoopFactor(x, n, hole);
+  EXPECT_GT(inner, 0.0);
+  EXPECT_NEAR(lambertLoopFactor(x, n, outer) + lambertLoopFactor(x, n, hole), whole - inner, 1e-15);
+  EXPECT_NEAR(inner, M_PI * 4 * cornerFormFactor(0.1, 0.1, 1.0), 1e-13);
+}
+
+TEST(ReferenceIrradiance, UnoccludedParallelSquareIsClosedForm) {
+  const Scene scene = lightOverFloor().build();
+  const FrameGeometry frame = scene.frame(0);
+  ReferenceIrradiance reference(scene, frame);
+  const double expected = 100.0 * M_PI * 4 * cornerFormFactor(0.5, 0.5, 1.0);
+  EXPECT_NEAR(reference.irradiance({0, 0, 0}, 0), expected, 1e-12 * expected);
+  // Below a corner of the light: one quarter of the 1×1 form factor pattern.
+  const double corner = 100.0 * M_PI * cornerFormFactor(1.0, 1.0, 1.0);
+  EXPECT_NEAR(reference.irradiance({0.5, 0.5, 0}, 0), corner, 1e-12 * corner);
+}
+
+TEST(ReferenceIrradiance, TiltedReceiverMatchesQuadrature) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 6; ++trial) {
+    // A receiver tilted so the whole light stays in front of it.
+    const Vec3 normal = normalized(Vec3{0.3 * unit(random), 0.3 * unit(random), 1.0});
+    const Vec3 t1 = normalized(cross(normal, {1, 0, 0}));
+    const Vec3 t2 = cross(normal, t1);
+    const Vec3 p{0.4 * unit(random), 0.4 * unit(random), 0.0};
+    SceneBuilder b;
+    b.light(test::horizontalRect(-0.5, -0.3, 0.5, 0.3, 1.0, false), 10.0);
+    b.object({{p - t1 - t2, p + t1 - t2, p + t1 + t2, p - t1 + t2}});
+    const Scene scene = b.build();
+    const FrameGeometry frame = scene.frame(0);
+    ReferenceIrradiance reference(scene, frame);
+    const double expected = test::quadratureIrradiance(p, frame.polygons[0].normal, {-0.5, -0.3, 1.0},
+                                                       {1, 0, 0}, {0, 0.6, 0}, 10.0);
+    EXPECT_NEAR(reference.irradiance(p, 0), expected, 1e-10 * expected) << "trial " << trial;
+  }
+}
+
+TEST(ReferenceIrradiance, HorizonClipsLightBelowReceiverPlane) {
+  // Receiver plane x + 0.2 z = 0 through the origin cuts the light (z = 1) at
+  // x = -0.2, parallel to its edges: the part in front is [-0.2, 0.5] × [-0.5, 0.5].
+  const Vec3 normal = normalized(Vec3{1, 0, 0.2});
+  const Vec3 t1{0, 1, 0};
+  const Vec3 t2 = cross(normal, t1);
+  SceneBuilder b;
+  b.light(test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 1.0, false), 100.0);
+  b.object({{-t1 - t2, t1 * -1 + t2, t1 + t2, t1 - t2}});
+  Scene scene = b.build();
+  FrameGeometry frame = scene.frame(0);
+  if (dot(frame.polygons[0].normal, normal) < 0) {  // make sure it faces +normal
+    std::reverse(scene.objects[0].polygons[0].begin(), scene.objects[0].polygons[0].end());
+    frame = scene.frame(0);
+  }
+  ReferenceIrradiance reference(scene, frame);
+  const double expected = test::quadratureIrradiance({0, 0, 0}, normal, {-0.2, -0.5, 1.0}, {0.7, 0, 0},
+                                                     {0, 1, 0}, 100.0);
+  const double full = test::quadratureIrradiance({0, 0, 0}, normal, {-0.5, -0.5, 1.0}, {1, 0, 0},
+                                                 {0, 1, 0}, 100.0);
+  EXPECT_NEAR(reference.irradiance({0, 0, 0}, 0), expected, 1e-10 * expected);
+  EXPECT_GT(full, expected);  // the clamp matters: unclipped it would differ
+  const VisibleRegion region = reference.visibleRegion({0, 0, 0}, 0, 0);
+  ASSERT_EQ(region.loops.size(), 1u);
+  int horizonVertices = 0;
+  for (const auto& label : region.loops[0].labels)
+    horizonVertices += label.kind == RegionVertexLabel::Kind::HorizonVertex;
+  EXPECT_EQ(horizonVertices, 2);
+}
+
+TEST(ReferenceIrradiance, HalfPlaneOccluderHidesExactlyHalf) {
+  SceneBuilder b = lightOverFloor();
+  b.object({test::horizontalRect(-3, -3, 0, 3, 0.5, true)});  // edge in the plane x = 0
+  const Scene scene = b.build();
+  const FrameGeometry frame = scene.frame(0);
+  ReferenceIrradiance reference(scene, frame);
+  for (double y : {0.0, 0.3, -0.7}) {
+    const double unoccluded = 100.0 * unoccludedPolygonFactor({0, y, 0}, {0, 0, 1}, scene.lights[0].polygon);
+    EXPECT_NEAR(reference.irradiance({0, y, 0}, 0), 0.5 * unoccluded, 1e-12 * unoccluded) << y;
+  }
+  const VisibleRegion region = reference.visibleRegion({0, 0, 0}, 0, 0);
+  ASSERT_EQ(region.loops.size(), 1u);
+  int lightVertices = 0, edgeCrossings = 0;
+  for (const auto& label : region.loops[0].labels) {
+    lightVertices += label.kind == RegionVertexLabel::Kind::LightVertex;
+    edgeCrossings += label.kind == RegionVertexLabel::Kind::LightEdgeOccluderEdge;
+  }
+  EXPECT_EQ(lightVertices, 2);
+  EXPECT_EQ(edgeCrossings, 2);
+}
+
+TEST(ReferenceIrradiance, LargerOccluderBlocksEverything) {
+  SceneBuilder b = lightOverFloor();
+  b.object({test::horizontalRect(-1, -1, 1, 1, 0.5, true)});
+  const Scene scene = b.build();
+  const FrameGeometry frame = scene.frame(0);
+  ReferenceIrradiance reference(scene, frame);
+  EXPECT_EQ(reference.irradiance({0, 0, 0}, 0), 0.0);
+  EXPECT_EQ(reference.irradiance({0.2, -0.1, 0}, 0), 0.0);
+  EXPECT_TRUE(reference.visibleRegion({0, 0, 0}, 0, 0).loops.empty());
+  EXPECT_GT(reference.irradiance({1.9, 1.9, 0}, 0), 0.0);  // beyond the umbra
+}
+
+TEST(ReferenceIrradiance, OccludersBehindLightOrReceiverDoNothing) {
+  SceneBuilder b = lightOverFloor();
+  b.object({test::horizontalRect(-1, -1, 1, 1, 1.5, true)});   // above the light
+  b.object({test::horizontalRect(-1, -1, 1, 1, -0.5, true)});  // below the floor
+  const Scene scene = b.build();
+  const FrameGeometry frame = scene.frame(0);
+  ReferenceIrradiance reference(scene, frame);
+  const double expected = 100.0 * M_PI * 4 * cornerFormFactor(0.5, 0.5, 1.0);
+  EXPECT_NEAR(reference.irradiance({0, 0, 0}, 0), expected, 1e-12 * expected);
+}
+
+TEST(ReferenceIrradiance, HoleInTheMiddleSubtractsClosedForm) {
+  // A small square occluder centred between light and point: the visible part
+  // is the light with a square hole, whose solid angle is again a closed form.
+  SceneBuilder b = lightOverFloor();
+  b.object({test::horizontalRect(-0.05, -0.05, 0.05, 0.05, 0.5, true)});
+  const Scene scene = b.build();
+  const FrameGeometry frame = scene.frame(0);
+  ReferenceIrradiance reference(scene, frame);
+  const double expected = 100.0 * M_PI * 4 * (cornerFormFactor(0.5, 0.5, 1.0) - cornerFormFactor(0.1, 0.1, 1.0));
+  EXPECT_NEAR(reference.irradiance({0, 0, 0}, 0), expected, 1e-12 * expected);
+  const VisibleRegion region = reference.visibleRegion({0, 0, 0}, 0, 0);
+  ASSERT_EQ(region.loops.size(), 2u);
+  int holes = 0;
+  for (const auto& loop : region.loops) {
+    holes += loop.hole;
+    if (loop.hole)
+      for (const auto& label : loop.labels) EXPECT_EQ(label.kind, RegionVertexLabel::Kind::OccluderVertex);
+  }
+  EXPECT_EQ(holes, 1);
+}
+
+TEST(ReferenceIrradiance, AspectIsStableInsideAFaceAndChangesAcrossAnEvent) {
+  SceneBuilder b = lightOverFloor();
+  b.object(test::boxFaces({-0.05, -0.05, 0.45}, {0.05, 0.05, 0.55}));
+  const Scene scene = b.build();
+  const FrameGeometry frame = scene.frame(0);
+  ReferenceIrradiance reference(scene, frame);
+  // Both points lie under the box's bottom face: its image is a hole in the light.
+  const std::string a = reference.visibleRegion({0.01, 0.02, 0}, 0, 0).aspectKey();
+  const std::string c = reference.visibleRegion({0.03, -0.01, 0}, 0, 0).aspectKey();
+  EXPECT_EQ(a, c);
+  // Far out in the penumbra the box's image crosses the light's boundary.
+  const std::string far = reference.visibleRegion({0.9, 0.0, 0}, 0, 0).aspectKey();
+  EXPECT_NE(a, far);
+}
+
+TEST(ReferenceIrradiance, InvariantUnderTranslatingTheScene) {
+  SceneBuilder b = lightOverFloor();
+  b.object(test::boxFaces({-0.3, -0.2, 0.3}, {0.1, 0.25, 0.5}));
+  b.object(test::boxFaces({0.2, -0.4, 0.55}, {0.5, 0.1, 0.7}));
+  const Scene scene = b.build();
+  const Vec3 offset{1e3, -1e3, 1e3};
+  const Scene moved = test::translated(scene, offset);
+  const FrameGeometry frame = scene.frame(0), movedFrame = moved.frame(0);
+  ReferenceIrradiance reference(scene, frame), movedReference(moved, movedFrame);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> coordinate(-1.5, 1.5);
+  const double maximum = 100.0 * M_PI * 4 * cornerFormFactor(0.5, 0.5, 1.0);
+  int shadowed = 0;
+  for (int i = 0; i < 40; ++i) {
+    const Vec3 p{coordinate(random), coordinate(random), 0.0};
+    const double e = reference.irradiance(p, 0);
+    const double unoccluded = 100.0 * unoccludedPolygonFactor(p, {0, 0, 1}, scene.lights[0].polygon);
+    shadowed += e < unoccluded * (1 - 1e-6);
+    EXPECT_NEAR(movedReference.irradiance(p + offset, 0), e, 1e-9 * maximum) << p;
+  }
+  EXPECT_GT(shadowed, 5);  // the test exercises occlusion, not just the light
+}
+
+}  // namespace
+}  // namespace penumbra
