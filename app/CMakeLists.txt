@@ -1,1 +1,2 @@
-
+# penumbra applications: batch (the contract command); desktop/ will follow.
+add_subdirectory(batch)

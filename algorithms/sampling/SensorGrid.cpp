@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -44,7 +45,7 @@ double en12464GridSpacing(double longerSide) {
   return std::min(10.0, 0.2 * std::pow(5.0, std::log10(longerSide)));
 }
 
-SensorGrid layoutSensorGrid(const ScenePolygon& polygon, double spacing) {
+SensorGrid layoutSensorGrid(const ScenePolygon& polygon, double spacing, long maxCells) {
   if (!std::isfinite(spacing))
     throw std::invalid_argument("grid spacing must be finite");
   SensorGrid grid;
@@ -80,6 +81,14 @@ SensorGrid layoutSensorGrid(const ScenePolygon& polygon, double spacing) {
   grid.spacing = spacing > 0.0 ? spacing : en12464GridSpacing(std::max(grid.width, grid.height));
   grid.columns = cellCount(grid.width, grid.spacing);
   grid.rows = cellCount(grid.height, grid.spacing);
+  if (static_cast<double>(grid.columns) * grid.rows > static_cast<double>(maxCells)) {
+    char spacingText[32];
+    std::snprintf(spacingText, sizeof spacingText, "%.3g", grid.spacing);
+    throw std::length_error("polygon " + std::to_string(polygon.id) + ": a grid of " +
+                            std::to_string(grid.columns) + " x " + std::to_string(grid.rows) +
+                            " cells at spacing " + spacingText + " m exceeds the limit of " +
+                            std::to_string(maxCells) + " cells");
+  }
   grid.cellWidth = grid.width / grid.columns;
   grid.cellHeight = grid.height / grid.rows;
 

@@ -46,8 +46,10 @@ struct SensorGrid {
 /// Lays the grid on `polygon`. `spacing` <= 0 asks for EN 12464-1's spacing
 /// for the longer side of the bounding rectangle. Cells are as large as
 /// possible but no larger than the spacing, so near square. Throws
-/// std::invalid_argument for a non-finite spacing.
-SensorGrid layoutSensorGrid(const ScenePolygon& polygon, double spacing = 0.0);
+/// std::invalid_argument for a non-finite spacing, std::length_error
+/// (naming the polygon) when the grid would have more than `maxCells` cells.
+SensorGrid layoutSensorGrid(const ScenePolygon& polygon, double spacing = 0.0,
+                            long maxCells = 4'000'000);
 
 /// The polygons a sensor grid is laid on by default: the floor (polygons
 /// facing up, normal.z > 0.99, at the lowest height any such polygon has)

@@ -82,3 +82,21 @@ TEST(SensorGrid, DefaultPolygonsAreFloorAndDeskTop) {
 
 }  // namespace
 }  // namespace penumbra
+
+namespace penumbra {
+namespace {
+
+TEST(SensorGrid, RefusesGridsBeyondTheCellLimit) {
+  const auto floor = testing::makePolygon(7, testing::rectangleZ(0.0, 0.0, 5.0, 4.0, 0.0, true));
+  try {
+    layoutSensorGrid(floor, 1e-4);
+    FAIL() << "expected std::length_error";
+  } catch (const std::length_error& e) {
+    EXPECT_NE(std::string(e.what()).find("polygon 7"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(layoutSensorGrid(floor, 0.5, 80));
+  EXPECT_THROW(layoutSensorGrid(floor, 0.5, 79), std::length_error);
+}
+
+}  // namespace
+}  // namespace penumbra

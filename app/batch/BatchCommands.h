@@ -1,0 +1,38 @@
+#pragma once
+// The subcommands of penumbra-batch. Each returns the exit status on success
+// paths and throws (InputError, UnsupportedError, ...) otherwise; main()
+// alone catches and prints the one-line `error:` message.
+
+#include <string>
+#include <vector>
+
+namespace penumbra::batch {
+
+struct ProbeOptions {
+  std::string scene;
+  int frame = 0;
+  std::string points;
+  std::string out;  ///< empty: standard output
+  std::string method = "reference";
+};
+
+struct RunOptions {
+  std::string scene;
+  std::string out;
+  std::string frames;  ///< "A:B" inclusive; empty: all frames
+  std::string mode = "incremental";
+};
+
+struct SensorGridOptions {
+  std::string scene;
+  std::string out;
+  int frame = 0;
+  double spacing = 0.0;       ///< <= 0: EN 12464-1 spacing per polygon
+  std::vector<int> polygons;  ///< empty: floor and desk tops
+};
+
+int runProbe(const ProbeOptions& options);
+int runRun(const RunOptions& options);
+int runSensorGrid(const SensorGridOptions& options);
+
+}  // namespace penumbra::batch

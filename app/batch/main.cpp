@@ -1,0 +1,95 @@
+// penumbra-batch: the command line of the interchange contract
+// (shared/scene-format.md §2). Only this file catches: every failure becomes
+// one `error: MESSAGE` line on standard error and a non-zero exit status.
+//
+// Exit status: 0 success; 1 bad input (scene, points, files) or any other
+// failure; 2 bad usage or a request this build cannot satisfy.
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+#include "BatchCommands.h"
+#include "BatchCommon.h"
+#include "scene/SceneError.h"
+
+namespace {
+
+constexpr int kExitInput = 1;
+constexpr int kExitUsage = 2;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace penumbra::batch;
+
+  CLI::App app{"penumbra-batch: exact irradiance of polygonal scenes lit by Lambertian area lights "
+               "(contract: shared/scene-format.md)",
+               "penumbra-batch"};
+  app.require_subcommand(1);
+  app.footer("Exit status: 0 success, 1 bad input, 2 bad usage or not available.");
+
+  ProbeOptions probe;
+  CLI::App* probeCommand = app.add_subcommand(
+      "probe", "Exact irradiance at sensor points (POINTS.csv: x,y,z,polygon_id) of frame K; "
+               "writes x,y,z,polygon_id,irradiance");
+  probeCommand->add_option("scene", probe.scene, "Scene file (*.scene.json)")->required();
+  probeCommand->add_option("--frame", probe.frame, "Frame K, from 0")->required();
+  probeCommand->add_option("--points", probe.points, "Points CSV with header x,y,z,polygon_id")
+      ->required();
+  probeCommand->add_option("--out", probe.out, "Result CSV (default: standard output)");
+  probeCommand->add_option("--method", probe.method, "Irradiance method")
+      ->check(CLI::IsMember({"reference"}))
+      ->capture_default_str();
+
+  RunOptions run;
+  CLI::App* runCommand = app.add_subcommand(
+      "run", "Discontinuity mesh and exact irradiance per frame (not available yet: issue 3)");
+  runCommand->add_option("scene", run.scene, "Scene file (*.scene.json)")->required();
+  runCommand->add_option("--out", run.out, "Output folder")->required();
+  runCommand->add_option("--frames", run.frames, "Frames A:B, inclusive (default: all)");
+  runCommand->add_option("--mode", run.mode, "Later frames by incremental update or from scratch")
+      ->check(CLI::IsMember({"incremental", "full"}))
+      ->capture_default_str();
+
+  SensorGridOptions grid;
+  CLI::App* gridCommand = app.add_subcommand(
+      "sensor-grid",
+      "EN 12464-1 calculation grids with exact irradiance on chosen polygons (default: the floor "
+      "and desk tops); writes sensor_grid.csv, sensor_grid_PPPP.png, summary.json");
+  gridCommand->add_option("scene", grid.scene, "Scene file (*.scene.json)")->required();
+  gridCommand->add_option("--out", grid.out, "Output folder")->required();
+  gridCommand->add_option("--frame", grid.frame, "Frame K, from 0")->capture_default_str();
+  gridCommand->add_option("--spacing", grid.spacing,
+                          "Largest grid cell side in metres (default: EN 12464-1, "
+                          "p = 0.2 * 5^log10(d), d the polygon's longer side)")
+      ->check(CLI::PositiveNumber);
+  gridCommand->add_option("--polygons", grid.polygons, "Polygon ids, comma separated")
+      ->delimiter(',');
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "error: " << oneLine(e.what()) << " (see 'penumbra-batch --help')\n";
+    return kExitUsage;
+  }
+
+  try {
+    if (*probeCommand) return runProbe(probe);
+    if (*runCommand) return runRun(run);
+    if (*gridCommand) return runSensorGrid(grid);
+    std::cerr << "error: no subcommand (see 'penumbra-batch --help')\n";
+    return kExitUsage;
+  } catch (const penumbra::InputError& e) {
+    std::cerr << "error: " << oneLine(e.what()) << '\n';
+    return kExitInput;
+  } catch (const penumbra::UnsupportedError& e) {
+    std::cerr << "error: " << oneLine(e.what()) << '\n';
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << oneLine(e.what()) << '\n';
+    return kExitInput;
+  }
+}
