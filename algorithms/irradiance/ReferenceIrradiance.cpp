@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "geometry/Kernel.h"
+#include "geometry/PlaneChart.h"
 #include "geometry/PolygonTriangulation.h"
 #include "irradiance/Lambert.h"
 #include "scene/PolygonPlane.h"
@@ -22,24 +23,6 @@ using Polygon2 = CGAL::Polygon_2<ExactKernel>;
 using PolygonWithHoles2 = CGAL::Polygon_with_holes_2<ExactKernel>;
 using PolygonSet2 = CGAL::Polygon_set_2<ExactKernel>;
 using Label = RegionVertexLabel;
-
-/// a·x + b·y + c·z + d, evaluated exactly.
-struct ExactAffine {
-  ExactFT a, b, c, d;
-  ExactFT operator()(const ExactPoint3& q) const { return a * q.x() + b * q.y() + c * q.z() + d; }
-};
-
-ExactAffine planeThrough(const Vec3& normal, const Vec3& point) {
-  const ExactFT a = normal.x, b = normal.y, c = normal.z;
-  return {a, b, c, -(a * point.x + b * point.y + c * point.z)};
-}
-
-ExactAffine planeOf(const ExactPlane3& plane) { return {plane.a(), plane.b(), plane.c(), plane.d()}; }
-
-ExactPoint3 lerp(const ExactPoint3& a, const ExactPoint3& b, const ExactFT& t) {
-  return ExactPoint3(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y()),
-                     a.z() + t * (b.z() - a.z()));
-}
 
 /// Sutherland–Hodgman against f ≥ 0 on a convex polygon; exact throughout.
 std::vector<ExactPoint3> clipConvex(const std::vector<ExactPoint3>& polygon, const ExactAffine& f) {
@@ -61,31 +44,8 @@ std::vector<ExactPoint3> clipConvex(const std::vector<ExactPoint3>& polygon, con
   return out;
 }
 
-/// The light's plane with a 2D chart: drop the dominant axis of its normal and
-/// lift back through the exact plane, so chart and plane agree exactly.
-struct LightChart {
-  ExactAffine plane;  // positive on the emitting side
-  int axis = 2;
-
-  ExactPoint2 toChart(const ExactPoint3& q) const {
-    switch (axis) {
-      case 0: return {q.y(), q.z()};
-      case 1: return {q.z(), q.x()};
-      default: return {q.x(), q.y()};
-    }
-  }
-  ExactPoint3 lift(const ExactFT& u, const ExactFT& v) const {
-    switch (axis) {
-      case 0: return {-(plane.b * u + plane.c * v + plane.d) / plane.a, u, v};
-      case 1: return {v, -(plane.c * u + plane.a * v + plane.d) / plane.b, u};
-      default: return {u, v, -(plane.a * u + plane.b * v + plane.d) / plane.c};
-    }
-  }
-  ExactPoint3 lift(const ExactPoint2& q) const { return lift(q.x(), q.y()); }
-};
-
 struct PreparedLight {
-  LightChart chart;
+  PlaneChart chart;  // positive on the emitting side
   std::vector<ExactPoint3> vertices;  // exactly on chart.plane
   Vec3 unitNormal;
   double radiance = 0.0;
@@ -221,8 +181,7 @@ struct ReferenceIrradiance::Impl {
       const PolygonPlane plane = polygonPlane(light.polygon);
       const Vec3 centroid = plane.centroid;
       prepared.unitNormal = plane.normal;
-      prepared.chart.plane = planeThrough(prepared.unitNormal, centroid);
-      prepared.chart.axis = dominantAxis(prepared.unitNormal);
+      prepared.chart = PlaneChart(prepared.unitNormal, centroid);
       for (const Vec3& v : light.polygon) {
         const ExactPoint2 uv = prepared.chart.toChart(toExact(v));
         prepared.vertices.push_back(prepared.chart.lift(uv));
@@ -249,7 +208,7 @@ VisibleRegion ReferenceIrradiance::Impl::compute(const Vec3& p, int receiverId, 
   const PreparedLight& light = lights.at(static_cast<std::size_t>(lightIndex));
   const ScenePolygon& receiver = frame.polygons.at(static_cast<std::size_t>(receiverId));
   const ExactPoint3 apex = toExact(p);
-  const ExactFT apexHeight = light.chart.plane(apex);
+  const ExactFT apexHeight = light.chart.plane()(apex);
   if (CGAL::sign(apexHeight) != CGAL::POSITIVE) return region;  // behind the emitter
 
   // C: the light clipped to the receiver's front half-space (the horizon).
@@ -294,9 +253,9 @@ VisibleRegion ReferenceIrradiance::Impl::compute(const Vec3& p, int receiverId, 
     for (std::size_t i = 0; i < n; ++i) {
       ExactPlane3 side(apex, corners[i], corners[(i + 1) % n]);
       if (side.oriented_side(corners[(i + 2) % n]) == CGAL::ON_NEGATIVE_SIDE) side = side.opposite();
-      shaft.push_back(planeOf(side));
+      shaft.push_back(affineOf(side));
     }
-    shaft.push_back(light.chart.plane);
+    shaft.push_back(light.chart.plane());
   }
   Box3 shaftBounds;
   shaftBounds.add(p);
@@ -329,7 +288,7 @@ VisibleRegion ReferenceIrradiance::Impl::compute(const Vec3& p, int receiverId, 
     if (piece.size() < 3) continue;
     std::vector<ExactPoint2> projected;
     for (const ExactPoint3& q : piece) {
-      const ExactFT t = apexHeight / (apexHeight - light.chart.plane(q));
+      const ExactFT t = apexHeight / (apexHeight - light.chart.plane()(q));
       projected.push_back(light.chart.toChart(lerp(apex, q, t)));
     }
     Polygon2 shadow = cleanConvexPolygon(projected);

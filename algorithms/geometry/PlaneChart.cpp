@@ -1,0 +1,43 @@
+#include "geometry/PlaneChart.h"
+
+#include "scene/PolygonPlane.h"
+
+namespace penumbra {
+
+ExactAffine planeThrough(const Vec3& normal, const Vec3& point) {
+  const ExactFT a = normal.x, b = normal.y, c = normal.z;
+  return {a, b, c, -(a * point.x + b * point.y + c * point.z)};
+}
+
+ExactPoint3 lerp(const ExactPoint3& a, const ExactPoint3& b, const ExactFT& t) {
+  return ExactPoint3(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y()),
+                     a.z() + t * (b.z() - a.z()));
+}
+
+PlaneChart::PlaneChart(const Vec3& normal, const Vec3& point)
+    : plane_(planeThrough(normal, point)), axis_(dominantAxis(normal)), preserves_(normal[axis_] > 0) {}
+
+ExactPoint2 PlaneChart::toChart(const ExactPoint3& q) const {
+  // Cyclic order (as dropAxis in scene/PolygonPlane.h) keeps orientation
+  // when the dropped normal component is positive.
+  switch (axis_) {
+    case 0: return {q.y(), q.z()};
+    case 1: return {q.z(), q.x()};
+    default: return {q.x(), q.y()};
+  }
+}
+
+ExactPoint3 PlaneChart::lift(const ExactFT& u, const ExactFT& v) const {
+  switch (axis_) {
+    case 0: return {-(plane_.b * u + plane_.c * v + plane_.d) / plane_.a, u, v};
+    case 1: return {v, -(plane_.c * u + plane_.a * v + plane_.d) / plane_.b, u};
+    default: return {u, v, -(plane_.a * u + plane_.b * v + plane_.d) / plane_.c};
+  }
+}
+
+ExactPoint3 PlaneChart::intersectLine(const ExactPoint3& from, const ExactPoint3& through) const {
+  const ExactFT f0 = plane_(from), f1 = plane_(through);
+  return lerp(from, through, f0 / (f0 - f1));
+}
+
+}  // namespace penumbra
