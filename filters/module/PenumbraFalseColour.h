@@ -12,8 +12,8 @@
 namespace penumbra {
 
 /// The colour ramp of writeFalseColourPNG at t in [0, 1] (clamped): Google's
-/// Turbo, a perceptually smooth dark-blue -> cyan -> green -> yellow -> red
-/// ramp, as linear-in-t RGB in [0, 1].
+/// Turbo (its published polynomial fit), a perceptually smooth
+/// near-black -> blue -> cyan -> green -> yellow -> red ramp, RGB in [0, 1].
 PENUMBRAFILTERS_EXPORT std::array<double, 3> falseColourRamp(double t);
 
 /// Writes a `width` x `height` grid of `values` (row-major, row 0 at the

@@ -44,11 +44,14 @@ class VTKErrorCapture {
   const std::vector<std::string>& errors() const { return errors_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
 
-  /// The most telling error: the first one not merely saying that an
-  /// algorithm "returned failure" (the executive's echo of the real error).
+  /// The most telling message: the first error not merely saying that an
+  /// algorithm "returned failure" (the executive's echo of the real error),
+  /// else the first warning (some readers warn, then fail), else a generic
+  /// line when there was an error at all.
   std::string reason() const {
     for (const std::string& e : errors_)
       if (e.find("returned failure for request") == std::string::npos) return e;
+    if (!warnings_.empty()) return warnings_.front();
     return errors_.empty() ? std::string() : std::string("the VTK reader failed");
   }
 

@@ -17,6 +17,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <fstream>
 #include <filesystem>
 #include <system_error>
 
@@ -63,6 +65,42 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const char* fileName)
     return reader;
   }
   return nullptr;
+}
+/// vtkSTLReader reads any non-text file as binary STL, garbage included.
+/// Empty when `fileName` looks like an STL file: text (ASCII STL), or a
+/// binary whose size matches its triangle count (84 + 50 n bytes).
+std::string CheckSTLLayout(const char* fileName)
+{
+  std::ifstream in(fileName, std::ios::binary);
+  char head[256];
+  in.read(head, sizeof head);
+  const std::streamsize got = in.gcount();
+  const bool text = std::all_of(head, head + got, [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u == '\n' || u == '\r' || u == '\t' || (u >= 32 && u < 127);
+  });
+  if (text)
+  {
+    return {};
+  }
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(fileName, ec);
+  if (ec || got < 84)
+  {
+    return "not an STL file (neither text nor a binary STL header)";
+  }
+  std::uint32_t triangles = 0;
+  for (int i = 3; i >= 0; --i)
+  {
+    triangles = (triangles << 8) | static_cast<unsigned char>(head[80 + i]);
+  }
+  const std::uintmax_t expected = 84 + 50 * static_cast<std::uintmax_t>(triangles);
+  if (size != expected)
+  {
+    return "not an STL file (a binary STL of " + std::to_string(triangles) + " triangles has " +
+      std::to_string(expected) + " bytes, this file " + std::to_string(size) + ")";
+  }
+  return {};
 }
 } // namespace
 
@@ -123,6 +161,14 @@ int vtkPenumbraMeshFileReader::RequestData(
     const std::string ext = LowerCaseExtension(this->FileName);
     return this->Fail("unsupported mesh file extension '" + ext +
       "' (expected .obj, .ply, .stl or .vtp)");
+  }
+  if (vtkSTLReader::SafeDownCast(reader))
+  {
+    const std::string problem = CheckSTLLayout(this->FileName);
+    if (!problem.empty())
+    {
+      return this->Fail(problem);
+    }
   }
   capture.watch(reader);
   capture.watch(reader->GetExecutive());

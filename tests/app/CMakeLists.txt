@@ -1,1 +1,100 @@
+# penumbra-batch end to end: one line per test (name, expectations, command).
+set(PENUMBRA_MESH_SCENE ${PENUMBRA_TEST_DATA_DIR}/meshes/mesh-scene.scene.json)
+set(PENUMBRA_APP_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+# Appends -DKEY=VALUE to `defs` in the caller, VALUE the list ARGN with its
+# ;s escaped so that add_test keeps it one argument. (A function, not a
+# macro: macros re-parse their arguments and eat regex backslashes.)
+function(penumbra_define key)
+  string(REPLACE ";" "\\;" value "${ARGN}")
+  # Quoted: re-expanding the list unquoted would undo the escapes.
+  set(defs "${defs};-D${key}=${value}" PARENT_SCOPE)
+endfunction()
+
+# penumbra_batch_test(NAME <name> [EXPECT_EXIT 0|nonzero|N] [ONE_ERROR_LINE]
+#   [STDOUT_REGEX r] [STDERR_REGEX r] [MUST_EXIST p...] [MUST_NOT_EXIST p...]
+#   [ONLY_FILES f...] ARGS <penumbra-batch arguments...>)
+function(penumbra_batch_test)
+  cmake_parse_arguments(T "ONE_ERROR_LINE" "NAME;EXPECT_EXIT;STDOUT_REGEX;STDERR_REGEX"
+    "MUST_EXIST;MUST_NOT_EXIST;ONLY_FILES;ARGS" ${ARGN})
+  if(NOT DEFINED T_EXPECT_EXIT)
+    set(T_EXPECT_EXIT 0)
+  endif()
+  set(defs "")
+  penumbra_define(COMMAND "$<TARGET_FILE:penumbra-batch>" ${T_ARGS})
+  penumbra_define(WORK_DIR "${CMAKE_CURRENT_BINARY_DIR}/work/${T_NAME}")
+  penumbra_define(EXPECT_EXIT "${T_EXPECT_EXIT}")
+  penumbra_define(ONE_ERROR_LINE "${T_ONE_ERROR_LINE}")
+  foreach(key STDOUT_REGEX STDERR_REGEX MUST_EXIST MUST_NOT_EXIST)
+    if(DEFINED T_${key})
+      penumbra_define(${key} ${T_${key}})
+    endif()
+  endforeach()
+  if("ONLY_FILES" IN_LIST T_KEYWORDS_MISSING_VALUES)
+    set(defs "${defs};-DONLY_FILES=")
+  elseif(DEFINED T_ONLY_FILES)
+    penumbra_define(ONLY_FILES ${T_ONLY_FILES})
+  endif()
+  add_test(NAME penumbra_batch.${T_NAME}
+    COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/RunBatch.cmake)
+endfunction()
+
+# --help on the program and on every subcommand.
+penumbra_batch_test(NAME help STDOUT_REGEX "probe.*run.*sensor-grid" ARGS --help)
+foreach(sub probe run sensor-grid)
+  penumbra_batch_test(NAME help.${sub} STDOUT_REGEX "Usage: penumbra-batch ${sub}" ARGS ${sub} --help)
+endforeach()
+
+# Bad usage: one error line, exit 2.
+penumbra_batch_test(NAME usage.no-subcommand EXPECT_EXIT 2 ONE_ERROR_LINE ARGS)
+penumbra_batch_test(NAME usage.probe-without-frame EXPECT_EXIT 2 ONE_ERROR_LINE
+  STDERR_REGEX "--frame is required"
+  ARGS probe ${PENUMBRA_MESH_SCENE} --points ${PENUMBRA_APP_DATA}/on-floor.points.csv)
+penumbra_batch_test(NAME usage.run-bad-mode EXPECT_EXIT 2 ONE_ERROR_LINE ONLY_FILES
+  ARGS run ${PENUMBRA_MESH_SCENE} --out out --mode sometimes)
+
+# run: arguments and scene checked, then refused; nothing created.
+penumbra_batch_test(NAME run.not-available EXPECT_EXIT 2 ONE_ERROR_LINE ONLY_FILES
+  # (";" would split the argument list: "." stands for it)
+  STDERR_REGEX "^error: penumbra-batch run: the discontinuity mesh is not available yet \\(issue 3\\). use 'probe'\n$"
+  ARGS run ${PENUMBRA_MESH_SCENE} --out out --frames 0:0 --mode full)
+penumbra_batch_test(NAME run.frames-out-of-range EXPECT_EXIT nonzero ONE_ERROR_LINE ONLY_FILES
+  STDERR_REGEX "frame 4 does not exist"
+  ARGS run ${PENUMBRA_MESH_SCENE} --out out --frames 0:4)
+penumbra_batch_test(NAME run.frames-malformed EXPECT_EXIT nonzero ONE_ERROR_LINE ONLY_FILES
+  STDERR_REGEX "--frames '2-3'"
+  ARGS run ${PENUMBRA_MESH_SCENE} --out out --frames 2-3)
+
+# probe
+penumbra_batch_test(NAME probe.stdout
+  STDOUT_REGEX "^x,y,z,polygon_id,irradiance\n1,1,0,0,[0-9.e+-]+\n0.25,0.5,0.75,1,[0-9.e+-]+\n3.5,-1.5,0,0,[0-9.e+-]+\n$"
+  ONLY_FILES
+  ARGS probe ${PENUMBRA_MESH_SCENE} --frame 0 --points ${PENUMBRA_APP_DATA}/on-floor.points.csv)
+penumbra_batch_test(NAME probe.out-file ONLY_FILES result.csv
+  ARGS probe ${PENUMBRA_MESH_SCENE} --frame 0 --points ${PENUMBRA_APP_DATA}/on-floor.points.csv
+       --out result.csv --method reference)
+penumbra_batch_test(NAME probe.bad-row EXPECT_EXIT nonzero ONE_ERROR_LINE ONLY_FILES
+  STDERR_REGEX "bad-row3.points.csv: row 3: "
+  ARGS probe ${PENUMBRA_MESH_SCENE} --frame 0 --points ${PENUMBRA_APP_DATA}/bad-row3.points.csv
+       --out result.csv)
+penumbra_batch_test(NAME probe.frame-out-of-range EXPECT_EXIT nonzero ONE_ERROR_LINE ONLY_FILES
+  STDERR_REGEX "frame 1 does not exist"
+  ARGS probe ${PENUMBRA_MESH_SCENE} --frame 1 --points ${PENUMBRA_APP_DATA}/on-floor.points.csv
+       --out result.csv)
+penumbra_batch_test(NAME probe.missing-scene EXPECT_EXIT nonzero ONE_ERROR_LINE ONLY_FILES
+  STDERR_REGEX "no-such.scene.json"
+  ARGS probe no-such.scene.json --frame 0 --points ${PENUMBRA_APP_DATA}/on-floor.points.csv
+       --out result.csv)
+
+# sensor-grid: the floor by default; an explicit polygon list; bad ids.
+penumbra_batch_test(NAME sensor-grid.default
+  STDOUT_REGEX "polygon.*E_mean.*\n +0  floor #0 "
+  ONLY_FILES grid grid/sensor_grid.csv grid/sensor_grid_0000.png grid/summary.json
+  ARGS sensor-grid ${PENUMBRA_MESH_SCENE} --out grid)
+penumbra_batch_test(NAME sensor-grid.polygons
+  ONLY_FILES grid grid/sensor_grid.csv grid/sensor_grid_0000.png grid/sensor_grid_0001.png
+             grid/summary.json
+  ARGS sensor-grid ${PENUMBRA_MESH_SCENE} --out grid --polygons 1,0 --spacing 0.25)
+penumbra_batch_test(NAME sensor-grid.bad-polygon EXPECT_EXIT nonzero ONE_ERROR_LINE ONLY_FILES
+  STDERR_REGEX "--polygons: 7 is not a polygon"
+  ARGS sensor-grid ${PENUMBRA_MESH_SCENE} --out grid --polygons 0,7)
