@@ -44,6 +44,10 @@ struct SceneObject {
   bool dynamic = false;
   std::vector<RigidScaleTransform> poses;  ///< one per frame (dynamic only)
   int firstPolygonId = 0;                 ///< PolygonId of polygons[0]
+
+  /// The polygons after `transform` and, for a dynamic object, pose
+  /// min(k, poses-1); not yet projected onto their planes.
+  std::vector<std::vector<Vec3>> placedPolygons(int k) const;
 };
 
 /// One polygon of one frame in world coordinates, projected onto its plane.
@@ -75,7 +79,11 @@ struct Scene {
   /// 1 for a scene without dynamic objects, else the longest pose list.
   int frameCount() const;
   /// World geometry of frame k (dynamic objects at pose min(k, poses-1)).
+  /// Throws std::out_of_range for k < 0.
   FrameGeometry frame(int k) const;
+  /// The contract's scene size, computed from the geometry (the loader
+  /// stores it in `size`).
+  double computeSize() const;
 };
 
 }  // namespace penumbra
