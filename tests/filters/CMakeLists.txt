@@ -12,6 +12,7 @@ target_link_libraries(penumbra_filters_tests PRIVATE
   VTK::IOImage   # vtkPNGReader, to read the false-colour pictures back
   GTest::gtest_main)
 target_compile_options(penumbra_filters_tests PRIVATE -Wall -Wextra)
+target_include_directories(penumbra_filters_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(penumbra_filters_tests PRIVATE
   PENUMBRA_TEST_DATA_DIR="${PENUMBRA_TEST_DATA_DIR}"
   PENUMBRA_SHARED_DIR="${PENUMBRA_SHARED_DIR}")

@@ -7,36 +7,14 @@
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <sstream>
 
+#include "ExpectedValues.h"
 #include "irradiance/ReferenceIrradiance.h"
 #include "scene/SceneError.h"
 #include "scene/SceneLoader.h"
 
 namespace penumbra {
 namespace {
-
-struct ExpectedRow {
-  int frame;
-  Vec3 p;
-  int polygonId;
-  double irradiance;
-};
-
-std::vector<ExpectedRow> readExpected(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);  // header
-  std::vector<ExpectedRow> rows;
-  while (std::getline(in, line)) {
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream fields(line);
-    ExpectedRow row{};
-    fields >> row.frame >> row.p.x >> row.p.y >> row.p.z >> row.polygonId >> row.irradiance;
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 MeshFileReader noMeshes() {
   return [](const std::string& path, std::vector<std::string>&) -> std::vector<std::vector<Vec3>> {
@@ -49,10 +27,9 @@ TEST(SharedExamples, Clutter300ReferenceMatchesIndependentValues) {
   std::ifstream probe(dir + "clutter-300.scene.json");
   if (!probe) GTEST_SKIP() << "shared/examples not present";
   const Scene scene = loadScene(dir + "clutter-300.scene.json", noMeshes()).scene;
-  const auto rows = readExpected(dir + "clutter-300.expected.csv");
+  const auto rows = test::readExpectedValues(dir + "clutter-300.expected.csv");
   ASSERT_GT(rows.size(), 200u);
-  double maximum = 0.0;
-  for (const auto& row : rows) maximum = std::max(maximum, row.irradiance);
+  const double maximum = test::maximumValue(rows);
   std::map<int, std::unique_ptr<ReferenceIrradiance>> byFrame;
   std::map<int, FrameGeometry> frames;
   for (const auto& row : rows) {
