@@ -17,6 +17,15 @@ ExactPoint3 lerp(const ExactPoint3& a, const ExactPoint3& b, const ExactFT& t) {
 PlaneChart::PlaneChart(const Vec3& normal, const Vec3& point)
     : plane_(planeThrough(normal, point)), axis_(dominantAxis(normal)), preserves_(normal[axis_] > 0) {}
 
+PlaneChart::PlaneChart(const ExactAffine& plane) : plane_(plane) {
+  const Vec3 normal{CGAL::to_double(plane.a), CGAL::to_double(plane.b), CGAL::to_double(plane.c)};
+  axis_ = dominantAxis(normal);
+  // The interval of the dropped coefficient excludes zero (it is the largest),
+  // so its sign is decided exactly without forcing the exact evaluation.
+  const ExactFT& dropped = axis_ == 0 ? plane.a : (axis_ == 1 ? plane.b : plane.c);
+  preserves_ = CGAL::sign(dropped) == CGAL::POSITIVE;
+}
+
 ExactPoint2 PlaneChart::toChart(const ExactPoint3& q) const {
   // Cyclic order (as dropAxis in scene/PolygonPlane.h) keeps orientation
   // when the dropped normal component is positive.

@@ -30,6 +30,9 @@ class PlaneChart {
   PlaneChart() = default;
   /// The plane through `point` with unit normal `normal` (front = positive).
   PlaneChart(const Vec3& normal, const Vec3& point);
+  /// An exact plane given by its coefficients (e.g. through three exact
+  /// points); the chart drops the axis of its largest coefficient.
+  explicit PlaneChart(const ExactAffine& plane);
 
   const ExactAffine& plane() const { return plane_; }
   int droppedAxis() const { return axis_; }

@@ -1,0 +1,262 @@
+#include "events/PencilCasting.h"
+
+#include <algorithm>
+#include <map>
+
+#include "geometry/PlaneChart.h"
+
+namespace penumbra {
+
+namespace {
+
+using Point2 = ExactPoint2;
+
+/// (a − o) × (b − o): twice the signed area of (o, a, b).
+ExactFT cross2(const Point2& o, const Point2& a, const Point2& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+Point2 lerp2(const Point2& a, const Point2& b, const ExactFT& t) {
+  return {a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y())};
+}
+
+/// A piece of a blocker (or of the light) inside one nappe of the pencil's
+/// double cone, where the pencil parameter t runs monotonically along it.
+struct ConePiece {
+  int source = -1;  ///< index into the intersection list; -1 for the light
+  Point2 p0, p1;
+  ExactFT t0, t1;   ///< t0 < t1
+};
+
+class PencilPlane {
+ public:
+  PencilPlane(const Pencil& pencil, const PlaneChart& chart)
+      : chart_(chart),
+        apex_(chart.toChart(pencil.apex)),
+        from_(chart.toChart(pencil.from)),
+        to_(chart.toChart(pencil.to)),
+        turn_(CGAL::orientation(apex_, from_, to_)) {}
+
+  const PlaneChart& chart() const { return chart_; }
+  const Point2& apex() const { return apex_; }
+  Point2 parameterPoint(const ExactFT& t) const { return lerp2(from_, to_, t); }
+
+  /// The pencil parameter of the line through the apex and q.
+  ExactFT parameterOf(const Point2& q) const {
+    const ExactFT oFrom = cross2(apex_, from_, q), oTo = cross2(apex_, to_, q);
+    return oFrom / (oFrom - oTo);
+  }
+
+  /// Splits the segment into its parts inside the two nappes of the cone of
+  /// pencil lines (lines through the apex and a point of the parameter segment).
+  void addPieces(int source, const Point2& a, const Point2& b, std::vector<ConePiece>& out) const {
+    // A segment on a line through the apex meets each pencil line at most at
+    // the apex or along one line: it bounds no interval of t.
+    if (CGAL::orientation(apex_, a, b) == CGAL::COLLINEAR) return;
+    for (int nappe : {+1, -1}) {
+      Point2 p = a, q = b;
+      if (!clipHalfPlane(from_, nappe, p, q) || !clipHalfPlane(to_, -nappe, p, q)) continue;
+      if (p == q) continue;
+      ConePiece piece{source, p, q, parameterOf(p), parameterOf(q)};
+      if (piece.t0 == piece.t1) continue;
+      if (piece.t1 < piece.t0) {
+        std::swap(piece.t0, piece.t1);
+        std::swap(piece.p0, piece.p1);
+      }
+      out.push_back(std::move(piece));
+    }
+  }
+
+  /// Position s along the pencil line through X(t): apex + s (X(t) − apex).
+  ExactFT positionOnLine(const Point2& x, const ConePiece& piece) const {
+    const ExactFT dx = x.x() - apex_.x(), dy = x.y() - apex_.y();
+    const ExactFT ex = piece.p1.x() - piece.p0.x(), ey = piece.p1.y() - piece.p0.y();
+    const ExactFT wx = piece.p0.x() - apex_.x(), wy = piece.p0.y() - apex_.y();
+    return (wx * ey - wy * ex) / (dx * ey - dy * ex);
+  }
+
+  Point2 pointOnLine(const Point2& x, const ExactFT& s) const { return lerp2(apex_, x, s); }
+
+ private:
+  /// Keeps the part of (p, q) where orientation(apex, through, ·) is `side`·turn or zero.
+  bool clipHalfPlane(const Point2& through, int side, Point2& p, Point2& q) const {
+    const ExactFT sign = side * (turn_ == CGAL::LEFT_TURN ? 1 : -1);
+    const ExactFT fp = sign * cross2(apex_, through, p), fq = sign * cross2(apex_, through, q);
+    const CGAL::Sign sp = CGAL::sign(fp), sq = CGAL::sign(fq);
+    if (sp == CGAL::NEGATIVE && sq == CGAL::NEGATIVE) return false;
+    if (sp == CGAL::NEGATIVE) p = lerp2(p, q, fp / (fp - fq));
+    else if (sq == CGAL::NEGATIVE) q = lerp2(p, q, fp / (fp - fq));
+    return true;
+  }
+
+  PlaneChart chart_;
+  Point2 apex_, from_, to_;
+  CGAL::Orientation turn_;
+};
+
+/// The segment in which the plane cuts a triangle (or a convex polygon), if any.
+std::optional<std::pair<ExactPoint3, ExactPoint3>> cutConvex(const std::vector<ExactPoint3>& polygon,
+                                                             const ExactAffine& plane) {
+  std::vector<ExactPoint3> points;
+  const std::size_t n = polygon.size();
+  std::vector<ExactFT> value(n);
+  std::vector<CGAL::Sign> sign(n);
+  bool allZero = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    value[i] = plane(polygon[i]);
+    sign[i] = CGAL::sign(value[i]);
+    allZero = allZero && sign[i] == CGAL::ZERO;
+  }
+  if (allZero) return std::nullopt;  // in the plane: the lines only graze it
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    if (sign[i] == CGAL::ZERO) points.push_back(polygon[i]);
+    if (sign[i] * sign[j] == CGAL::NEGATIVE)
+      points.push_back(lerp(polygon[i], polygon[j], value[i] / (value[i] - value[j])));
+  }
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() > 1 && points.front() == points.back()) points.pop_back();
+  if (points.size() != 2) return std::nullopt;  // touches in a point, or misses
+  return std::make_pair(points[0], points[1]);
+}
+
+PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
+                       std::vector<SurfaceIntersection> intersections,
+                       const std::function<const ExactTriangle&(int, int)>& triangleOf) {
+  PencilCastResult result;
+  std::vector<ConePiece> pieces;
+  for (std::size_t i = 0; i < intersections.size(); ++i)
+    plane.addPieces(static_cast<int>(i), intersections[i].a, intersections[i].b, pieces);
+  if (pencil.light == Pencil::Light::Crossing) {
+    const auto cut = cutConvex(pencil.lightPolygon, plane.chart().plane());
+    if (cut) plane.addPieces(-1, plane.chart().toChart(cut->first), plane.chart().toChart(cut->second), pieces);
+  }
+
+  std::vector<ExactFT> ts{ExactFT(0), ExactFT(1)};
+  for (const ConePiece& piece : pieces) {
+    ts.push_back(piece.t0);
+    ts.push_back(piece.t1);
+  }
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+
+  // For each open interval of t, which piece receives the event (-1: none).
+  std::vector<int> receiving(ts.empty() ? 0 : ts.size() - 1, -1);
+  for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
+    const ExactFT mid = (ts[k] + ts[k + 1]) / 2;
+    const Point2 x = plane.parameterPoint(mid);
+    struct Hit {
+      std::size_t piece;
+      ExactFT s;
+    };
+    std::vector<Hit> hits;
+    std::optional<ExactFT> lightPosition;
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      if (pieces[i].t0 > ts[k] || pieces[i].t1 < ts[k + 1]) continue;
+      const ExactFT s = plane.positionOnLine(x, pieces[i]);
+      if (pieces[i].source < 0) lightPosition = s;
+      else hits.push_back({i, s});
+    }
+    ExactFT last;
+    std::vector<ExactFT> generators;
+    switch (pencil.light) {
+      case Pencil::Light::AtApex:
+        lightPosition = ExactFT(0);
+        last = 1;
+        generators = {ExactFT(1)};
+        break;
+      case Pencil::Light::AtParameter:
+        lightPosition = ExactFT(1);
+        last = 0;
+        generators = {ExactFT(0)};
+        break;
+      case Pencil::Light::Crossing:
+        if (!lightPosition) continue;  // this line misses the light
+        if (*lightPosition > 1) last = 0;       // light, edge, vertex, receiver
+        else if (*lightPosition < 0) last = 1;  // light, vertex, edge, receiver
+        else continue;                          // the light lies between the generators
+        generators = {ExactFT(0), ExactFT(1)};
+        break;
+    }
+    const ExactFT& light = *lightPosition;
+    const bool forward = last > light;  // receivers lie at s beyond `last`, away from the light
+    auto isGenerator = [&](const ExactFT& s) {
+      return std::find(generators.begin(), generators.end(), s) != generators.end();
+    };
+    bool blocked = false;
+    const Hit* first = nullptr;
+    for (const Hit& hit : hits) {
+      if (isGenerator(hit.s)) continue;  // the generators' own faces touch the line there
+      const bool between = forward ? (hit.s > light && hit.s < last) : (hit.s < light && hit.s > last);
+      if (between) {
+        blocked = true;
+        break;
+      }
+      const bool beyond = forward ? hit.s > last : hit.s < last;
+      if (!beyond) continue;
+      if (!first || (forward ? hit.s < first->s : hit.s > first->s) ||
+          (hit.s == first->s && intersections[pieces[hit.piece].source].polygonId <
+                                     intersections[pieces[first->piece].source].polygonId))
+        first = &hit;
+    }
+    if (blocked || !first) continue;
+    const SurfaceIntersection& source = intersections[pieces[first->piece].source];
+    const ExactTriangle& triangle = triangleOf(source.polygonId, source.triangle);
+    const ExactPoint3 lightPoint = plane.chart().lift(plane.pointOnLine(x, light));
+    // Only the receiver's front side gathers light; its back still blocks.
+    if (CGAL::orientation(triangle.a, triangle.b, triangle.c, lightPoint) != CGAL::POSITIVE) continue;
+    receiving[k] = static_cast<int>(first->piece);
+  }
+
+  for (std::size_t k = 0; k < receiving.size();) {
+    if (receiving[k] < 0) {
+      ++k;
+      continue;
+    }
+    std::size_t end = k;
+    while (end + 1 < receiving.size() && receiving[end + 1] == receiving[k]) ++end;
+    const ConePiece& piece = pieces[static_cast<std::size_t>(receiving[k])];
+    auto endpoint = [&](const ExactFT& t) {
+      const Point2 x = plane.parameterPoint(t);
+      return plane.chart().lift(plane.pointOnLine(x, plane.positionOnLine(x, piece)));
+    };
+    ReceiverPiece out{intersections[piece.source].polygonId, endpoint(ts[k]), endpoint(ts[end + 1])};
+    if (out.a != out.b) result.pieces.push_back(std::move(out));
+    k = end + 1;
+  }
+  result.intersections = std::move(intersections);
+  return result;
+}
+
+std::optional<PlaneChart> pencilChart(const Pencil& pencil) {
+  if (CGAL::collinear(pencil.apex, pencil.from, pencil.to)) return std::nullopt;
+  return PlaneChart(affineOf(ExactPlane3(pencil.apex, pencil.from, pencil.to)));
+}
+
+}  // namespace
+
+PencilCastResult castPencil(const Pencil& pencil, const std::vector<const ExactTriangle*>& blockers) {
+  const auto chart = pencilChart(pencil);
+  if (!chart) return {};
+  const PencilPlane plane(pencil, *chart);
+  std::vector<SurfaceIntersection> intersections;
+  for (const ExactTriangle* triangle : blockers) {
+    const auto cut = cutConvex({triangle->a, triangle->b, triangle->c}, chart->plane());
+    if (!cut) continue;
+    intersections.push_back({triangle->polygonId, triangle->index, chart->toChart(cut->first),
+                             chart->toChart(cut->second)});
+  }
+  std::map<std::pair<int, int>, const ExactTriangle*> byId;
+  for (const ExactTriangle* t : blockers) byId[{t->polygonId, t->index}] = t;
+  return sweep(pencil, plane, std::move(intersections),
+               [&](int polygonId, int index) -> const ExactTriangle& { return *byId.at({polygonId, index}); });
+}
+
+PencilCastResult sweepPencil(const Pencil& pencil, const std::vector<SurfaceIntersection>& intersections,
+                             const std::function<const ExactTriangle&(int polygonId, int triangle)>& triangleOf) {
+  const auto chart = pencilChart(pencil);
+  if (!chart) return {};
+  return sweep(pencil, PencilPlane(pencil, *chart), intersections, triangleOf);
+}
+
+}  // namespace penumbra

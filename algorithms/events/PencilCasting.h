@@ -1,0 +1,57 @@
+#pragma once
+// Casting an EV surface (paper §3.3, §4.4): every EV surface is a pencil of
+// critical lines in one plane, through an apex O and the points X(t) of a
+// parameter segment (t ∈ [0, 1]):
+//   EV, vertex on the light:  O = light vertex, X(t) on the occluder edge;
+//   EV, edge on the light:    O = occluder vertex, X(t) on the light edge;
+//   non-emitter EV:           O = occluder vertex, X(t) on the other occluder
+//                             edge, and the line must also meet the light.
+// The occluder triangles the grid offers are cut by the plane (the
+// intersection list), and a sweep over t in the plane keeps, for each line,
+// the first receiver beyond the last generator when the line reaches the light
+// unblocked. Every decision is an exact predicate on Epeck numbers.
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "events/DiscontinuitySurface.h"
+#include "geometry/Kernel.h"
+
+namespace penumbra {
+
+/// A triangle of a scene polygon, in the polygon's winding (front side =
+/// positive orientation), from the polygon's double coordinates.
+struct ExactTriangle {
+  int polygonId = -1;
+  int index = -1;  ///< within the polygon's triangulation
+  ExactPoint3 a, b, c;
+};
+
+struct Pencil {
+  ExactPoint3 apex;
+  ExactPoint3 from, to;  ///< the parameter segment X(t) = from + t (to − from)
+  enum class Light {
+    AtApex,       ///< EV with the vertex on the light
+    AtParameter,  ///< EV with the edge on the light
+    Crossing,     ///< non-emitter EV: the line meets the light polygon
+  } light = Light::AtApex;
+  /// For Light::Crossing: the light polygon (exact, convex) the lines must meet.
+  std::vector<ExactPoint3> lightPolygon;
+};
+
+struct PencilCastResult {
+  std::vector<SurfaceIntersection> intersections;
+  std::vector<ReceiverPiece> pieces;
+};
+
+/// Casts the pencil against `blockers`. A receiver piece is reported only on a
+/// triangle whose front faces the line's light point.
+PencilCastResult castPencil(const Pencil& pencil, const std::vector<const ExactTriangle*>& blockers);
+
+/// Re-runs only the 2D visibility sweep from a stored intersection list (the
+/// incremental update's cheap path, paper §4.4).
+PencilCastResult sweepPencil(const Pencil& pencil, const std::vector<SurfaceIntersection>& intersections,
+                             const std::function<const ExactTriangle&(int polygonId, int triangle)>& triangleOf);
+
+}  // namespace penumbra
