@@ -15,6 +15,6 @@ add_library(Penumbra::algorithms ALIAS penumbra_algorithms)
 target_include_directories(penumbra_algorithms PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(penumbra_algorithms PRIVATE ${PENUMBRA_WARNINGS})
 target_link_libraries(penumbra_algorithms
-  PUBLIC CGAL::CGAL nlohmann_json::nlohmann_json
+  PUBLIC CGAL::CGAL nlohmann_json::nlohmann_json OpenMeshCore
   PRIVATE embree Threads::Threads)
 set_target_properties(penumbra_algorithms PROPERTIES POSITION_INDEPENDENT_CODE ON)
