@@ -1,0 +1,54 @@
+#pragma once
+// The arrangement typedefs of the receiver mesh, in one place (as CGAL's
+// arr_exact_construction_segments.h). Heavy: include only from .cpp files;
+// ReceiverMesh.h keeps them behind its PIMPL.
+
+#include <algorithm>
+#include <iterator>
+#include <vector>
+
+#include <CGAL/Arr_curve_data_traits_2.h>
+#include <CGAL/Arr_extended_dcel.h>
+#include <CGAL/Arr_segment_traits_2.h>
+#include <CGAL/Arrangement_2.h>
+
+#include "geometry/Kernel.h"
+#include "mesh/ReceiverMesh.h"
+
+namespace penumbra {
+namespace mesh_detail {
+
+/// An edge's sources: sorted and unique, so that equal sets compare equal
+/// (CGAL merges two edges only when their data compare equal).
+using SourceList = std::vector<EdgeSource>;
+
+/// Overlapping curves get the union of their sources.
+struct SourceUnion {
+  SourceList operator()(const SourceList& x, const SourceList& y) const {
+    SourceList out;
+    out.reserve(x.size() + y.size());
+    std::set_union(x.begin(), x.end(), y.begin(), y.end(), std::back_inserter(out));
+    return out;
+  }
+};
+
+using SegmentTraits = CGAL::Arr_segment_traits_2<ExactKernel>;
+using Traits = CGAL::Arr_curve_data_traits_2<SegmentTraits, SourceList, SourceUnion>;
+using Curve = Traits::Curve_2;
+using XCurve = Traits::X_monotone_curve_2;
+
+struct VertexData {
+  bool polygonVertex = false;  ///< an outline vertex: never merged away
+};
+struct HalfedgeData {};
+struct FaceData {
+  int faceId = -1;  ///< -1: the exterior, or not assigned yet
+  int aspectId = -1;
+  bool modified = false;
+};
+
+using Dcel = CGAL::Arr_extended_dcel<Traits, VertexData, HalfedgeData, FaceData>;
+using Arrangement = CGAL::Arrangement_2<Traits, Dcel>;
+
+}  // namespace mesh_detail
+}  // namespace penumbra

@@ -1,0 +1,434 @@
+#include "mesh/ReceiverMesh.h"
+
+#include <algorithm>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+
+#include <CGAL/Arr_observer.h>
+#include <CGAL/Arr_walk_along_line_point_location.h>
+#include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/intersections.h>
+
+#include "mesh/ArrangementTypes.h"
+#include "mesh/SegmentClipping.h"
+
+namespace penumbra {
+
+using namespace mesh_detail;
+
+namespace {
+
+using Vertex_handle = Arrangement::Vertex_handle;
+using Halfedge_handle = Arrangement::Halfedge_handle;
+using Face_handle = Arrangement::Face_handle;
+using Face_const_handle = Arrangement::Face_const_handle;
+using Halfedge_const_handle = Arrangement::Halfedge_const_handle;
+
+XCurve makeCurve(const ExactPoint2& a, const ExactPoint2& b, SourceList sources) {
+  return XCurve(SegmentTraits::X_monotone_curve_2(a, b), std::move(sources));
+}
+
+void requireSurface(int surfaceId) {
+  if (surfaceId < 0)
+    throw std::invalid_argument("ReceiverMesh: surface ids are >= 0 (-1 is the polygon outline)");
+}
+
+std::vector<ExactPoint2> loop(Arrangement::Ccb_halfedge_const_circulator first) {
+  std::vector<ExactPoint2> points;
+  auto c = first;
+  do points.push_back(c->source()->point());
+  while (++c != first);
+  return points;
+}
+
+template <typename F>
+void forEachCcbHalfedge(Face_const_handle f, F&& visit) {
+  const auto walk = [&](Arrangement::Ccb_halfedge_const_circulator first) {
+    auto c = first;
+    do visit(Halfedge_const_handle(c));
+    while (++c != first);
+  };
+  if (f->has_outer_ccb()) walk(f->outer_ccb());
+  for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h) walk(*h);
+}
+
+/// A point strictly inside bounded face f: shoot a ray into f from the
+/// middle of a boundary edge, stop halfway to the first boundary it meets
+/// (the open stretch before that lies in f).
+ExactPoint2 interiorPointOf(Face_const_handle f) {
+  const auto first = f->outer_ccb();
+  Halfedge_const_handle h = first;
+  auto c = first;
+  do {
+    if (c->twin()->face() != f) {
+      h = c;
+      break;
+    }
+  } while (++c != first);
+  const ExactPoint2& p = h->source()->point();
+  const ExactPoint2& q = h->target()->point();
+  const ExactPoint2 m = CGAL::midpoint(p, q);
+  const ExactKernel::Vector_2 n(p.y() - q.y(), q.x() - p.x());  // left of p→q: into f
+  const ExactKernel::Ray_2 ray(m, n);
+
+  std::optional<ExactFT> nearest;  // (x − m)·n of the nearest hit
+  const auto consider = [&](const ExactPoint2& x) {
+    const ExactFT t = (x - m) * n;
+    if (t > 0 && (!nearest || t < *nearest)) nearest = t;
+  };
+  forEachCcbHalfedge(f, [&](Halfedge_const_handle g) {
+    if (g == h || g == h->twin()) return;
+    const ExactSegment2 s(g->source()->point(), g->target()->point());
+    const auto hit = CGAL::intersection(ray, s);
+    if (!hit) return;
+    if (const ExactPoint2* x = boost::get<ExactPoint2>(&*hit)) {
+      consider(*x);
+    } else if (const ExactSegment2* x = boost::get<ExactSegment2>(&*hit)) {
+      consider(x->source());
+      consider(x->target());
+    }
+  });
+  if (!nearest) throw std::logic_error("ReceiverMesh: a bounded face with an open boundary");
+  return m + n * (*nearest / (2 * n.squared_length()));
+}
+
+}  // namespace
+
+struct ReceiverMesh::Impl {
+  class Observer;
+
+  int polygonId = 0;
+  PlaneChart chart;
+  std::vector<ExactPoint2> outline;
+  Arrangement arr;
+  int nextFaceId = 0;
+  std::unordered_map<int, Face_handle> faceById;
+  /// Vertices whose neighbourhood changed during this edit: candidates for
+  /// merging back. Every DCEL change, zone and sweep alike, reaches the
+  /// observer, so the set is complete. The set holds the live ones (by DCEL
+  /// record), the list their order of arrival, so merges run in the same
+  /// order on every run and the DCEL (hence edges()) comes out the same.
+  std::unordered_set<const void*> pending;
+  std::vector<std::pair<const void*, Vertex_handle>> pendingOrder;
+  std::unique_ptr<Observer> observer;  // declared after arr: detaches first
+
+  explicit Impl(const ScenePolygon& polygon);
+
+  void renewFace(Face_handle f) {
+    FaceData& data = f->data();
+    if (data.faceId >= 0) faceById.erase(data.faceId);
+    if (f->is_unbounded()) {
+      data.faceId = -1;
+      return;
+    }
+    data.faceId = nextFaceId++;
+    data.modified = true;
+    faceById[data.faceId] = f;
+  }
+  void forgetFace(Face_handle f) {
+    if (f->data().faceId >= 0) faceById.erase(f->data().faceId);
+    f->data().faceId = -1;
+  }
+  void touchEdge(Halfedge_handle e) {
+    e->face()->data().modified = true;
+    e->twin()->face()->data().modified = true;
+    for (Vertex_handle v : {e->source(), e->target()})
+      if (pending.insert(&*v).second) pendingOrder.emplace_back(&*v, v);
+  }
+
+  void insertCurves(const std::vector<XCurve>& curves);
+  /// Brings the arrangement back to canonical form and the face ids up to
+  /// date; ends every public edit.
+  void finishEdit();
+  bool mergeableAt(Vertex_handle v, Halfedge_handle& e1, Halfedge_handle& e2, XCurve& merged) const;
+};
+
+// Observes the arrangement's on-surface base: CGAL 5.5 stores observers of
+// Arrangement_2 by casting them to that type, which is undefined behaviour.
+class ReceiverMesh::Impl::Observer : public CGAL::Arr_observer<Arrangement::Base> {
+ public:
+  Observer(Arrangement& arr, Impl& impl) : CGAL::Arr_observer<Arrangement::Base>(arr), impl_(impl) {}
+
+  void after_create_edge(Halfedge_handle e) override { impl_.touchEdge(e); }
+  void after_modify_edge(Halfedge_handle e) override { impl_.touchEdge(e); }
+  void after_split_edge(Halfedge_handle e1, Halfedge_handle e2) override {
+    impl_.touchEdge(e1);
+    impl_.touchEdge(e2);
+  }
+  void before_remove_edge(Halfedge_handle e) override { impl_.touchEdge(e); }
+  void before_remove_vertex(Vertex_handle v) override { impl_.pending.erase(&*v); }
+  void after_split_face(Face_handle f, Face_handle created, bool) override {
+    // Both halves are new regions; each starts from the parent's aspect.
+    created->data().aspectId = f->data().aspectId;
+    impl_.renewFace(f);
+    impl_.renewFace(created);
+  }
+  void before_merge_face(Face_handle f1, Face_handle f2, Halfedge_handle) override {
+    impl_.forgetFace(f1);
+    impl_.forgetFace(f2);
+  }
+  void after_merge_face(Face_handle f) override { impl_.renewFace(f); }
+
+ private:
+  Impl& impl_;
+};
+
+namespace {
+
+PlaneChart chartOf(const ScenePolygon& polygon) {
+  // A polygon without area has a NaN or zero normal: no plane, no chart.
+  if (!isFinite(polygon.normal) || !isFinite(polygon.centroid) || norm(polygon.normal) == 0)
+    throw std::invalid_argument("ReceiverMesh: polygon " + std::to_string(polygon.id) +
+                                " has no plane (zero or non-finite normal)");
+  return PlaneChart(polygon.normal, polygon.centroid);
+}
+
+}  // namespace
+
+ReceiverMesh::Impl::Impl(const ScenePolygon& polygon)
+    : polygonId(polygon.id), chart(chartOf(polygon)) {
+  for (const Vec3& v : polygon.vertices) {
+    ExactPoint2 p = chart.toChart(v);
+    if (outline.empty() || outline.back() != p) outline.push_back(std::move(p));
+  }
+  while (outline.size() > 1 && outline.front() == outline.back()) outline.pop_back();
+  if (outline.size() < 3 ||
+      !CGAL::is_simple_2(outline.begin(), outline.end(), ExactKernel()) ||
+      CGAL::polygon_area_2(outline.begin(), outline.end(), ExactKernel()) == 0)
+    throw std::invalid_argument("ReceiverMesh: polygon " + std::to_string(polygon.id) +
+                                " is not simple with positive area in its chart");
+
+  observer = std::make_unique<Observer>(arr, *this);
+  std::vector<XCurve> sides;
+  for (std::size_t i = 0; i < outline.size(); ++i)
+    sides.push_back(makeCurve(outline[i], outline[(i + 1) % outline.size()], {boundarySource()}));
+  insertCurves(sides);
+  for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v) v->data().polygonVertex = true;
+  finishEdit();
+}
+
+void ReceiverMesh::Impl::insertCurves(const std::vector<XCurve>& curves) {
+  // A sweep visits the whole arrangement, a zone insertion only what the
+  // curve crosses: sweep when the new curves are many next to the edges
+  // already there (1/32 is about where both cost the same here).
+  if (curves.size() >= 2 && curves.size() * 32 >= arr.number_of_edges())
+    CGAL::insert(arr, curves.begin(), curves.end());
+  else
+    for (const XCurve& c : curves) CGAL::insert(arr, c);
+}
+
+bool ReceiverMesh::Impl::mergeableAt(Vertex_handle v, Halfedge_handle& e1, Halfedge_handle& e2,
+                                     XCurve& merged) const {
+  if (v->data().polygonVertex || v->degree() != 2) return false;
+  auto around = v->incident_halfedges();
+  e1 = around;
+  e2 = ++around;
+  const Traits& traits = *arr.geometry_traits();
+  if (!traits.are_mergeable_2_object()(e1->curve(), e2->curve())) return false;
+  traits.merge_2_object()(e1->curve(), e2->curve(), merged);
+  return true;
+}
+
+void ReceiverMesh::Impl::finishEdit() {
+  // Every face CGAL creates passes through after_split_face; this only
+  // guards against a future CGAL that builds faces some other way.
+  if (faceById.size() + 1 != arr.number_of_faces()) {
+    std::unordered_set<int> seen;
+    for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
+      FaceData& data = f->data();
+      if (f->is_unbounded()) {
+        data.faceId = -1;
+      } else if (data.faceId < 0 || !seen.insert(data.faceId).second) {
+        data.faceId = nextFaceId++;
+        data.modified = true;
+      }
+    }
+    faceById.clear();
+    for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f)
+      if (f->data().faceId >= 0) faceById[f->data().faceId] = f;
+  }
+  // Merging at one vertex leaves the others' mergeability as it was, so one
+  // pass suffices. A handle whose vertex was removed is no longer in the
+  // set (a record reused by a new vertex is back in it, legitimately).
+  for (const auto& [record, v] : pendingOrder) {
+    if (pending.erase(record) == 0) continue;  // removed: do not touch v
+    Halfedge_handle e1, e2;
+    XCurve merged;
+    if (mergeableAt(v, e1, e2, merged)) arr.merge_edge(e1, e2, merged);
+  }
+  pending.clear();
+  pendingOrder.clear();
+}
+
+ReceiverMesh::ReceiverMesh(const ScenePolygon& polygon) : impl_(std::make_unique<Impl>(polygon)) {}
+ReceiverMesh::~ReceiverMesh() = default;
+ReceiverMesh::ReceiverMesh(ReceiverMesh&&) noexcept = default;
+ReceiverMesh& ReceiverMesh::operator=(ReceiverMesh&&) noexcept = default;
+
+int ReceiverMesh::polygonId() const { return impl_->polygonId; }
+const PlaneChart& ReceiverMesh::chart() const { return impl_->chart; }
+const std::vector<ExactPoint2>& ReceiverMesh::outline() const { return impl_->outline; }
+
+void ReceiverMesh::insertSegment(const ExactPoint2& a, const ExactPoint2& b,
+                                 const EdgeSource& source) {
+  requireSurface(source.surfaceId);
+  for (const ExactSegment2& piece : clipSegmentToPolygon(a, b, impl_->outline))
+    CGAL::insert(impl_->arr, makeCurve(piece.source(), piece.target(), {source}));
+  impl_->finishEdit();
+}
+
+void ReceiverMesh::insertSegments(const std::vector<SourcedSegment>& segments) {
+  std::vector<XCurve> curves;
+  for (const SourcedSegment& s : segments) {
+    requireSurface(s.source.surfaceId);
+    for (const ExactSegment2& piece : clipSegmentToPolygon(s.a, s.b, impl_->outline))
+      curves.push_back(makeCurve(piece.source(), piece.target(), {s.source}));
+  }
+  impl_->insertCurves(curves);
+  impl_->finishEdit();
+}
+
+void ReceiverMesh::removeSource(int surfaceId) { removeSources({surfaceId}); }
+
+void ReceiverMesh::removeSources(const std::vector<int>& surfaceIds) {
+  for (int id : surfaceIds) requireSurface(id);
+  std::vector<int> ids = surfaceIds;
+  std::sort(ids.begin(), ids.end());
+  const auto removed = [&](const EdgeSource& s) {
+    return std::binary_search(ids.begin(), ids.end(), s.surfaceId);
+  };
+
+  Arrangement& arr = impl_->arr;
+  std::vector<Halfedge_handle> emptied;
+  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
+    const SourceList& sources = e->curve().data();
+    if (std::none_of(sources.begin(), sources.end(), removed)) continue;
+    SourceList kept;
+    std::copy_if(sources.begin(), sources.end(), std::back_inserter(kept),
+                 [&](const EdgeSource& s) { return !removed(s); });
+    if (kept.empty()) {
+      emptied.push_back(e);
+    } else {
+      XCurve curve = e->curve();
+      curve.set_data(std::move(kept));
+      arr.modify_edge(e, curve);
+    }
+  }
+  // Removing an edge deletes only its own records (and endpoints left
+  // isolated), so the other collected handles stay valid.
+  for (Halfedge_handle e : emptied) arr.remove_edge(e);
+  impl_->finishEdit();
+}
+
+bool ReceiverMesh::isValid() const {
+  const Arrangement& arr = impl_->arr;
+  if (!arr.is_valid()) return false;
+  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
+    const SourceList& s = e->curve().data();
+    if (s.empty() || !std::is_sorted(s.begin(), s.end()) ||
+        std::adjacent_find(s.begin(), s.end()) != s.end())
+      return false;
+  }
+  std::unordered_set<int> ids;
+  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
+    const int id = f->data().faceId;
+    if (f->is_unbounded() != (id == -1)) return false;
+    if (id == -1) continue;
+    if (!ids.insert(id).second) return false;
+    const auto known = impl_->faceById.find(id);
+    if (known == impl_->faceById.end() || Face_const_handle(known->second) != Face_const_handle(f))
+      return false;
+  }
+  if (ids.size() != impl_->faceById.size()) return false;
+  for (auto v = impl_->arr.vertices_begin(); v != impl_->arr.vertices_end(); ++v) {
+    if (v->is_isolated()) return false;
+    Halfedge_handle e1, e2;
+    XCurve merged;
+    if (impl_->mergeableAt(v, e1, e2, merged)) return false;  // not canonical
+  }
+  return true;
+}
+
+std::size_t ReceiverMesh::vertexCount() const { return impl_->arr.number_of_vertices(); }
+std::size_t ReceiverMesh::edgeCount() const { return impl_->arr.number_of_edges(); }
+// Segments are clipped to the polygon, so only the unbounded face is outside.
+std::size_t ReceiverMesh::faceCount() const { return impl_->arr.number_of_faces() - 1; }
+
+std::vector<MeshFace> ReceiverMesh::faces(FaceDetail detail) const {
+  std::vector<MeshFace> out;
+  const Arrangement& arr = impl_->arr;
+  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
+    if (f->is_unbounded()) continue;
+    MeshFace face;
+    face.faceId = f->data().faceId;
+    face.aspectId = f->data().aspectId;
+    face.modified = f->data().modified;
+    face.boundary.push_back(loop(f->outer_ccb()));
+    for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h)
+      face.boundary.push_back(loop(*h));
+    if (detail == FaceDetail::WithInteriorPoint) face.interiorPoint = interiorPointOf(f);
+    out.push_back(std::move(face));
+  }
+  std::sort(out.begin(), out.end(),
+            [](const MeshFace& x, const MeshFace& y) { return x.faceId < y.faceId; });
+  return out;
+}
+
+std::vector<MeshEdge> ReceiverMesh::edges() const {
+  std::vector<MeshEdge> out;
+  const Arrangement& arr = impl_->arr;
+  out.reserve(arr.number_of_edges());
+  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
+    Halfedge_const_handle h = e;
+    if (h->direction() != CGAL::ARR_LEFT_TO_RIGHT) h = h->twin();
+    out.push_back({h->source()->point(), h->target()->point(), h->curve().data(),
+                   h->face()->data().faceId, h->twin()->face()->data().faceId});
+  }
+  return out;
+}
+
+std::vector<ExactPoint2> ReceiverMesh::vertices() const {
+  std::vector<ExactPoint2> out;
+  out.reserve(impl_->arr.number_of_vertices());
+  for (auto v = impl_->arr.vertices_begin(); v != impl_->arr.vertices_end(); ++v)
+    out.push_back(v->point());
+  return out;
+}
+
+int ReceiverMesh::locateFace(const ExactPoint2& q) const {
+  // Walking needs no auxiliary structure to keep up to date across edits.
+  const CGAL::Arr_walk_along_line_point_location<Arrangement> locator(impl_->arr);
+  const auto where = locator.locate(q);
+  if (const Face_const_handle* f = boost::get<Face_const_handle>(&where))
+    return (*f)->is_unbounded() ? kOutside : (*f)->data().faceId;
+  return kOnEdgeOrVertex;
+}
+
+bool ReceiverMesh::hasFace(int faceId) const { return impl_->faceById.count(faceId) != 0; }
+
+int ReceiverMesh::aspectId(int faceId) const {
+  return impl_->faceById.at(faceId)->data().aspectId;
+}
+
+void ReceiverMesh::setAspectId(int faceId, int aspectId) {
+  impl_->faceById.at(faceId)->data().aspectId = aspectId;
+}
+
+std::vector<int> ReceiverMesh::modifiedFaces() const {
+  std::vector<int> out;
+  for (auto f = impl_->arr.faces_begin(); f != impl_->arr.faces_end(); ++f)
+    if (!f->is_unbounded() && f->data().modified) out.push_back(f->data().faceId);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void ReceiverMesh::clearModified() {
+  for (auto f = impl_->arr.faces_begin(); f != impl_->arr.faces_end(); ++f)
+    f->data().modified = false;
+}
+
+}  // namespace penumbra
