@@ -94,9 +94,12 @@ class PencilPlane {
   CGAL::Orientation turn_;
 };
 
-/// The segment in which the plane cuts a triangle (or a convex polygon), if any.
+/// The segment in which the plane cuts a triangle (or a convex polygon), if
+/// any. With `crossingOnly`, a polygon that only touches the plane (no vertex
+/// strictly on one side) gives nothing: a line of the plane meets it only on
+/// its boundary, grazing it, and a grazing line is not blocked.
 std::optional<std::pair<ExactPoint3, ExactPoint3>> cutConvex(const std::vector<ExactPoint3>& polygon,
-                                                             const ExactAffine& plane) {
+                                                             const ExactAffine& plane, bool crossingOnly) {
   std::vector<ExactPoint3> points;
   const std::size_t n = polygon.size();
   std::vector<ExactFT> value(n);
@@ -108,6 +111,11 @@ std::optional<std::pair<ExactPoint3, ExactPoint3>> cutConvex(const std::vector<E
     allZero = allZero && sign[i] == CGAL::ZERO;
   }
   if (allZero) return std::nullopt;  // in the plane: the lines only graze it
+  if (crossingOnly) {
+    const bool above = std::find(sign.begin(), sign.end(), CGAL::POSITIVE) != sign.end();
+    const bool below = std::find(sign.begin(), sign.end(), CGAL::NEGATIVE) != sign.end();
+    if (!above || !below) return std::nullopt;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;
     if (sign[i] == CGAL::ZERO) points.push_back(polygon[i]);
@@ -120,6 +128,37 @@ std::optional<std::pair<ExactPoint3, ExactPoint3>> cutConvex(const std::vector<E
   return std::make_pair(points[0], points[1]);
 }
 
+/// Where the pencil line through X meets a convex polygon of its plane, as
+/// positions s along it (s_in ≤ s_out), or nothing when it misses.
+std::optional<std::pair<ExactFT, ExactFT>> chordOf(const PencilPlane& plane, const Point2& x,
+                                                   const std::vector<Point2>& face) {
+  std::optional<ExactFT> lo, hi;
+  const std::size_t n = face.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2& a = face[i];
+    const Point2& b = face[(i + 1) % n];
+    const CGAL::Orientation oa = CGAL::orientation(plane.apex(), x, a), ob = CGAL::orientation(plane.apex(), x, b);
+    if (oa == ob && oa != CGAL::COLLINEAR) continue;  // edge on one side of the line
+    std::vector<Point2> onLine;
+    if (oa == CGAL::COLLINEAR) onLine.push_back(a);
+    if (ob == CGAL::COLLINEAR) onLine.push_back(b);
+    if (oa != CGAL::COLLINEAR && ob != CGAL::COLLINEAR) {
+      const ExactFT fa = cross2(plane.apex(), x, a), fb = cross2(plane.apex(), x, b);
+      onLine.push_back(lerp2(a, b, fa / (fa - fb)));
+    }
+    for (const Point2& q : onLine) {
+      // s with q = apex + s (x − apex), along the larger coordinate of the direction.
+      const ExactFT dx = x.x() - plane.apex().x(), dy = x.y() - plane.apex().y();
+      const ExactFT s = CGAL::abs(dx) >= CGAL::abs(dy) ? (q.x() - plane.apex().x()) / dx
+                                                        : (q.y() - plane.apex().y()) / dy;
+      if (!lo || s < *lo) lo = s;
+      if (!hi || s > *hi) hi = s;
+    }
+  }
+  if (!lo) return std::nullopt;
+  return std::make_pair(*lo, *hi);
+}
+
 PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
                        std::vector<SurfaceIntersection> intersections,
                        const std::function<const ExactTriangle&(int, int)>& triangleOf) {
@@ -128,9 +167,12 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
   for (std::size_t i = 0; i < intersections.size(); ++i)
     plane.addPieces(static_cast<int>(i), intersections[i].a, intersections[i].b, pieces);
   if (pencil.light == Pencil::Light::Crossing) {
-    const auto cut = cutConvex(pencil.lightPolygon, plane.chart().plane());
+    const auto cut = cutConvex(pencil.lightPolygon, plane.chart().plane(), false);
     if (cut) plane.addPieces(-1, plane.chart().toChart(cut->first), plane.chart().toChart(cut->second), pieces);
   }
+
+  std::vector<Point2> face;
+  for (const ExactPoint3& q : pencil.inPlaneFace) face.push_back(plane.chart().toChart(q));
 
   std::vector<ExactFT> ts{ExactFT(0), ExactFT(1)};
   for (const ConePiece& piece : pieces) {
@@ -159,6 +201,11 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
     }
     ExactFT last;
     std::vector<ExactFT> generators;
+    std::optional<std::pair<ExactFT, ExactFT>> chord;  // in-plane face: [s_in, s_out]
+    if (!face.empty()) {
+      chord = chordOf(plane, x, face);
+      if (!chord) continue;  // this line misses the face
+    }
     switch (pencil.light) {
       case Pencil::Light::AtApex:
         lightPosition = ExactFT(0);
@@ -172,15 +219,31 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
         break;
       case Pencil::Light::Crossing:
         if (!lightPosition) continue;  // this line misses the light
+        if (chord) {
+          generators = {ExactFT(0)};
+          break;
+        }
         if (*lightPosition > 1) last = 0;       // light, edge, vertex, receiver
         else if (*lightPosition < 0) last = 1;  // light, vertex, edge, receiver
         else continue;                          // the light lies between the generators
         generators = {ExactFT(0), ExactFT(1)};
         break;
     }
+    if (chord) {
+      // The face's chord replaces X(t): with the light at the apex the chord is
+      // the last generator; with a crossing light the apex and the chord are
+      // both generators, in either order.
+      if (pencil.light == Pencil::Light::AtApex) last = chord->second;
+      else if (pencil.light == Pencil::Light::Crossing) {
+        if (*lightPosition > chord->second && CGAL::sign(chord->first) == CGAL::POSITIVE) last = 0;
+        else if (*lightPosition < 0 && CGAL::sign(chord->first) == CGAL::POSITIVE) last = chord->second;
+        else continue;
+      } else continue;  // a light edge and an in-plane face: not a pencil family
+    }
     const ExactFT& light = *lightPosition;
     const bool forward = last > light;  // receivers lie at s beyond `last`, away from the light
     auto isGenerator = [&](const ExactFT& s) {
+      if (chord && s >= chord->first && s <= chord->second) return true;
       return std::find(generators.begin(), generators.end(), s) != generators.end();
     };
     bool blocked = false;
@@ -241,7 +304,7 @@ PencilCastResult castPencil(const Pencil& pencil, const std::vector<const ExactT
   const PencilPlane plane(pencil, *chart);
   std::vector<SurfaceIntersection> intersections;
   for (const ExactTriangle* triangle : blockers) {
-    const auto cut = cutConvex({triangle->a, triangle->b, triangle->c}, chart->plane());
+    const auto cut = cutConvex({triangle->a, triangle->b, triangle->c}, chart->plane(), true);
     if (!cut) continue;
     intersections.push_back({triangle->polygonId, triangle->index, chart->toChart(cut->first),
                              chart->toChart(cut->second)});

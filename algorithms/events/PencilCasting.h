@@ -26,6 +26,7 @@ struct ExactTriangle {
   int polygonId = -1;
   int index = -1;  ///< within the polygon's triangulation
   ExactPoint3 a, b, c;
+  Vec3 da, db, dc;  ///< the same corners as the input doubles, for conservative culling
 };
 
 struct Pencil {
@@ -38,6 +39,12 @@ struct Pencil {
   } light = Light::AtApex;
   /// For Light::Crossing: the light polygon (exact, convex) the lines must meet.
   std::vector<ExactPoint3> lightPolygon;
+  /// A convex occluder face lying in the pencil's plane, crossed by every
+  /// line (the lines graze it edge-on: EEE with two edges of one face, which
+  /// degenerates to a pencil through where the third line pierces the
+  /// face's plane). Its chord replaces the generator point X(t): hits on the
+  /// closed chord are the face's own neighbours touching the line.
+  std::vector<ExactPoint3> inPlaneFace;
 };
 
 struct PencilCastResult {

@@ -9,7 +9,7 @@ namespace penumbra {
 namespace {
 
 ExactTriangle triangle(int polygon, int index, Vec3 a, Vec3 b, Vec3 c) {
-  return {polygon, index, toExact(a), toExact(b), toExact(c)};
+  return {polygon, index, toExact(a), toExact(b), toExact(c), a, b, c};
 }
 
 // Floor (polygon 0, facing up) and occluder square (polygon 1, facing up).

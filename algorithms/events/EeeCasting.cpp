@@ -1,0 +1,252 @@
+#include "events/EeeCasting.h"
+
+#include <cmath>
+#include <optional>
+
+namespace penumbra {
+
+namespace {
+
+using Vector3 = ExactKernel::Vector_3;
+using Ray3 = ExactKernel::Ray_3;
+using Triangle3 = ExactKernel::Triangle_3;
+
+/// Where origin + s·d meets the line a + u (b − a), both in one plane;
+/// nothing when they are parallel.
+std::optional<std::pair<ExactFT, ExactFT>> meetInPlane(const ExactPoint3& origin, const Vector3& d,
+                                                       const ExactPoint3& a, const ExactPoint3& b) {
+  const Vector3 e = b - a;
+  const Vector3 de = CGAL::cross_product(d, e);
+  if (de == CGAL::NULL_VECTOR) return std::nullopt;
+  const ExactFT denominator = de * de;
+  const ExactFT s = CGAL::cross_product(a - origin, e) * de / denominator;
+  const ExactFT u = CGAL::cross_product(a - origin, d) * de / denominator;
+  return std::make_pair(s, u);
+}
+
+/// Möller–Trumbore in doubles with a generous margin: false only when the
+/// ray clearly misses the triangle; the exact test decides everything else.
+bool mayHit(const Vec3& o, const Vec3& d, const ExactTriangle& t) {
+  const Vec3 e1 = t.db - t.da, e2 = t.dc - t.da;
+  const Vec3 p = cross(d, e2);
+  const double det = dot(e1, p);
+  const double scale = norm(d) * norm(e1) * norm(e2);
+  if (std::fabs(det) <= 1e-9 * scale) return true;
+  const double inverse = 1.0 / det;
+  const Vec3 tv = o - t.da;
+  const double u = dot(tv, p) * inverse;
+  constexpr double margin = 1e-7;
+  if (u < -margin || u > 1 + margin) return false;
+  const Vec3 q = cross(tv, e1);
+  const double v = dot(d, q) * inverse;
+  if (v < -margin || u + v > 1 + margin) return false;
+  return dot(e2, q) * inverse >= -margin * (1 + norm(tv) / std::fmax(norm(d), 1e-300));
+}
+
+struct Sample {
+  ExactFT t;
+  double td = 0.0;  // t as a double: interior samples are doubles, so their numbers stay shallow
+  bool visible = false;  // the line exists, meets both edges, is unblocked and lands on a lit front
+  int polygonId = -1;
+  int triangle = -1;
+  ExactPoint3 hit;
+  Vec3 hitApprox;
+  const ExactTriangle* receiver = nullptr;
+};
+
+class EeeSampler {
+ public:
+  EeeSampler(const EeeFamily& family, const ExactAffine& lightPlane, const std::vector<const ExactTriangle*>& blockers)
+      : family_(family), lightPlane_(lightPlane), blockers_(blockers) {}
+
+  Sample at(double t) const {
+    Sample sample = at(ExactFT(t));
+    sample.td = t;
+    return sample;
+  }
+
+  Sample at(const ExactFT& t) const {
+    Sample sample;
+    sample.t = t;
+    sample.td = CGAL::to_double(t);
+    const auto line = eeeLineAt(family_, lightPlane_, t);
+    if (!line || !eeeLineValid(*line)) return sample;
+    const ExactFT last = line->s1 > line->s2 ? line->s1 : line->s2;
+    const Ray3 ray(line->origin, line->direction);
+    const ExactFT dd = line->direction * line->direction;
+    std::optional<ExactFT> firstS;
+    const ExactTriangle* first = nullptr;
+    const Vec3 origin = toVec3(line->origin);
+    const Vec3 direction{CGAL::to_double(line->direction.x()), CGAL::to_double(line->direction.y()),
+                         CGAL::to_double(line->direction.z())};
+    for (const ExactTriangle* triangle : blockers_) {
+      if (!mayHit(origin, direction, *triangle)) continue;
+      const Triangle3 tri(triangle->a, triangle->b, triangle->c);
+      if (tri.is_degenerate() || !CGAL::do_intersect(ray, tri)) continue;
+      const auto meeting = CGAL::intersection(ray, tri);
+      const ExactPoint3* point = meeting ? boost::get<ExactPoint3>(&*meeting) : nullptr;
+      if (!point) continue;  // the ray runs inside the triangle's plane: it only grazes it
+      const ExactFT s = (*point - line->origin) * line->direction / dd;
+      if (s == line->s1 || s == line->s2) continue;  // the generators' faces touch the line there
+      if (CGAL::sign(s) != CGAL::POSITIVE) continue;
+      if (s < last) return sample;  // blocked between the light and the generators
+      if (!firstS || s < *firstS) {
+        firstS = s;
+        first = triangle;
+        sample.hit = *point;
+      }
+    }
+    if (!first) return sample;
+    // Only the receiver's front side gathers light.
+    if (CGAL::orientation(first->a, first->b, first->c, line->origin) != CGAL::POSITIVE) return sample;
+    sample.visible = true;
+    sample.polygonId = first->polygonId;
+    sample.triangle = first->index;
+    sample.hitApprox = toVec3(sample.hit);
+    sample.receiver = first;
+    return sample;
+  }
+
+  /// Where the line at t meets the plane of `triangle` (on the conic, even
+  /// where the line is blocked or misses the triangle itself).
+  std::optional<ExactPoint3> planeHit(const ExactFT& t, const ExactTriangle& triangle) const {
+    const auto line = eeeLineAt(family_, lightPlane_, t);
+    if (!line) return std::nullopt;
+    const ExactPlane3 plane(triangle.a, triangle.b, triangle.c);
+    const ExactFT f0 = plane.a() * line->origin.x() + plane.b() * line->origin.y() + plane.c() * line->origin.z() + plane.d();
+    const ExactFT slope = plane.a() * line->direction.x() + plane.b() * line->direction.y() + plane.c() * line->direction.z();
+    if (CGAL::sign(slope) == CGAL::ZERO) return std::nullopt;
+    return line->origin + line->direction * (-f0 / slope);
+  }
+
+ private:
+  const EeeFamily& family_;
+  const ExactAffine& lightPlane_;
+  const std::vector<const ExactTriangle*>& blockers_;
+};
+
+bool sameReceiver(const Sample& a, const Sample& b) {
+  return a.visible && b.visible && a.polygonId == b.polygonId && a.triangle == b.triangle;
+}
+
+double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double length2 = dot(ab, ab);
+  const double t = length2 > 0 ? std::fmax(0.0, std::fmin(1.0, dot(p - a, ab) / length2)) : 0.0;
+  return norm(p - (a + ab * t));
+}
+
+class EeeRefiner {
+ public:
+  EeeRefiner(const EeeSampler& sampler, const EeeCastOptions& options, std::vector<ReceiverPiece>& out)
+      : sampler_(sampler), options_(options), out_(out) {}
+
+  void refine(const Sample& a, const Sample& b, int depth) {
+    if (sameReceiver(a, b)) {
+      const double mid = 0.5 * (a.td + b.td);
+      if (!(mid > a.td && mid < b.td)) {  // no double left between them
+        emit(a, b);
+        return;
+      }
+      const Sample m = sampler_.at(mid);
+      if (sameReceiver(a, m) &&
+          (depth >= options_.maxDepth ||
+           distanceToSegment(m.hitApprox, a.hitApprox, b.hitApprox) <= options_.chordTolerance)) {
+        emit(a, m);
+        emit(m, b);
+        return;
+      }
+      if (depth >= options_.maxDepth) return;
+      refine(a, m, depth + 1);
+      refine(m, b, depth + 1);
+      return;
+    }
+    if (!a.visible && !b.visible) return;  // the initial samples are dense enough to find islands
+    // A change of receiver or of visibility: bisect until the two samples are
+    // within the tolerance on the receiver, then run each visible side on to
+    // the other sample's line (a hair past the true end, so the curve meets
+    // the edge that ends it instead of leaving a gap between two faces).
+    const double mid = 0.5 * (a.td + b.td);
+    const bool close = depth >= options_.maxDepth || !(mid > a.td && mid < b.td) ||
+                       (a.visible && b.visible && norm(a.hitApprox - b.hitApprox) <= options_.chordTolerance) ||
+                       (a.visible != b.visible && closeOnPlane(a.visible ? a : b, a.visible ? b : a));
+    if (close) {
+      overshoot(a, b);
+      overshoot(b, a);
+      return;
+    }
+    const Sample m = sampler_.at(mid);
+    refine(a, m, depth + 1);
+    refine(m, b, depth + 1);
+  }
+
+ private:
+  bool closeOnPlane(const Sample& visible, const Sample& other) const {
+    const auto p = sampler_.planeHit(other.t, *visible.receiver);
+    return p && norm(toVec3(*p) - visible.hitApprox) <= options_.chordTolerance;
+  }
+
+  void overshoot(const Sample& visible, const Sample& other) {
+    if (!visible.visible || sameReceiver(visible, other)) return;
+    const auto p = sampler_.planeHit(other.t, *visible.receiver);
+    if (p && *p != visible.hit && norm(toVec3(*p) - visible.hitApprox) <= 2 * options_.chordTolerance)
+      out_.push_back({visible.polygonId, visible.hit, *p});
+  }
+
+  void emit(const Sample& a, const Sample& b) {
+    if (a.hit != b.hit) out_.push_back({a.polygonId, a.hit, b.hit});
+  }
+
+  const EeeSampler& sampler_;
+  const EeeCastOptions& options_;
+  std::vector<ReceiverPiece>& out_;
+};
+
+}  // namespace
+
+std::optional<EeeLine> eeeLineAt(const EeeFamily& family, const ExactAffine& lightPlane, const ExactFT& t) {
+  EeeLine line;
+  line.origin = lerp(family.lightFrom, family.lightTo, t);
+  const Vector3 n1 = CGAL::cross_product(family.a1 - line.origin, family.b1 - line.origin);
+  const Vector3 n2 = CGAL::cross_product(family.a2 - line.origin, family.b2 - line.origin);
+  Vector3 d = CGAL::cross_product(n1, n2);
+  if (d == CGAL::NULL_VECTOR) return std::nullopt;
+  const ExactFT rise = lightPlane.a * d.x() + lightPlane.b * d.y() + lightPlane.c * d.z();
+  if (CGAL::sign(rise) == CGAL::ZERO) return std::nullopt;
+  if (CGAL::sign(rise) == CGAL::NEGATIVE) d = -d;
+  line.direction = d;
+  const auto m1 = meetInPlane(line.origin, d, family.a1, family.b1);
+  const auto m2 = meetInPlane(line.origin, d, family.a2, family.b2);
+  if (!m1 || !m2) return std::nullopt;
+  std::tie(line.s1, line.u1) = *m1;
+  std::tie(line.s2, line.u2) = *m2;
+  return line;
+}
+
+bool eeeLineValid(const EeeLine& line) {
+  auto inUnit = [](const ExactFT& u) { return CGAL::sign(u) != CGAL::NEGATIVE && u <= 1; };
+  return inUnit(line.u1) && inUnit(line.u2) && CGAL::sign(line.s1) == CGAL::POSITIVE &&
+         CGAL::sign(line.s2) == CGAL::POSITIVE;
+}
+
+std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& lightPlane,
+                                   const std::vector<std::pair<ExactFT, ExactFT>>& intervals,
+                                   const std::vector<const ExactTriangle*>& blockers, const EeeCastOptions& options) {
+  std::vector<ReceiverPiece> pieces;
+  const EeeSampler sampler(family, lightPlane, blockers);
+  EeeRefiner refiner(sampler, options, pieces);
+  for (const auto& [t0, t1] : intervals) {
+    const int n = std::max(1, options.initialSamples);
+    std::vector<Sample> samples{sampler.at(t0)};
+    const double d0 = CGAL::to_double(t0), d1 = CGAL::to_double(t1);
+    for (int i = 1; i < n; ++i) {
+      const double t = d0 + (d1 - d0) * i / n;
+      if (t > samples.back().td && ExactFT(t) > t0 && ExactFT(t) < t1) samples.push_back(sampler.at(t));
+    }
+    samples.push_back(sampler.at(t1));
+    for (std::size_t i = 0; i + 1 < samples.size(); ++i) refiner.refine(samples[i], samples[i + 1], 0);
+  }
+  return pieces;
+}
+
+}  // namespace penumbra

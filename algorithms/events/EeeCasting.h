@@ -1,0 +1,55 @@
+#pragma once
+// Casting an EEE surface with one edge on the light (paper §2.2, §4.3): the
+// lines meeting a light edge L and two occluder edges E1, E2 form a ruled
+// quadric; for a point ℓ(t) of L the line is plane(ℓ, E1) ∩ plane(ℓ, E2).
+// It meets a receiver in a conic, inserted as a polyline whose vertices lie
+// exactly on the conic (exact line at a rational t, exact intersection).
+// Visibility along each line is decided exactly at the sampled t; where it
+// changes between samples (at an irrational t in general, an EEEE line), the
+// polyline stops at the last sample on its side, within the chord tolerance.
+
+#include <utility>
+#include <vector>
+
+#include "events/DiscontinuitySurface.h"
+#include "events/PencilCasting.h"
+#include "geometry/PlaneChart.h"
+
+namespace penumbra {
+
+struct EeeFamily {
+  ExactPoint3 lightFrom, lightTo;  ///< the light edge (or the part of it in use)
+  ExactPoint3 a1, b1;              ///< occluder edge E1
+  ExactPoint3 a2, b2;              ///< occluder edge E2
+};
+
+/// The critical line at ℓ(t), oriented away from the light (into its
+/// emitting side), and where it crosses E1 and E2.
+struct EeeLine {
+  ExactPoint3 origin;  ///< ℓ(t) on the light edge
+  ExactKernel::Vector_3 direction;
+  ExactFT s1, s2;      ///< origin + s·direction meets E1, E2
+  ExactFT u1, u2;      ///< the crossing's parameter along E1, E2 (in [0, 1] when it meets them)
+};
+
+/// The line at t, or nothing where it is undefined (the two planes
+/// coincide, or the line lies in the light's plane).
+std::optional<EeeLine> eeeLineAt(const EeeFamily& family, const ExactAffine& lightPlane, const ExactFT& t);
+
+/// Whether the line at t meets both segments, beyond the light.
+bool eeeLineValid(const EeeLine& line);
+
+struct EeeCastOptions {
+  double chordTolerance = 1e-6;  ///< metres: chord error of the polyline and bisection stop
+  int initialSamples = 16;       ///< per interval, before adaptive refinement
+  int maxDepth = 24;
+};
+
+/// Casts the family over the given t-intervals (where both edges are outline
+/// edges seen along the line and the line meets both segments).
+std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& lightPlane,
+                                   const std::vector<std::pair<ExactFT, ExactFT>>& intervals,
+                                   const std::vector<const ExactTriangle*>& blockers,
+                                   const EeeCastOptions& options);
+
+}  // namespace penumbra

@@ -1,0 +1,27 @@
+#pragma once
+// Irradiance from a backprojection (Drettakis & Fiume 1994): inside one face
+// of a complete discontinuity mesh the labelled visible region of a light
+// keeps its structure, so at any point x of the closed face each region
+// vertex is rebuilt from its generators as seen from x, and Lambert's formula
+// is integrated over the rebuilt loops. At a vertex of the face this is the
+// limit from inside the face, which is what a mesh vertex needs on either
+// side of a contact (D0) edge.
+//
+// Constructions in double, from the generators each time (never
+// accumulated): a vertex is the intersection of at most three planes through
+// input points, exact to a few ulps unless those planes are nearly parallel.
+
+#include "irradiance/ReferenceIrradiance.h"
+#include "scene/Scene.h"
+
+namespace penumbra {
+
+/// The visible region `aspect` (labelled, from a point of the same face)
+/// rebuilt at x on a receiver with unit normal `normal`.
+std::vector<std::vector<Vec3>> rebuildAspect(const VisibleRegion& aspect, const Light& light, const Vec3& x,
+                                             const Vec3& normal);
+
+/// Irradiance of `light` at x from the rebuilt aspect, W·m⁻².
+double evaluateAspect(const VisibleRegion& aspect, const Light& light, const Vec3& x, const Vec3& normal);
+
+}  // namespace penumbra

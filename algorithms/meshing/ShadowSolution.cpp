@@ -1,0 +1,88 @@
+#include "meshing/ShadowSolution.h"
+
+#include <chrono>
+#include <map>
+
+#include "irradiance/AspectEvaluation.h"
+
+namespace penumbra {
+
+struct ShadowSolution::Impl {
+  const Scene& scene;
+  const FrameGeometry& frame;
+  DiscontinuityMesher mesher;
+  ReferenceIrradiance reference;
+  std::vector<SolvedFace> faces;
+  std::map<std::pair<int, int>, std::size_t> faceIndex;  // (polygon, mesh face id) → faces
+  double secondsBackprojection = 0.0;
+
+  Impl(const Scene& s, const FrameGeometry& f, MesherOptions options)
+      : scene(s), frame(f), mesher(s, f, options), reference(s, f) {
+    mesher.build();
+    const auto start = std::chrono::steady_clock::now();
+    for (const ReceiverMesh& mesh : mesher.meshes()) {
+      for (const MeshFace& face : mesh.faces()) {
+        SolvedFace solved;
+        solved.polygonId = mesh.polygonId();
+        solved.faceId = face.faceId;
+        const Vec3 seed = toVec3(mesh.chart().lift(face.interiorPoint));
+        for (int l = 0; l < static_cast<int>(scene.lights.size()); ++l)
+          solved.aspects.push_back(reference.visibleRegion(seed, mesh.polygonId(), l));
+        faceIndex[{solved.polygonId, solved.faceId}] = faces.size();
+        faces.push_back(std::move(solved));
+      }
+    }
+    secondsBackprojection = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  double evaluate(const SolvedFace& face, const Vec3& p) const {
+    double total = 0.0;
+    const Vec3& normal = frame.polygons[face.polygonId].normal;
+    for (std::size_t l = 0; l < face.aspects.size(); ++l)
+      total += evaluateAspect(face.aspects[l], scene.lights[l], p, normal);
+    return total;
+  }
+};
+
+ShadowSolution::ShadowSolution(const Scene& scene, const FrameGeometry& frame, MesherOptions options)
+    : impl_(std::make_unique<Impl>(scene, frame, options)) {}
+ShadowSolution::~ShadowSolution() = default;
+
+const DiscontinuityMesher& ShadowSolution::mesher() const { return impl_->mesher; }
+const std::vector<SolvedFace>& ShadowSolution::faces() const { return impl_->faces; }
+double ShadowSolution::secondsBackprojection() const { return impl_->secondsBackprojection; }
+
+double ShadowSolution::faceIrradiance(const SolvedFace& face, const Vec3& p) const { return impl_->evaluate(face, p); }
+
+double ShadowSolution::irradiance(const Vec3& p, int polygonId) const {
+  const ReceiverMesh& mesh = impl_->mesher.mesh(polygonId);
+  const int faceId = mesh.locateFace(mesh.chart().toChart(p));
+  const auto it = impl_->faceIndex.find({polygonId, faceId});
+  if (faceId < 0 || it == impl_->faceIndex.end()) return impl_->reference.irradiance(p, polygonId);
+  return impl_->evaluate(impl_->faces[it->second], p);
+}
+
+std::vector<LitTriangle> ShadowSolution::litTriangles() const {
+  std::vector<LitTriangle> out;
+  int frameFaceId = 0;
+  for (const ReceiverMesh& mesh : impl_->mesher.meshes()) {
+    std::map<int, int> frameIds;
+    for (const MeshTriangle& t : triangulate(mesh)) {
+      const auto it = impl_->faceIndex.find({mesh.polygonId(), t.faceId});
+      if (it == impl_->faceIndex.end()) continue;
+      if (!frameIds.count(t.faceId)) frameIds[t.faceId] = frameFaceId++;
+      LitTriangle lit;
+      lit.polygonId = mesh.polygonId();
+      lit.frameFaceId = frameIds[t.faceId];
+      const ExactPoint2* corners[3] = {&t.a, &t.b, &t.c};
+      for (int k = 0; k < 3; ++k) {
+        lit.corners[k] = toVec3(mesh.chart().lift(*corners[k]));
+        lit.irradiance[k] = impl_->evaluate(impl_->faces[it->second], lit.corners[k]);
+      }
+      out.push_back(lit);
+    }
+  }
+  return out;
+}
+
+}  // namespace penumbra

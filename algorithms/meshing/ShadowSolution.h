@@ -1,0 +1,66 @@
+#pragma once
+// The exact lighting of one frame on its complete discontinuity mesh: every
+// face of every receiver gets its backprojection (the labelled visible part
+// of each light), and irradiance anywhere on a face comes from rebuilding
+// that backprojection at the point (irradiance/AspectEvaluation.h).
+//
+// How a face gets its backprojection: the reference clipping at one interior
+// point of the face. (Drettakis–Fiume propagation of the backprojection
+// across mesh edges by the event each edge carries is not written yet; the
+// per-face seed keeps the result exact meanwhile, at a cost per face that
+// grows with the occluders in the face's shaft.)
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "irradiance/ReferenceIrradiance.h"
+#include "mesh/FaceTriangulation.h"
+#include "meshing/DiscontinuityMesher.h"
+
+namespace penumbra {
+
+struct SolvedFace {
+  int polygonId = -1;
+  int faceId = -1;                   ///< the receiver mesh's own face id
+  std::vector<VisibleRegion> aspects;  ///< one per light
+};
+
+/// A triangle of the output mesh with exact irradiance at its corners,
+/// evaluated from its face's backprojection (limits from inside the face).
+struct LitTriangle {
+  int polygonId = -1;
+  int frameFaceId = -1;  ///< unique within the frame (the contract's FaceId)
+  std::array<Vec3, 3> corners;
+  std::array<double, 3> irradiance{};
+};
+
+class ShadowSolution {
+ public:
+  /// Builds the mesh (DiscontinuityMesher) and every face's backprojection.
+  ShadowSolution(const Scene& scene, const FrameGeometry& frame, MesherOptions options = {});
+  ~ShadowSolution();
+
+  const DiscontinuityMesher& mesher() const;
+  const std::vector<SolvedFace>& faces() const;
+
+  /// Exact irradiance at p on the front of polygon `polygonId`: the face
+  /// containing p, its backprojection rebuilt at p. Points on mesh edges or
+  /// vertices take the reference path (continuous there except at D0 edges,
+  /// where the point itself is the contract's answer).
+  double irradiance(const Vec3& p, int polygonId) const;
+
+  /// Irradiance of one face's backprojection at p (p in that closed face).
+  double faceIrradiance(const SolvedFace& face, const Vec3& p) const;
+
+  /// Every face triangulated (constrained, inside the face only), corners lit.
+  std::vector<LitTriangle> litTriangles() const;
+
+  double secondsBackprojection() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace penumbra

@@ -1,0 +1,125 @@
+// The full discontinuity mesh on known scenes: edges where the closed form
+// puts them, and the aspect constant inside every face.
+
+#include <gtest/gtest.h>
+
+#include "MeshCompleteness.h"
+#include "SceneBuilders.h"
+#include "meshing/DiscontinuityMesher.h"
+
+namespace penumbra {
+namespace {
+
+using test::SceneBuilder;
+
+// A 1×1 light at z = 1, a 0.8×0.8 occluder at z = 0.5, a floor at z = 0.
+Scene squareOverFloor() {
+  SceneBuilder b;
+  b.light(test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 1.0, false), 100.0);
+  b.object({test::horizontalRect(-2, -2, 2, 2, 0.0, true)});
+  b.object({test::horizontalRect(-0.4, -0.4, 0.4, 0.4, 0.5, true)});
+  return b.build();
+}
+
+bool hasEdgeOnLine(const ReceiverMesh& mesh, int axis, double value, EventType type) {
+  for (const MeshEdge& edge : mesh.edges()) {
+    const Vec3 a = toVec3(mesh.chart().lift(edge.a)), b = toVec3(mesh.chart().lift(edge.b));
+    if (std::fabs(a[axis] - value) > 1e-12 || std::fabs(b[axis] - value) > 1e-12) continue;
+    for (const EdgeSource& s : edge.sources)
+      if (s.type == type) return true;
+  }
+  return false;
+}
+
+TEST(DiscontinuityMesher, SquareOccluderGivesUmbraAndPenumbraEdgesWhereExpected) {
+  const Scene scene = squareOverFloor();
+  const FrameGeometry frame = scene.frame(0);
+  DiscontinuityMesher mesher(scene, frame);
+  mesher.build();
+  const ReceiverMesh& floor = mesher.mesh(0);
+  EXPECT_TRUE(floor.isValid());
+  // A light vertex at x = ∓0.5 through the occluder edge x = 0.4 lands at
+  // x = 2·0.4 ± 0.5: the outer penumbra at 1.3 and the umbra at 0.3.
+  for (double x : {1.3, 0.3, -1.3, -0.3}) {
+    EXPECT_TRUE(hasEdgeOnLine(floor, 0, x, EventType::EvLightVertex)) << x;
+    EXPECT_TRUE(hasEdgeOnLine(floor, 1, x, EventType::EvLightVertex)) << x;
+  }
+  EXPECT_GT(mesher.stats().surfacesByType[static_cast<int>(EventType::EvLightEdge)], 0);
+  EXPECT_GT(floor.faceCount(), 9u);
+}
+
+TEST(DiscontinuityMesher, SquareOccluderMeshIsComplete) {
+  const Scene scene = squareOverFloor();
+  const FrameGeometry frame = scene.frame(0);
+  DiscontinuityMesher mesher(scene, frame);
+  mesher.build();
+  const ReferenceIrradiance reference(scene, frame);
+  const auto report = test::checkCompleteness(mesher.mesh(0), reference, 1, 4, 1);
+  EXPECT_EQ(report.inconsistentFaces, 0) << (report.examples.empty() ? "" : report.examples.front());
+  EXPECT_GT(report.faces, 9);
+}
+
+}  // namespace
+}  // namespace penumbra
+
+namespace penumbra {
+namespace {
+
+// Two boxes at different heights whose shadows overlap: the crossing of
+// their images moves across the light's edges (EEE with a light edge).
+Scene twoBoxes() {
+  test::SceneBuilder b;
+  b.light(test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 1.0, false), 100.0);
+  b.object({test::horizontalRect(-2, -2, 2, 2, 0.0, true)});
+  b.object(test::boxFaces({-0.35, -0.25, 0.55}, {0.05, 0.15, 0.65}));
+  b.object(test::boxFaces({-0.1, -0.05, 0.3}, {0.3, 0.35, 0.38}));
+  return b.build();
+}
+
+TEST(DiscontinuityMesher, OverlappingShadowsProduceEeeEdges) {
+  const Scene scene = twoBoxes();
+  const FrameGeometry frame = scene.frame(0);
+  DiscontinuityMesher mesher(scene, frame);
+  mesher.build();
+  EXPECT_GT(mesher.stats().surfacesByType[static_cast<int>(EventType::EeeLightEdge)], 0);
+  int eeeEdges = 0;
+  for (const MeshEdge& edge : mesher.mesh(0).edges())
+    for (const EdgeSource& s : edge.sources) eeeEdges += s.type == EventType::EeeLightEdge;
+  EXPECT_GT(eeeEdges, 4);
+  EXPECT_TRUE(mesher.mesh(0).isValid());
+}
+
+TEST(DiscontinuityMesher, OverlappingShadowsMeshIsComplete) {
+  const Scene scene = twoBoxes();
+  const FrameGeometry frame = scene.frame(0);
+  DiscontinuityMesher mesher(scene, frame);
+  mesher.build();
+  const ReferenceIrradiance reference(scene, frame);
+  int faces = 0, inconsistent = 0;
+  std::string example;
+  for (const ReceiverMesh& mesh : mesher.meshes()) {
+    const auto report = test::checkCompleteness(mesh, reference, 1, 3, 7);
+    faces += report.faces;
+    inconsistent += report.inconsistentFaces;
+    if (example.empty() && !report.examples.empty()) example = report.examples.front();
+  }
+  EXPECT_GT(faces, 100);
+  EXPECT_EQ(inconsistent, 0) << example;
+}
+
+TEST(DiscontinuityMesher, TranslatingTheSceneKeepsTheCounts) {
+  const Scene scene = twoBoxes();
+  const Scene moved = test::translated(scene, {1e3, -1e3, 1e3});
+  const FrameGeometry frame = scene.frame(0), movedFrame = moved.frame(0);
+  DiscontinuityMesher a(scene, frame), b(moved, movedFrame);
+  a.build();
+  b.build();
+  EXPECT_EQ(a.stats().surfacesByType, b.stats().surfacesByType);
+  for (std::size_t i = 0; i < a.meshes().size(); ++i) {
+    EXPECT_EQ(a.meshes()[i].faceCount(), b.meshes()[i].faceCount()) << "polygon " << i;
+    EXPECT_EQ(a.meshes()[i].edgeCount(), b.meshes()[i].edgeCount()) << "polygon " << i;
+  }
+}
+
+}  // namespace
+}  // namespace penumbra

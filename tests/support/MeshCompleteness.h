@@ -1,0 +1,68 @@
+#pragma once
+// The definition of a complete discontinuity mesh as a test: inside each face
+// the labelled backprojection (aspect) from the reference path is the same at
+// random interior points.
+
+#include <map>
+#include <sstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "irradiance/ReferenceIrradiance.h"
+#include "mesh/FaceTriangulation.h"
+#include "mesh/ReceiverMesh.h"
+
+namespace penumbra::test {
+
+struct CompletenessReport {
+  int faces = 0;
+  int inconsistentFaces = 0;
+  std::vector<std::string> examples;  ///< a few descriptions of inconsistent faces
+};
+
+/// Aspect of all lights at p on receiver r.
+inline std::string aspectAt(const ReferenceIrradiance& reference, int lights, const Vec3& p, int receiver) {
+  std::string key;
+  for (int l = 0; l < lights; ++l) key += reference.visibleRegion(p, receiver, l).aspectKey() + "|";
+  return key;
+}
+
+/// Samples `samples` points per face (random points of random triangles of
+/// the face's triangulation, away from their edges) and compares aspects.
+inline CompletenessReport checkCompleteness(const ReceiverMesh& mesh, const ReferenceIrradiance& reference,
+                                            int lights, int samples, unsigned seed) {
+  CompletenessReport report;
+  std::map<int, std::vector<MeshTriangle>> byFace;
+  for (const MeshTriangle& t : triangulate(mesh)) byFace[t.faceId].push_back(t);
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(0.05, 0.95);
+  for (const auto& [faceId, faceTriangles] : byFace) {
+    ++report.faces;
+    std::string first;
+    bool consistent = true;
+    for (int s = 0; s < samples && consistent; ++s) {
+      const MeshTriangle& t = faceTriangles[random() % faceTriangles.size()];
+      double u = unit(random), v = unit(random);
+      if (u + v > 0.95) { u = 0.95 - u * 0.5; v = 0.0 + v * 0.02 + 0.02; }
+      const double w = 1.0 - u - v;
+      const ExactPoint2 q(t.a.x() * w + t.b.x() * u + t.c.x() * v, t.a.y() * w + t.b.y() * u + t.c.y() * v);
+      const Vec3 p = toVec3(mesh.chart().lift(q));
+      const std::string aspect = aspectAt(reference, lights, p, mesh.polygonId());
+      if (s == 0) first = aspect;
+      else if (aspect != first) {
+        consistent = false;
+        if (report.examples.size() < 5) {
+          std::ostringstream out;
+          out << "polygon " << mesh.polygonId() << " face " << faceId << " at " << p << "\n  " << first
+              << "\n  vs\n  " << aspect;
+          report.examples.push_back(out.str());
+        }
+      }
+    }
+    if (!consistent) ++report.inconsistentFaces;
+  }
+  return report;
+}
+
+}  // namespace penumbra::test
