@@ -5,7 +5,9 @@
 
 #include "MeshCompleteness.h"
 #include "SceneBuilders.h"
+#include "irradiance/Lambert.h"
 #include "meshing/DiscontinuityMesher.h"
+#include "meshing/ShadowSolution.h"
 
 namespace penumbra {
 namespace {
@@ -119,6 +121,50 @@ TEST(DiscontinuityMesher, TranslatingTheSceneKeepsTheCounts) {
     EXPECT_EQ(a.meshes()[i].faceCount(), b.meshes()[i].faceCount()) << "polygon " << i;
     EXPECT_EQ(a.meshes()[i].edgeCount(), b.meshes()[i].edgeCount()) << "polygon " << i;
   }
+}
+
+}  // namespace
+}  // namespace penumbra
+
+namespace penumbra {
+namespace {
+
+TEST(DiscontinuityMesher, AspectChangesAcrossMostEdges) {
+  const Scene scene = twoBoxes();
+  const FrameGeometry frame = scene.frame(0);
+  DiscontinuityMesher mesher(scene, frame);
+  mesher.build();
+  const ReferenceIrradiance reference(scene, frame);
+  const ReceiverMesh& floor = mesher.mesh(0);
+  int interior = 0, changing = 0;
+  for (const MeshEdge& edge : floor.edges()) {
+    if (edge.leftFaceId < 0 || edge.rightFaceId < 0) continue;
+    const Vec3 a = toVec3(floor.chart().lift(edge.a)), b = toVec3(floor.chart().lift(edge.b));
+    const Vec3 mid = (a + b) * 0.5, along = b - a;
+    if (norm(along) < 1e-4) continue;  // too short to step across reliably
+    const Vec3 across = normalized(cross({0, 0, 1}, along)) * std::min(1e-6, 1e-3 * norm(along));
+    ++interior;
+    changing += test::aspectAt(reference, 1, mid + across, 0) != test::aspectAt(reference, 1, mid - across, 0);
+  }
+  EXPECT_GT(interior, 50);
+  EXPECT_GE(changing, interior * 9 / 10) << changing << " of " << interior;
+}
+
+TEST(DiscontinuityMesher, VertexIrradianceFromBackprojectionsEqualsReference) {
+  const Scene scene = twoBoxes();
+  const FrameGeometry frame = scene.frame(0);
+  const ShadowSolution solution(scene, frame);
+  const ReferenceIrradiance reference(scene, frame);
+  const double maximum = 100.0 * unoccludedPolygonFactor({0, 0, 0}, {0, 0, 1}, scene.lights[0].polygon);
+  int vertices = 0;
+  for (const LitTriangle& t : solution.litTriangles()) {
+    for (int k = 0; k < 3; ++k) {
+      ++vertices;
+      EXPECT_NEAR(t.irradiance[k], reference.irradiance(t.corners[k], t.polygonId), 1e-9 * maximum)
+          << "polygon " << t.polygonId << " face " << t.frameFaceId << " at " << t.corners[k];
+    }
+  }
+  EXPECT_GT(vertices, 500);
 }
 
 }  // namespace
