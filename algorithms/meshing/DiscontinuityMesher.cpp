@@ -177,6 +177,22 @@ struct DiscontinuityMesher::Impl {
     }
   }
 
+  /// The runs of [0, 1] along a → b from which vertex w is an outline
+  /// corner (its status changes only where the point crosses a plane of w's
+  /// faces), as parameter intervals.
+  std::vector<std::pair<ExactFT, ExactFT>> outlineRuns(int w, const ExactPoint3& a, const ExactPoint3& b) const {
+    std::vector<ExactFT> ts = outlineChanges(topology, frame, w, a, b);
+    ts.insert(ts.begin(), ExactFT(0));
+    ts.push_back(ExactFT(1));
+    std::vector<std::pair<ExactFT, ExactFT>> runs;
+    for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+      if (!isOutlineVertex(topology, frame, w, lerp(a, b, (ts[i] + ts[i + 1]) / 2))) continue;
+      if (!runs.empty() && runs.back().second == ts[i]) runs.back().second = ts[i + 1];
+      else runs.emplace_back(ts[i], ts[i + 1]);
+    }
+    return runs;
+  }
+
   /// EV with the edge on the light: light edge × occluder vertex, over the
   /// parts of the light edge from which the vertex is an outline corner (the
   /// status changes only where the edge crosses a plane of the vertex's faces).
@@ -192,20 +208,7 @@ struct DiscontinuityMesher::Impl {
         const ExactPoint3 pw = toExact(vertex.position);
         if (CGAL::sign(light.chart.plane()(pw)) != CGAL::POSITIVE) continue;
         if (CGAL::collinear(e0, e1, pw)) continue;
-        std::vector<ExactFT> ts = outlineChanges(topology, frame, w, e0, e1);
-        ts.insert(ts.begin(), ExactFT(0));
-        ts.push_back(ExactFT(1));
-        std::size_t i = 0;
-        while (i + 1 < ts.size()) {
-          auto outline = [&](std::size_t j) {
-            return isOutlineVertex(topology, frame, w, lerp(e0, e1, (ts[j] + ts[j + 1]) / 2));
-          };
-          if (!outline(i)) {
-            ++i;
-            continue;
-          }
-          std::size_t end = i;
-          while (end + 2 < ts.size() && outline(end + 1)) ++end;
+        for (const auto& [from, to] : outlineRuns(w, e0, e1)) {
           DiscontinuitySurface surface;
           surface.type = EventType::EvLightEdge;
           surface.lightId = lightId;
@@ -214,13 +217,12 @@ struct DiscontinuityMesher::Impl {
           surface.dynamic = isDynamic(vertex.object);
           Pencil pencil;
           pencil.apex = pw;
-          pencil.from = lerp(e0, e1, ts[i]);
-          pencil.to = lerp(e0, e1, ts[end + 1]);
+          pencil.from = lerp(e0, e1, from);
+          pencil.to = lerp(e0, e1, to);
           pencil.light = Pencil::Light::AtParameter;
           const Vec3 v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
           const Vec3& p = vertex.position;
           cast(std::move(surface), pencil, {{v0, v1, p}, {p, farAlong(v0, p, reach), farAlong(v1, p, reach)}});
-          i = end + 1;
         }
       }
     }
@@ -318,18 +320,7 @@ struct DiscontinuityMesher::Impl {
     if (CGAL::sign(fa) == CGAL::NEGATIVE) a = lerp(a, b, fa / (fa - fb));
     else if (CGAL::sign(fb) == CGAL::NEGATIVE) b = lerp(a, b, fa / (fa - fb));
     // W must be an outline corner seen along the line: split E where that can change.
-    std::vector<ExactFT> ts = outlineChanges(topology, frame, w, a, b);
-    ts.insert(ts.begin(), ExactFT(0));
-    ts.push_back(ExactFT(1));
-    std::size_t i = 0;
-    while (i + 1 < ts.size()) {
-      auto outline = [&](std::size_t j) { return isOutlineVertex(topology, frame, w, lerp(a, b, (ts[j] + ts[j + 1]) / 2)); };
-      if (!outline(i)) {
-        ++i;
-        continue;
-      }
-      std::size_t end = i;
-      while (end + 2 < ts.size() && outline(end + 1)) ++end;
+    for (const auto& [from, to] : outlineRuns(w, a, b)) {
       DiscontinuitySurface surface;
       surface.type = EventType::EvNonEmitter;
       surface.lightId = lightId;
@@ -338,16 +329,15 @@ struct DiscontinuityMesher::Impl {
       surface.dynamic = isDynamic(vertex.object) || isDynamic(edge.object);
       Pencil pencil;
       pencil.apex = pw;
-      pencil.from = lerp(a, b, ts[i]);
-      pencil.to = lerp(a, b, ts[end + 1]);
+      pencil.from = lerp(a, b, from);
+      pencil.to = lerp(a, b, to);
       pencil.light = Pencil::Light::Crossing;
       pencil.lightPolygon = light.exactVertices;
-      const Vec3 p = vertex.position, from = toVec3(pencil.from), to = toVec3(pencil.to);
+      const Vec3 p = vertex.position, start = toVec3(pencil.from), end = toVec3(pencil.to);
       // Both nappes: towards and away from E, to the scene's end.
       cast(std::move(surface), pencil,
-           {{p, farAlong(p, from, reach), farAlong(p, to, reach)},
-            {p, farAlong(p, p + (p - from), reach), farAlong(p, p + (p - to), reach)}});
-      i = end + 1;
+           {{p, farAlong(p, start, reach), farAlong(p, end, reach)},
+            {p, farAlong(p, p + (p - start), reach), farAlong(p, p + (p - end), reach)}});
     }
   }
 

@@ -12,30 +12,11 @@
 #include <vector>
 
 #include "geometry/PolygonTriangulation.h"
+#include "scene/PolygonPlane.h"
 
 namespace penumbra {
 
 namespace {
-
-/// Newell's vector of a loop: its direction is the normal, its length twice
-/// the area.
-Vec3 newellVector(const std::vector<Vec3>& loop) {
-  Vec3 n;
-  for (std::size_t i = 0, m = loop.size(); i < m; ++i) {
-    const Vec3& a = loop[i];
-    const Vec3& b = loop[(i + 1) % m];
-    n.x += (a.y - b.y) * (a.z + b.z);
-    n.y += (a.z - b.z) * (a.x + b.x);
-    n.z += (a.x - b.x) * (a.y + b.y);
-  }
-  return n;
-}
-
-Vec3 meanOf(const std::vector<Vec3>& loop) {
-  Vec3 c;
-  for (const Vec3& v : loop) c += v;
-  return c / static_cast<double>(loop.size());
-}
 
 /// splitmix64 (Steele, Lea, Flood 2014): a small, fast, well-mixed stream.
 class SplitMix64 {
@@ -137,12 +118,11 @@ MonteCarloIrradiance::MonteCarloIrradiance(const Scene& scene, const FrameGeomet
   for (const Light& light : scene.lights) {
     LightSampler sampler;
     sampler.radiance = light.radiance;
-    const Vec3 newell = newellVector(light.polygon);
-    const double twiceArea = norm(newell);
-    if (light.polygon.size() < 3 || !(twiceArea > 0.0))
+    const PolygonPlane plane = polygonPlane(light.polygon);
+    if (light.polygon.size() < 3 || !(plane.area > 0.0))
       throw std::invalid_argument("MonteCarloIrradiance: light '" + light.name +
                                   "' is degenerate");
-    sampler.normal = newell / twiceArea;
+    sampler.normal = plane.normal;
     for (std::size_t i = 1; i + 1 < light.polygon.size(); ++i) {
       const Vec3& a = light.polygon[0];
       const Vec3& b = light.polygon[i];
@@ -153,7 +133,7 @@ MonteCarloIrradiance::MonteCarloIrradiance(const Scene& scene, const FrameGeomet
       sampler.areas.push_back(area);
       sampler.area += area;
     }
-    const Vec3 centre = meanOf(light.polygon);
+    const Vec3 centre = plane.centroid;
     sampler.passThrough.assign(polygonCount, 0);
     for (std::size_t k = 0; k < polygonCount; ++k) {
       const auto& vertices = frame.polygons[k].vertices;

@@ -61,4 +61,17 @@ std::vector<FilteredKernel::Point_2> dropAxis(const std::vector<Vec3>& polygon, 
   return points;
 }
 
+ScenePolygon makeScenePolygon(int id, std::vector<Vec3> vertices, int objectIndex, int indexInObject) {
+  ScenePolygon polygon;
+  polygon.id = id;
+  polygon.objectIndex = objectIndex;
+  polygon.indexInObject = indexInObject;
+  const PolygonPlane plane = polygonPlane(vertices);
+  polygon.normal = plane.normal;
+  polygon.centroid = plane.centroid;
+  for (const Vec3& v : vertices) polygon.bounds.add(v);
+  polygon.vertices = std::move(vertices);
+  return polygon;
+}
+
 }  // namespace penumbra

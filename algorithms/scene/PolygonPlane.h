@@ -7,6 +7,7 @@
 
 #include "geometry/Kernel.h"
 #include "geometry/Vec3.h"
+#include "scene/Scene.h"
 
 namespace penumbra {
 
@@ -44,5 +45,9 @@ int dominantAxis(const Vec3& normal);
 /// normal[axis] > 0.
 FilteredKernel::Point_2 dropAxis(const Vec3& p, int axis);
 std::vector<FilteredKernel::Point_2> dropAxis(const std::vector<Vec3>& polygon, int axis);
+
+/// A ScenePolygon with the contract's plane (as Scene::frame makes it, minus
+/// the projection): for code and tests that build frames by hand.
+ScenePolygon makeScenePolygon(int id, std::vector<Vec3> vertices, int objectIndex = 0, int indexInObject = 0);
 
 }  // namespace penumbra

@@ -9,30 +9,14 @@
 
 #include "geometry/Kernel.h"
 #include "mesh/ReceiverMesh.h"
+#include "scene/PolygonPlane.h"
 #include "scene/Scene.h"
 
 namespace penumbra::testing {
 
 /// A scene polygon with the loader's plane (Newell normal, mean vertex).
 inline ScenePolygon receiver(std::vector<Vec3> vertices, int id = 0) {
-  ScenePolygon p;
-  p.id = id;
-  Vec3 n;
-  for (std::size_t i = 0, m = vertices.size(); i < m; ++i) {
-    const Vec3& a = vertices[i];
-    const Vec3& b = vertices[(i + 1) % m];
-    n.x += (a.y - b.y) * (a.z + b.z);
-    n.y += (a.z - b.z) * (a.x + b.x);
-    n.z += (a.x - b.x) * (a.y + b.y);
-  }
-  p.normal = normalized(n);
-  for (const Vec3& v : vertices) {
-    p.centroid += v;
-    p.bounds.add(v);
-  }
-  p.centroid = p.centroid / static_cast<double>(vertices.size());
-  p.vertices = std::move(vertices);
-  return p;
+  return makeScenePolygon(id, std::move(vertices));
 }
 
 /// The square [x0, x0 + side]² at z = 0, facing up.

@@ -7,31 +7,13 @@
 #include <vector>
 
 #include "geometry/Vec3.h"
+#include "scene/PolygonPlane.h"
 #include "scene/Scene.h"
 
 namespace penumbra::testing {
 
 inline ScenePolygon makePolygon(int id, std::vector<Vec3> vertices, int objectIndex = 0) {
-  ScenePolygon p;
-  p.id = id;
-  p.objectIndex = objectIndex;
-  p.indexInObject = id;
-  Vec3 n;
-  for (std::size_t i = 0, m = vertices.size(); i < m; ++i) {
-    const Vec3& a = vertices[i];
-    const Vec3& b = vertices[(i + 1) % m];
-    n.x += (a.y - b.y) * (a.z + b.z);
-    n.y += (a.z - b.z) * (a.x + b.x);
-    n.z += (a.x - b.x) * (a.y + b.y);
-  }
-  p.normal = normalized(n);
-  for (const Vec3& v : vertices) {
-    p.centroid += v;
-    p.bounds.add(v);
-  }
-  p.centroid = p.centroid / static_cast<double>(vertices.size());
-  p.vertices = std::move(vertices);
-  return p;
+  return makeScenePolygon(id, std::move(vertices), objectIndex, id);
 }
 
 /// Axis-aligned rectangle at height z, facing +z (up) or -z (down).
