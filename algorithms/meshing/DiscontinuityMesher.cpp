@@ -616,6 +616,143 @@ struct DiscontinuityMesher::Impl {
     }
   }
 
+  /// Horizon events (contract: where a receiver's plane cuts a light, the
+  /// cutting line counts as a light edge and its ends as light vertices).
+  /// Seen from x on the receiver the horizon line H is fixed; the
+  /// backprojection changes where an occluder edge's image passes an end of
+  /// H, or two images cross on H. Those critical lines lie in the receiver's
+  /// own plane, through the points q where occluder edges pierce it: a 2D
+  /// visibility problem in that plane, blockers being the occluders' traces.
+  void addHorizonEvents(int lightId) {
+    const LightFrame& light = lights[lightId];
+    const int n = static_cast<int>(light.exactVertices.size());
+    for (const ScenePolygon& receiver : frame.polygons) {
+      const PlaneChart& chart = meshes[receiver.id].chart();
+      const ExactAffine& f = chart.plane();
+      std::vector<ExactFT> side;
+      bool above = false, below = false;
+      for (const ExactPoint3& v : light.exactVertices) {
+        side.push_back(f(v));
+        above = above || CGAL::sign(side.back()) == CGAL::POSITIVE;
+        below = below || CGAL::sign(side.back()) == CGAL::NEGATIVE;
+      }
+      if (!above || !below) continue;
+      std::vector<ExactPoint3> ends;
+      for (int k = 0; k < n; ++k) {
+        const int k1 = (k + 1) % n;
+        if (CGAL::sign(side[k]) == CGAL::ZERO) ends.push_back(light.exactVertices[k]);
+        else if (CGAL::sign(side[k]) * CGAL::sign(side[k1]) == CGAL::NEGATIVE)
+          ends.push_back(lerp(light.exactVertices[k], light.exactVertices[k1], side[k] / (side[k] - side[k1])));
+      }
+      if (ends.size() != 2) continue;
+      const ExactPoint2 h0 = chart.toChart(ends[0]), h1 = chart.toChart(ends[1]);
+      Box3 region = receiver.bounds;
+      region.add(toVec3(ends[0]));
+      region.add(toVec3(ends[1]));
+      struct Pierce {
+        ExactPoint2 q;
+        int edge;
+      };
+      std::vector<Pierce> pierces;
+      std::vector<ExactSegment2> traces;
+      std::set<int> edgesSeen;
+      for (int polygonId : grid.polygonsNear(voxelsOfBox(region))) {
+        if (polygonId == receiver.id || light.polygonInPlane[polygonId]) continue;
+        for (const ExactTriangle& t : triangles[polygonId]) {
+          const ExactFT fa = f(t.a), fb = f(t.b), fc = f(t.c);
+          const std::array<const ExactPoint3*, 3> p{&t.a, &t.b, &t.c};
+          const std::array<const ExactFT*, 3> v{&fa, &fb, &fc};
+          std::vector<ExactPoint2> cut;
+          bool pos = false, neg = false;
+          for (int i = 0; i < 3; ++i) {
+            pos = pos || CGAL::sign(*v[i]) == CGAL::POSITIVE;
+            neg = neg || CGAL::sign(*v[i]) == CGAL::NEGATIVE;
+          }
+          if (!pos || !neg) continue;  // touching only: grazing lines pass
+          for (int i = 0; i < 3; ++i) {
+            const int j = (i + 1) % 3;
+            if (CGAL::sign(*v[i]) == CGAL::ZERO) cut.push_back(chart.toChart(*p[i]));
+            if (CGAL::sign(*v[i]) * CGAL::sign(*v[j]) == CGAL::NEGATIVE)
+              cut.push_back(chart.toChart(lerp(*p[i], *p[j], *v[i] / (*v[i] - *v[j]))));
+          }
+          if (cut.size() == 2 && cut[0] != cut[1]) traces.emplace_back(cut[0], cut[1]);
+        }
+        for (int i = 0; i < topology.polygonSize(polygonId); ++i) {
+          const int e = topology.polygonEdge(polygonId, i);
+          if (!edgesSeen.insert(e).second) continue;
+          const ExactPoint3 a = toExact(topology.vertices()[topology.edges()[e].v0].position);
+          const ExactPoint3 b = toExact(topology.vertices()[topology.edges()[e].v1].position);
+          const ExactFT fa = f(a), fb = f(b);
+          if (CGAL::sign(fa) * CGAL::sign(fb) != CGAL::NEGATIVE) continue;
+          pierces.push_back({chart.toChart(lerp(a, b, fa / (fa - fb))), e});
+        }
+      }
+      // Candidate critical lines: (apex on H, generators in order).
+      struct Candidate {
+        ExactPoint2 apex;
+        std::vector<int> generators;  // indices into pierces, nearest first
+        EventType type;
+      };
+      std::vector<Candidate> candidates;
+      for (std::size_t i = 0; i < pierces.size(); ++i)
+        for (const ExactPoint2& h : {h0, h1}) candidates.push_back({h, {static_cast<int>(i)}, EventType::EvLightVertex});
+      const ExactSegment2 horizon(h0, h1);
+      for (std::size_t i = 0; i < pierces.size(); ++i)
+        for (std::size_t j = i + 1; j < pierces.size(); ++j) {
+          if (pierces[i].q == pierces[j].q || sharesVertex(pierces[i].edge, pierces[j].edge)) continue;
+          const auto meeting = CGAL::intersection(ExactKernel::Line_2(pierces[i].q, pierces[j].q), horizon);
+          const ExactPoint2* h = meeting ? boost::get<ExactPoint2>(&*meeting) : nullptr;
+          if (!h || *h == h0 || *h == h1) continue;
+          const bool iFirst = CGAL::has_smaller_distance_to_point(*h, pierces[i].q, pierces[j].q);
+          candidates.push_back({*h, iFirst ? std::vector<int>{int(i), int(j)} : std::vector<int>{int(j), int(i)},
+                                EventType::EeeLightEdge});
+        }
+      for (const Candidate& c : candidates) castHorizonLine(lightId, receiver, chart, c.apex, c.generators, c.type,
+                                                            pierces, traces);
+    }
+  }
+
+  template <class Pierces>
+  void castHorizonLine(int lightId, const ScenePolygon& receiver, const PlaneChart& chart, const ExactPoint2& apex,
+                       const std::vector<int>& generators, EventType type, const Pierces& pierces,
+                       const std::vector<ExactSegment2>& traces) {
+    const ExactPoint3 eye = chart.lift(apex);
+    for (int g : generators)
+      if (!planeTangentAtEdge(topology, frame, pierces[g].edge, eye)) return;
+    const ExactPoint2& last = pierces[generators.back()].q;
+    if (apex == last) return;
+    // Positions s along apex + s (last − apex); generators sit at their own s.
+    const ExactKernel::Vector_2 d = last - apex;
+    auto positionOf = [&](const ExactPoint2& p) { return ((p - apex) * d) / (d * d); };
+    std::vector<ExactFT> generatorPositions;
+    for (int g : generators) generatorPositions.push_back(positionOf(pierces[g].q));
+    const ExactKernel::Line_2 line(apex, last);
+    std::optional<ExactFT> end;
+    for (const ExactSegment2& trace : traces) {
+      const auto meeting = CGAL::intersection(line, trace);
+      const ExactPoint2* p = meeting ? boost::get<ExactPoint2>(&*meeting) : nullptr;
+      if (!p) continue;  // misses, or runs along the line: grazing
+      const ExactFT s = positionOf(*p);
+      if (std::find(generatorPositions.begin(), generatorPositions.end(), s) != generatorPositions.end()) continue;
+      if (CGAL::sign(s) == CGAL::POSITIVE && s < 1) return;  // blocked between the light and the generators
+      if (s > 1 && (!end || s < *end)) end = s;
+    }
+    // Beyond the last generator up to the first trace, or far past the receiver.
+    const ExactFT reachFactor = end ? *end : ExactFT(1 + 4 * receiver.bounds.diagonal() / std::sqrt(CGAL::to_double(d * d)));
+    const ExactPoint2 stop = apex + d * reachFactor;
+    DiscontinuitySurface surface;
+    surface.id = static_cast<int>(surfaces.size());
+    surface.type = type;
+    surface.lightId = lightId;
+    for (int g : generators) surface.generators.edges.push_back(pierces[g].edge);
+    surface.dynamic = isDynamic(receiver.objectIndex);
+    for (int e : surface.generators.edges) surface.dynamic = surface.dynamic || isDynamic(topology.edges()[e].object);
+    surface.pieces.push_back({receiver.id, chart.lift(last), chart.lift(stop)});
+    pending[receiver.id].push_back({last, stop, {surface.id, surface.type, surface.lightId}});
+    ++stats.surfacesByType[static_cast<int>(surface.type)];
+    surfaces.push_back(std::move(surface));
+  }
+
   /// D0: an occluder edge lying on a receiver, with a face rising to its front.
   void addContactEdges() {
     for (const ScenePolygon& receiver : frame.polygons) {
@@ -666,6 +803,7 @@ struct DiscontinuityMesher::Impl {
       castNonEmitterSurfaces(l);
       collectVeeCandidates(l);
       castEeeSurfaces(l);
+      addHorizonEvents(l);
     }
     addContactEdges();
     stats.secondsEnumerateAndCast = secondsSince(start);

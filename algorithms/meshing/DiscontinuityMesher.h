@@ -5,9 +5,14 @@
 // grid with 2D visibility, and the visible pieces inserted into each
 // receiver's planar mesh with their provenance.
 //
-// Not done yet (stated, not hidden): EEE surfaces; non-emitter EV; events of
-// the horizon line where a receiver's plane cuts a light. Faces whose aspect
-// depends on those are merged with a neighbour in the mesh.
+// Families: EV with the vertex on the light, EV with the edge on the light,
+// non-emitter EV, EEE with a light edge (general, and degenerate to a pencil
+// in an occluder face's plane), horizon events (a receiver's plane cutting a
+// light), contact D0 edges.
+// Not done yet (stated, not hidden): EEE with three occluder edges (type 5);
+// on the default scene 8 of 871 faces still show two aspects for that reason
+// (measured by the completeness check of tests/support/MeshCompleteness.h).
+// EEE visibility ends are bisected to the chord tolerance, not exact.
 
 #include <array>
 #include <memory>

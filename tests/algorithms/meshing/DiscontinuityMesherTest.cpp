@@ -169,3 +169,38 @@ TEST(DiscontinuityMesher, VertexIrradianceFromBackprojectionsEqualsReference) {
 
 }  // namespace
 }  // namespace penumbra
+
+namespace penumbra {
+namespace {
+
+// A vertical receiver whose plane (x = 0) cuts the light in two, under a box
+// that straddles that plane: the horizon line acts as a light edge.
+Scene receiverCuttingTheLight() {
+  test::SceneBuilder b;
+  b.light(test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 1.0, false), 100.0);
+  b.object({{{0, -1, 0}, {0, 1, 0}, {0, 1, 0.9}, {0, -1, 0.9}}});  // facing +x
+  // Turned about z so that its edges are parallel to no light edge: the
+  // horizon events then coincide with no other event.
+  auto faces = test::boxFaces({-0.1, -0.2, 0.92}, {0.2, 0.15, 0.96});
+  const double c = std::cos(0.5), s = std::sin(0.5);
+  for (auto& face : faces)
+    for (Vec3& v : face) v = {0.05 + c * (v.x - 0.05) - s * (v.y + 0.025), -0.025 + s * (v.x - 0.05) + c * (v.y + 0.025), v.z};
+  b.object(faces);
+  return b.build();
+}
+
+TEST(DiscontinuityMesher, HorizonEventsMakeTheMeshComplete) {
+  const Scene scene = receiverCuttingTheLight();
+  const FrameGeometry frame = scene.frame(0);
+  ASSERT_GT(frame.polygons[0].normal.x, 0.99);
+  DiscontinuityMesher mesher(scene, frame);
+  mesher.build();
+  const ReferenceIrradiance reference(scene, frame);
+  const auto report = test::checkCompleteness(mesher.mesh(0), reference, 1, 12, 3);
+  EXPECT_GT(report.faces, 5);
+  EXPECT_EQ(report.inconsistentFaces, 0) << (report.examples.empty() ? "" : report.examples.front());
+  EXPECT_TRUE(mesher.mesh(0).isValid());
+}
+
+}  // namespace
+}  // namespace penumbra
