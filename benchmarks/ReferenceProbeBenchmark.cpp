@@ -62,4 +62,3 @@ BENCHMARK(BM_ReferenceProbeDefaultScene)->Unit(benchmark::kMillisecond)->MinTime
 
 }  // namespace
 
-BENCHMARK_MAIN();

@@ -1,0 +1,43 @@
+// Full (from scratch) discontinuity mesh and backprojections per frame on the
+// paper's office scenes: where the time goes, with counts as counters.
+
+#include <benchmark/benchmark.h>
+
+#include "meshing/ShadowSolution.h"
+#include "scene/SceneError.h"
+#include "scene/SceneLoader.h"
+
+namespace {
+
+using namespace penumbra;
+
+Scene loadInline(const std::string& name) {
+  return loadScene(std::string(PENUMBRA_SOURCE_DATA_DIR) + "/" + name,
+                   [](const std::string& path, std::vector<std::string>&) -> std::vector<std::vector<Vec3>> {
+                     throw SceneError(path + ": the benchmark scenes are inline");
+                   })
+      .scene;
+}
+
+void BM_FullMesh(benchmark::State& state, const std::string& sceneFile) {
+  const Scene scene = loadInline(sceneFile);
+  const FrameGeometry frame = scene.frame(0);
+  for (auto _ : state) {
+    const ShadowSolution solution(scene, frame);
+    const MesherStats& stats = solution.mesher().stats();
+    state.counters["polygons"] = scene.polygonCount();
+    state.counters["surfaces"] = static_cast<double>(solution.mesher().surfaces().size());
+    state.counters["faces"] = static_cast<double>(solution.faces().size());
+    state.counters["cast_s"] = stats.secondsEnumerateAndCast;
+    state.counters["insert_s"] = stats.secondsInsert;
+    state.counters["backprojection_s"] = solution.secondsBackprojection();
+    for (int t = 1; t <= 6; ++t) state.counters["type" + std::to_string(t)] = stats.surfacesByType[t];
+  }
+}
+BENCHMARK_CAPTURE(BM_FullMesh, known_full_block, std::string("known/full-block.scene.json"))
+    ->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_FullMesh, office_145, std::string("office-145.scene.json"))->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_FullMesh, office_307, std::string("office-307.scene.json"))->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_FullMesh, office_475, std::string("office-475.scene.json"))->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
