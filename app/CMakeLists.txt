@@ -1,2 +1,3 @@
 # penumbra applications: batch (the contract command); desktop/ will follow.
 add_subdirectory(batch)
+add_subdirectory(render)

@@ -18,3 +18,4 @@ gtest_discover_tests(penumbra_algorithms_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(filters)
 add_subdirectory(app)
+add_subdirectory(render)
