@@ -13,7 +13,7 @@ struct ProbeOptions {
   int frame = 0;
   std::string points;
   std::string out;  ///< empty: standard output
-  std::string method = "reference";
+  std::string method = "mesh";  ///< "mesh" (ShadowSolution) or "reference"
 };
 
 struct RunOptions {
@@ -21,6 +21,8 @@ struct RunOptions {
   std::string out;
   std::string frames;  ///< "A:B" inclusive; empty: all frames
   std::string mode = "incremental";
+  double tolerance = 0.01;  ///< refinement, relative to the frame's maximum; 0: none
+  int grid = 15;            ///< voxels per axis of the regular grid
 };
 
 struct SensorGridOptions {

@@ -1,5 +1,8 @@
 // penumbra-batch probe SCENE --frame K --points POINTS.csv [--out RESULT.csv]
-// [--method reference]: exact irradiance at given sensor points (contract §2).
+// [--method mesh|reference]: exact irradiance at given sensor points
+// (contract §2). `mesh` builds the frame's discontinuity mesh with every
+// face's backprojection (ShadowSolution) once and evaluates each point from
+// its face; `reference` clips every occluder at every point.
 
 #include <iostream>
 #include <vector>
@@ -8,15 +11,16 @@
 #include "BatchCommands.h"
 #include "BatchCommon.h"
 #include "irradiance/ReferenceIrradiance.h"
+#include "meshing/ShadowSolution.h"
 #include "scene/ProbePoints.h"
 #include "scene/SceneError.h"
 
 namespace penumbra::batch {
 
 int runProbe(const ProbeOptions& options) {
-  if (options.method != "reference")
+  if (options.method != "mesh" && options.method != "reference")
     throw UnsupportedError("penumbra-batch probe: method '" + options.method +
-                           "' is not available (only 'reference')");
+                           "' is not available ('mesh' or 'reference')");
   const Scene scene = loadSceneReportingWarnings(options.scene);
   checkFrame(scene, options.frame);
   const FrameGeometry frame = scene.frame(options.frame);
@@ -25,10 +29,15 @@ int runProbe(const ProbeOptions& options) {
   validateProbePoints(points, frame, scene.size, options.points);
 
   // Everything is computed before anything is written.
-  const ReferenceIrradiance reference(scene, frame);
   std::vector<double> irradiance;
   irradiance.reserve(points.size());
-  for (const ProbePoint& p : points) irradiance.push_back(reference.irradiance(p.position, p.polygonId));
+  if (options.method == "mesh") {
+    const ShadowSolution solution(scene, frame);
+    for (const ProbePoint& p : points) irradiance.push_back(solution.irradiance(p.position, p.polygonId));
+  } else {
+    const ReferenceIrradiance reference(scene, frame);
+    for (const ProbePoint& p : points) irradiance.push_back(reference.irradiance(p.position, p.polygonId));
+  }
 
   if (options.out.empty()) {
     writeProbeResults(std::cout, points, irradiance);

@@ -39,18 +39,31 @@ int main(int argc, char** argv) {
   probeCommand->add_option("--points", probe.points, "Points CSV with header x,y,z,polygon_id")
       ->required();
   probeCommand->add_option("--out", probe.out, "Result CSV (default: standard output)");
-  probeCommand->add_option("--method", probe.method, "Irradiance method")
-      ->check(CLI::IsMember({"reference"}))
+  probeCommand->add_option("--method", probe.method,
+                           "mesh: the frame's discontinuity mesh with backprojections; reference: "
+                           "exact clipping at each point (slow)")
+      ->check(CLI::IsMember({"mesh", "reference"}))
       ->capture_default_str();
 
   RunOptions run;
   CLI::App* runCommand = app.add_subcommand(
-      "run", "Discontinuity mesh and exact irradiance per frame (not available yet: issue 3)");
+      "run", "Discontinuity mesh and exact irradiance per frame; writes frame_KKKK.vtp, "
+             "frame_KKKK_edges.vtp, stats.json");
   runCommand->add_option("scene", run.scene, "Scene file (*.scene.json)")->required();
   runCommand->add_option("--out", run.out, "Output folder")->required();
   runCommand->add_option("--frames", run.frames, "Frames A:B, inclusive (default: all)");
-  runCommand->add_option("--mode", run.mode, "Later frames by incremental update or from scratch")
+  runCommand->add_option("--mode", run.mode,
+                         "Later frames by incremental update or from scratch (the incremental "
+                         "update is not available yet: every frame is computed from scratch)")
       ->check(CLI::IsMember({"incremental", "full"}))
+      ->capture_default_str();
+  runCommand->add_option("--tolerance", run.tolerance,
+                         "Refinement: largest linear-interpolation error, relative to the frame's "
+                         "maximum irradiance (0: no refinement)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  runCommand->add_option("--grid", run.grid, "Voxels per axis of the regular grid")
+      ->check(CLI::Range(1, 1000))
       ->capture_default_str();
 
   SensorGridOptions grid;

@@ -5,10 +5,12 @@ set(classes
 
 set(sources
   PenumbraFalseColour.cxx
+  PenumbraMeshIO.cxx
   PenumbraSceneIO.cxx)
 
 set(headers
   PenumbraFalseColour.h
+  PenumbraMeshIO.h
   PenumbraSceneIO.h)
 
 vtk_module_add_module(Penumbra::Filters
@@ -16,7 +18,8 @@ vtk_module_add_module(Penumbra::Filters
   SOURCES ${sources}
   HEADERS ${headers})
 
-# PenumbraSceneIO.h exposes penumbra::MeshFileReader and SceneLoadResult.
+# PenumbraSceneIO.h and PenumbraMeshIO.h expose algorithms/ types (MeshFileReader,
+# SceneLoadResult, LitTriangle, ReceiverMesh).
 vtk_module_link(Penumbra::Filters PUBLIC Penumbra::algorithms)
 # VTK's macros (vtkTypeMacro(...);) are not -Wpedantic clean.
 vtk_module_compile_options(Penumbra::Filters PRIVATE -Wall -Wextra)

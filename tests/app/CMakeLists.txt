@@ -53,11 +53,26 @@ penumbra_batch_test(NAME usage.probe-without-frame EXPECT_EXIT 2 ONE_ERROR_LINE
 penumbra_batch_test(NAME usage.run-bad-mode EXPECT_EXIT 2 ONE_ERROR_LINE ONLY_FILES
   ARGS run ${PENUMBRA_MESH_SCENE} --out out --mode sometimes)
 
-# run: arguments and scene checked, then refused; nothing created.
-penumbra_batch_test(NAME run.not-available EXPECT_EXIT 2 ONE_ERROR_LINE ONLY_FILES
-  # (";" would split the argument list: "." stands for it)
-  STDERR_REGEX "^error: penumbra-batch run: the discontinuity mesh is not available yet \\(issue 3\\). use 'probe'\n$"
-  ARGS run ${PENUMBRA_MESH_SCENE} --out out --frames 0:0 --mode full)
+# run: the tiny scene's two frames; the refusals create nothing.
+set(PENUMBRA_TINY_SCENE ${PENUMBRA_TEST_DATA_DIR}/scenes/tiny-box.scene.json)
+penumbra_batch_test(NAME run.full
+  STDERR_REGEX "run: frame 0: .*run: frame 1: "
+  ONLY_FILES out out/frame_0000.vtp out/frame_0000_edges.vtp out/frame_0001.vtp out/frame_0001_edges.vtp
+             out/stats.json
+  ARGS run ${PENUMBRA_TINY_SCENE} --out out --mode full)
+penumbra_batch_test(NAME run.incremental-warns
+  STDERR_REGEX "^warning: incremental update not available yet. frames computed from scratch\nrun: frame 0: "
+  ONLY_FILES out out/frame_0000.vtp out/frame_0000_edges.vtp out/stats.json
+  ARGS run ${PENUMBRA_TINY_SCENE} --out out --frames 0:0 --tolerance 0)
+penumbra_batch_test(NAME run.frames-reversed EXPECT_EXIT nonzero ONE_ERROR_LINE ONLY_FILES
+  STDERR_REGEX "--frames '1:0': expected A:B"
+  ARGS run ${PENUMBRA_TINY_SCENE} --out out --frames 1:0)
+penumbra_batch_test(NAME run.bad-tolerance EXPECT_EXIT 2 ONE_ERROR_LINE ONLY_FILES
+  STDERR_REGEX "--tolerance"
+  ARGS run ${PENUMBRA_TINY_SCENE} --out out --tolerance -0.5)
+penumbra_batch_test(NAME run.out-is-a-file EXPECT_EXIT nonzero ONE_ERROR_LINE ONLY_FILES
+  STDERR_REGEX "exists and is not a folder"
+  ARGS run ${PENUMBRA_TINY_SCENE} --out ${PENUMBRA_TINY_SCENE})
 penumbra_batch_test(NAME run.frames-out-of-range EXPECT_EXIT nonzero ONE_ERROR_LINE ONLY_FILES
   STDERR_REGEX "frame 4 does not exist"
   ARGS run ${PENUMBRA_MESH_SCENE} --out out --frames 0:4)
@@ -98,3 +113,28 @@ penumbra_batch_test(NAME sensor-grid.polygons
 penumbra_batch_test(NAME sensor-grid.bad-polygon EXPECT_EXIT nonzero ONE_ERROR_LINE ONLY_FILES
   STDERR_REGEX "--polygons: 7 is not a polygon"
   ARGS sensor-grid ${PENUMBRA_MESH_SCENE} --out grid --polygons 0,7)
+
+# penumbra_batch_tests: gtests that run penumbra-batch and read its files back
+# (VTK's XML reader, nlohmann) against the reference path.
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+file(GLOB PENUMBRA_BATCH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(penumbra_batch_tests ${PENUMBRA_BATCH_TESTS})
+add_dependencies(penumbra_batch_tests penumbra-batch)
+target_link_libraries(penumbra_batch_tests PRIVATE
+  Penumbra::Filters
+  Penumbra::algorithms
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::IOXML
+  nlohmann_json::nlohmann_json
+  GTest::gtest_main)
+target_compile_options(penumbra_batch_tests PRIVATE -Wall -Wextra)
+target_include_directories(penumbra_batch_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(penumbra_batch_tests PRIVATE
+  PENUMBRA_BATCH_EXECUTABLE="$<TARGET_FILE:penumbra-batch>"
+  PENUMBRA_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/gtest-work"
+  PENUMBRA_TEST_DATA_DIR="${PENUMBRA_TEST_DATA_DIR}"
+  PENUMBRA_SHARED_DIR="${PENUMBRA_SHARED_DIR}")
+vtk_module_autoinit(TARGETS penumbra_batch_tests MODULES Penumbra::Filters)
+# The shared examples build a whole discontinuity mesh per frame: minutes.
+gtest_discover_tests(penumbra_batch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800)
