@@ -91,4 +91,47 @@ double evaluateAspect(const VisibleRegion& aspect, const Light& light, const Vec
   return light.radiance * std::fabs(factor);
 }
 
+namespace {
+
+/// Twice the signed area of a loop seen along `axis` (the light's normal).
+double signedArea(const std::vector<Vec3>& loop, const Vec3& axis) {
+  Vec3 sum;
+  for (std::size_t i = 0; i < loop.size(); ++i) sum += cross(loop[i], loop[(i + 1) % loop.size()]);
+  return dot(sum, axis);
+}
+
+bool properlyCross(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& axis) {
+  auto side = [&](const Vec3& p, const Vec3& q, const Vec3& r) { return dot(cross(q - p, r - p), axis); };
+  const double d1 = side(a, b, c), d2 = side(a, b, d), d3 = side(c, d, a), d4 = side(c, d, b);
+  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+
+}  // namespace
+
+std::optional<double> evaluateAspectChecked(const VisibleRegion& aspect, const Light& light, const Vec3& x,
+                                            const Vec3& normal) {
+  const PolygonPlane lightPlane = polygonPlane(light.polygon);
+  const Vec3 axis = lightPlane.normal;
+  if (!(signedPlaneDistance(x, lightPlane) > 0)) return 0.0;  // behind the emitter
+  const auto loops = rebuildAspect(aspect, light, x, normal);
+  double factor = 0.0;
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    const auto& loop = loops[l];
+    for (const Vec3& v : loop)
+      if (!isFinite(v)) return std::nullopt;
+    // Same turning sense as the loop had where the aspect was taken.
+    const double now = signedArea(loop, axis), then = signedArea(aspect.loops[l].vertices, axis);
+    // (A loop shrinking to nothing at the face's edge keeps area zero: fine.)
+    if (now * then < 0 && std::fabs(now) > 1e-12 * std::fabs(then)) return std::nullopt;
+    const std::size_t n = loop.size();
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 2; j < n; ++j) {
+        if (i == 0 && j == n - 1) continue;
+        if (properlyCross(loop[i], loop[(i + 1) % n], loop[j], loop[(j + 1) % n], axis)) return std::nullopt;
+      }
+    factor += lambertLoopFactor(x, normal, loop);
+  }
+  return light.radiance * std::fabs(factor);
+}
+
 }  // namespace penumbra

@@ -11,6 +11,8 @@
 // accumulated): a vertex is the intersection of at most three planes through
 // input points, exact to a few ulps unless those planes are nearly parallel.
 
+#include <optional>
+
 #include "irradiance/ReferenceIrradiance.h"
 #include "scene/Scene.h"
 
@@ -23,5 +25,13 @@ std::vector<std::vector<Vec3>> rebuildAspect(const VisibleRegion& aspect, const 
 
 /// Irradiance of `light` at x from the rebuilt aspect, W·m⁻².
 double evaluateAspect(const VisibleRegion& aspect, const Light& light, const Vec3& x, const Vec3& normal);
+
+/// The same, or nothing when the rebuilt region is not a valid instance of
+/// the aspect at x: a vertex could not be built (x on a generator's line, as
+/// at the corner of a contact), a loop turned over or crosses itself. That
+/// happens only where x is outside the aspect's face (an incomplete mesh) or
+/// at a singular point of it, and the caller must then use another path.
+std::optional<double> evaluateAspectChecked(const VisibleRegion& aspect, const Light& light, const Vec3& x,
+                                            const Vec3& normal);
 
 }  // namespace penumbra

@@ -266,14 +266,24 @@ VisibleRegion ReferenceIrradiance::Impl::compute(const Vec3& p, int receiverId, 
   shaftBounds.lo -= Vec3{margin, margin, margin};
   shaftBounds.hi += Vec3{margin, margin, margin};
 
+  const double behindTolerance = 1e-12 * scene.size;
+  std::vector<bool> behindReceiver(frame.polygons.size(), false);
+  for (const ScenePolygon& polygon : frame.polygons) {
+    if (!polygon.bounds.overlaps(shaftBounds)) continue;
+    bool behind = true;
+    for (const Vec3& v : polygon.vertices) behind = behind && dot(receiver.normal, v - receiver.centroid) <= behindTolerance;
+    behindReceiver[polygon.id] = behind;
+  }
   std::vector<Polygon2> shadows;
   std::vector<int> occluderIds;
   using FilteredPoint = FilteredKernel::Point_3;
   const FilteredPoint filteredApex = toFiltered(p);
   for (const OccluderTriangle& tri : triangles) {
     // The receiver never hides its own points, even where rounding puts p a
-    // hair behind its plane.
-    if (tri.polygonId == receiverId) continue;
+    // hair behind its plane; nor does a polygon lying wholly behind the
+    // receiver's plane (a neighbour across a convex edge): the shaft is in
+    // front of that plane, and only rounding could make such a polygon cut it.
+    if (tri.polygonId == receiverId || behindReceiver[tri.polygonId]) continue;
     if (light.polygonInPlane[tri.polygonId] || !tri.bounds.overlaps(shaftBounds)) continue;
     // A triangle whose plane holds the apex is seen edge-on: the open segment
     // from p to a light point meets it in no more than a point.

@@ -753,6 +753,41 @@ struct DiscontinuityMesher::Impl {
     surfaces.push_back(std::move(surface));
   }
 
+  /// Where a light's plane cuts a receiver: beyond that line the receiver is
+  /// behind the emitter and gets nothing from it (the whole light edge-on).
+  void addLightPlaneTraces(int lightId) {
+    const LightFrame& light = lights[lightId];
+    const ExactAffine& f = light.chart.plane();
+    for (const ScenePolygon& receiver : frame.polygons) {
+      const std::size_t n = receiver.vertices.size();
+      std::vector<ExactPoint3> crossings;
+      bool above = false, below = false;
+      for (std::size_t i = 0; i < n; ++i) {
+        const ExactPoint3 a = toExact(receiver.vertices[i]), b = toExact(receiver.vertices[(i + 1) % n]);
+        const ExactFT fa = f(a), fb = f(b);
+        above = above || CGAL::sign(fa) == CGAL::POSITIVE;
+        below = below || CGAL::sign(fa) == CGAL::NEGATIVE;
+        if (CGAL::sign(fa) == CGAL::ZERO) crossings.push_back(a);
+        else if (CGAL::sign(fa) * CGAL::sign(fb) == CGAL::NEGATIVE) crossings.push_back(lerp(a, b, fa / (fa - fb)));
+      }
+      if (!above || !below || crossings.size() < 2) continue;
+      const PlaneChart& chart = meshes[receiver.id].chart();
+      std::vector<ExactPoint2> points;
+      for (const ExactPoint3& q : crossings) points.push_back(chart.toChart(q));
+      const auto [lo, hi] = std::minmax_element(points.begin(), points.end());
+      if (*lo == *hi) continue;
+      DiscontinuitySurface surface;
+      surface.id = static_cast<int>(surfaces.size());
+      surface.type = EventType::EvLightEdge;
+      surface.lightId = lightId;
+      surface.dynamic = isDynamic(receiver.objectIndex);
+      surface.pieces.push_back({receiver.id, chart.lift(*lo), chart.lift(*hi)});
+      pending[receiver.id].push_back({*lo, *hi, {surface.id, surface.type, surface.lightId}});
+      ++stats.surfacesByType[static_cast<int>(surface.type)];
+      surfaces.push_back(std::move(surface));
+    }
+  }
+
   /// D0: an occluder edge lying on a receiver, with a face rising to its front.
   void addContactEdges() {
     for (const ScenePolygon& receiver : frame.polygons) {
@@ -804,6 +839,7 @@ struct DiscontinuityMesher::Impl {
       collectVeeCandidates(l);
       castEeeSurfaces(l);
       addHorizonEvents(l);
+      addLightPlaneTraces(l);
     }
     addContactEdges();
     stats.secondsEnumerateAndCast = secondsSince(start);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <map>
+#include <optional>
 
 #include "irradiance/AspectEvaluation.h"
 
@@ -35,13 +36,40 @@ struct ShadowSolution::Impl {
     secondsBackprojection = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
-  double evaluate(const SolvedFace& face, const Vec3& p) const {
+  /// The face's backprojections rebuilt at p, or nothing where one does not
+  /// rebuild validly (see evaluateAspectChecked).
+  std::optional<double> evaluateChecked(const SolvedFace& face, const Vec3& p) const {
     double total = 0.0;
     const Vec3& normal = frame.polygons[face.polygonId].normal;
-    for (std::size_t l = 0; l < face.aspects.size(); ++l)
-      total += evaluateAspect(face.aspects[l], scene.lights[l], p, normal);
+    for (std::size_t l = 0; l < face.aspects.size(); ++l) {
+      const auto value = evaluateAspectChecked(face.aspects[l], scene.lights[l], p, normal);
+      if (!value) return std::nullopt;
+      total += *value;
+    }
     return total;
   }
+
+  /// At a mesh vertex: the face's value, else the value a hair inside the
+  /// face towards `inside` (a singular corner of a contact), else the exact
+  /// reference at the vertex (counted: it means the face is incomplete there).
+  double evaluateAtCorner(const SolvedFace& face, const Vec3& p, const Vec3& inside) const {
+    if (const auto value = evaluateChecked(face, p)) return *value;
+    if (const auto value = evaluateChecked(face, p + (inside - p) * 1e-9)) {
+      ++nudgedCorners;
+      return *value;
+    }
+    ++referenceCorners;
+    return reference.irradiance(p, face.polygonId);
+  }
+
+  double evaluate(const SolvedFace& face, const Vec3& p) const {
+    if (const auto value = evaluateChecked(face, p)) return *value;
+    ++referenceCorners;
+    return reference.irradiance(p, face.polygonId);
+  }
+
+  mutable int nudgedCorners = 0;
+  mutable int referenceCorners = 0;
 };
 
 ShadowSolution::ShadowSolution(const Scene& scene, const FrameGeometry& frame, MesherOptions options)
@@ -75,14 +103,17 @@ std::vector<LitTriangle> ShadowSolution::litTriangles() const {
       lit.polygonId = mesh.polygonId();
       lit.frameFaceId = frameIds[t.faceId];
       const ExactPoint2* corners[3] = {&t.a, &t.b, &t.c};
-      for (int k = 0; k < 3; ++k) {
-        lit.corners[k] = toVec3(mesh.chart().lift(*corners[k]));
-        lit.irradiance[k] = impl_->evaluate(impl_->faces[it->second], lit.corners[k]);
-      }
+      for (int k = 0; k < 3; ++k) lit.corners[k] = toVec3(mesh.chart().lift(*corners[k]));
+      const Vec3 centroid = (lit.corners[0] + lit.corners[1] + lit.corners[2]) / 3.0;
+      for (int k = 0; k < 3; ++k)
+        lit.irradiance[k] = impl_->evaluateAtCorner(impl_->faces[it->second], lit.corners[k], centroid);
       out.push_back(lit);
     }
   }
   return out;
 }
+
+int ShadowSolution::nudgedCorners() const { return impl_->nudgedCorners; }
+int ShadowSolution::referenceFallbacks() const { return impl_->referenceCorners; }
 
 }  // namespace penumbra

@@ -46,8 +46,8 @@ class ShadowSolution {
 
   /// Exact irradiance at p on the front of polygon `polygonId`: the face
   /// containing p, its backprojection rebuilt at p. Points on mesh edges or
-  /// vertices take the reference path (continuous there except at D0 edges,
-  /// where the point itself is the contract's answer).
+  /// vertices, and points where the face's backprojection does not rebuild
+  /// validly, take the reference path.
   double irradiance(const Vec3& p, int polygonId) const;
 
   /// Irradiance of one face's backprojection at p (p in that closed face).
@@ -57,6 +57,13 @@ class ShadowSolution {
   std::vector<LitTriangle> litTriangles() const;
 
   double secondsBackprojection() const;
+
+  /// Evaluations so far that could not use the face's backprojection at the
+  /// point itself: corners evaluated a hair inside their face (singular
+  /// corners of contacts), and points that fell back to the reference path
+  /// (the face's aspect did not rebuild there: the mesh is incomplete there).
+  int nudgedCorners() const;
+  int referenceFallbacks() const;
 
  private:
   struct Impl;
