@@ -131,7 +131,12 @@ std::optional<double> evaluateAspectChecked(const VisibleRegion& aspect, const L
       }
     factor += lambertLoopFactor(x, normal, loop);
   }
-  return light.radiance * std::fabs(factor);
+  // The visible part is a part of the light: more than the unoccluded value
+  // means the aspect does not hold at x.
+  const double value = light.radiance * std::fabs(factor);
+  const double unoccluded = light.radiance * unoccludedPolygonFactor(x, normal, light.polygon);
+  if (value > unoccluded * (1 + 1e-9) + 1e-300) return std::nullopt;
+  return value;
 }
 
 }  // namespace penumbra
