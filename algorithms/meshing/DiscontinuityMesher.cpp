@@ -144,6 +144,13 @@ struct DiscontinuityMesher::Impl {
 
   bool isDynamic(int object) const { return scene.objects[object].dynamic; }
 
+  /// Keeps the part of edge (a, b) in front of the light (fa, fb: the light
+  /// plane's values at a and b, at least one positive): only that part sees it.
+  static void clipToFront(ExactPoint3& a, ExactPoint3& b, const ExactFT& fa, const ExactFT& fb) {
+    if (CGAL::sign(fa) == CGAL::NEGATIVE) a = lerp(a, b, fa / (fa - fb));
+    else if (CGAL::sign(fb) == CGAL::NEGATIVE) b = lerp(a, b, fa / (fa - fb));
+  }
+
   /// EV with the vertex on the light: light vertex × silhouette edge.
   void castLightVertexSurfaces(int lightId) {
     const LightFrame& light = lights[lightId];
@@ -157,9 +164,7 @@ struct DiscontinuityMesher::Impl {
         const ExactFT fa = light.chart.plane()(a), fb = light.chart.plane()(b);
         if (CGAL::sign(fa) != CGAL::POSITIVE && CGAL::sign(fb) != CGAL::POSITIVE) continue;
         if (!planeTangentAtEdge(topology, frame, e, v)) continue;
-        // Only the part of the edge in front of the light sees it.
-        if (CGAL::sign(fa) == CGAL::NEGATIVE) a = lerp(a, b, fa / (fa - fb));
-        else if (CGAL::sign(fb) == CGAL::NEGATIVE) b = lerp(a, b, fa / (fa - fb));
+        clipToFront(a, b, fa, fb);
         DiscontinuitySurface surface;
         surface.type = EventType::EvLightVertex;
         surface.lightId = lightId;
@@ -317,8 +322,7 @@ struct DiscontinuityMesher::Impl {
       }
     }
     if (!planeTangentAtEdge(topology, frame, e, vertex.position)) return;
-    if (CGAL::sign(fa) == CGAL::NEGATIVE) a = lerp(a, b, fa / (fa - fb));
-    else if (CGAL::sign(fb) == CGAL::NEGATIVE) b = lerp(a, b, fa / (fa - fb));
+    clipToFront(a, b, fa, fb);
     // W must be an outline corner seen along the line: split E where that can change.
     for (const auto& [from, to] : outlineRuns(w, a, b)) {
       DiscontinuitySurface surface;
