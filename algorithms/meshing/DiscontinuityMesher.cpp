@@ -46,7 +46,7 @@ struct LightFrame {
 
 struct DiscontinuityMesher::Impl {
   const Scene& scene;
-  const FrameGeometry& frame;
+  FrameGeometry frame;  // the current frame: update() moves it
   MesherOptions options;
   std::vector<std::vector<ExactTriangle>> triangles;  // per PolygonId
   SceneTopology topology;

@@ -21,6 +21,7 @@
 #include "events/DiscontinuitySurface.h"
 #include "events/PencilCasting.h"
 #include "grid/UniformGrid.h"
+#include "meshing/UpdateReport.h"
 #include "mesh/ReceiverMesh.h"
 #include "scene/Scene.h"
 #include "topology/SceneTopology.h"
@@ -30,6 +31,10 @@ namespace penumbra {
 struct MesherOptions {
   /// Voxels per axis of the regular grid (the paper uses 15×15×15).
   std::array<int, 3> gridResolution{15, 15, 15};
+  /// Keep surfaces hidden everywhere, with their intersection lists, in the
+  /// grid's voxel lists (a motion can uncover them). Needed by update();
+  /// off saves their memory for a single static frame.
+  bool keepHiddenSurfaces = true;
 };
 
 struct MesherStats {
@@ -48,6 +53,18 @@ class DiscontinuityMesher {
   /// Builds every surface and every receiver mesh from scratch.
   void build();
 
+  /// The paper's incremental update (§4) to `next`, a frame of the same
+  /// scene in which dynamic objects moved: motion volumes, DS_s and DS_d
+  /// from the grid, edges removed in R2d, static surfaces re-swept from
+  /// their intersection lists, the moved objects' surfaces cast anew, edges
+  /// re-inserted. Faces created or changed are flagged modified in their
+  /// ReceiverMesh. Afterwards the meshes equal those of a mesher built from
+  /// scratch for `next` (up to surface and face ids).
+  UpdateReport update(const FrameGeometry& next);
+  const FrameGeometry& frame() const;
+
+  /// Every surface ever made, indexed by id; removed ones (an update
+  /// replaced them) have `removed` set and no pieces.
   const std::vector<DiscontinuitySurface>& surfaces() const;
   const ReceiverMesh& mesh(int polygonId) const;
   const std::vector<ReceiverMesh>& meshes() const;

@@ -10,7 +10,7 @@ namespace penumbra {
 
 struct ShadowSolution::Impl {
   const Scene& scene;
-  const FrameGeometry& frame;
+  FrameGeometry frame;
   DiscontinuityMesher mesher;
   ReferenceIrradiance reference;
   std::vector<SolvedFace> faces;
@@ -18,7 +18,7 @@ struct ShadowSolution::Impl {
   double secondsBackprojection = 0.0;
 
   Impl(const Scene& s, const FrameGeometry& f, MesherOptions options)
-      : scene(s), frame(f), mesher(s, f, options), reference(s, f) {
+      : scene(s), frame(f), mesher(s, frame, options), reference(s, frame), options(options) {
     mesher.build();
     const auto start = std::chrono::steady_clock::now();
     for (const ReceiverMesh& mesh : mesher.meshes()) {
@@ -68,6 +68,8 @@ struct ShadowSolution::Impl {
     return reference.irradiance(p, face.polygonId);
   }
 
+  MesherOptions options;
+  UpdateReport lastUpdate;
   mutable int nudgedCorners = 0;
   mutable int referenceCorners = 0;
 };
@@ -75,6 +77,21 @@ struct ShadowSolution::Impl {
 ShadowSolution::ShadowSolution(const Scene& scene, const FrameGeometry& frame, MesherOptions options)
     : impl_(std::make_unique<Impl>(scene, frame, options)) {}
 ShadowSolution::~ShadowSolution() = default;
+
+const UpdateReport& ShadowSolution::update(const FrameGeometry& next) {
+  // Interim: recompute from scratch (the incremental path is being written).
+  const auto start = std::chrono::steady_clock::now();
+  const MesherOptions options = impl_->options;
+  const Scene& scene = impl_->scene;
+  impl_ = std::make_unique<Impl>(scene, next, options);
+  impl_->lastUpdate.incremental = false;
+  impl_->lastUpdate.reason = "incremental update not written yet: recomputed from scratch";
+  impl_->lastUpdate.secondsTotal = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return impl_->lastUpdate;
+}
+
+const UpdateReport& ShadowSolution::lastUpdate() const { return impl_->lastUpdate; }
+const FrameGeometry& ShadowSolution::frame() const { return impl_->frame; }
 
 const DiscontinuityMesher& ShadowSolution::mesher() const { return impl_->mesher; }
 const std::vector<SolvedFace>& ShadowSolution::faces() const { return impl_->faces; }

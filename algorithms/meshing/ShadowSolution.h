@@ -17,6 +17,7 @@
 #include "irradiance/ReferenceIrradiance.h"
 #include "mesh/FaceTriangulation.h"
 #include "meshing/DiscontinuityMesher.h"
+#include "meshing/UpdateReport.h"
 
 namespace penumbra {
 
@@ -38,8 +39,18 @@ struct LitTriangle {
 class ShadowSolution {
  public:
   /// Builds the mesh (DiscontinuityMesher) and every face's backprojection.
+  /// The frame is copied: the solution follows the scene through update().
   ShadowSolution(const Scene& scene, const FrameGeometry& frame, MesherOptions options = {});
   ~ShadowSolution();
+
+  /// Moves the solution to `next` (another frame of the same scene): the
+  /// paper's incremental update of the mesh (DiscontinuityMesher::update),
+  /// then backprojections rebuilt in the modified faces only. The result
+  /// equals a ShadowSolution built from scratch for `next`.
+  const UpdateReport& update(const FrameGeometry& next);
+  /// The report of the last update() (an empty, non-incremental one before).
+  const UpdateReport& lastUpdate() const;
+  const FrameGeometry& frame() const;
 
   const DiscontinuityMesher& mesher() const;
   const std::vector<SolvedFace>& faces() const;
