@@ -1,16 +1,25 @@
 # The Penumbra::Filters module: one public VTK class per header (CLASSES), plus
 # plain-function headers that bridge the VTK-free algorithms/ layer.
 set(classes
-  vtkPenumbraMeshFileReader)
+  vtkPenumbraBackprojectionIrradiance
+  vtkPenumbraMeshFileReader
+  vtkPenumbraMeshUpdate
+  vtkPenumbraMotionVolume
+  vtkPenumbraSceneHandle
+  vtkPenumbraSceneSource
+  vtkPenumbraShadowState
+  vtkPenumbraSurfaceIndex)
 
 set(sources
   PenumbraFalseColour.cxx
   PenumbraMeshIO.cxx
+  PenumbraPipelineData.cxx
   PenumbraSceneIO.cxx)
 
 set(headers
   PenumbraFalseColour.h
   PenumbraMeshIO.h
+  PenumbraPipelineData.h
   PenumbraSceneIO.h)
 
 vtk_module_add_module(Penumbra::Filters

@@ -1,0 +1,188 @@
+#include "vtkPenumbraShadowState.h"
+
+#include "vtkPenumbraSceneHandle.h"
+
+#include "vtkDataObject.h"
+#include "vtkInformation.h"
+#include "vtkInformationObjectBaseKey.h"
+#include "vtkObjectFactory.h"
+
+#include <array>
+#include <chrono>
+#include <limits>
+
+#include "meshing/ShadowSolution.h"
+#include "meshing/UpdateReport.h"
+#include "scene/Scene.h"
+
+vtkStandardNewMacro(vtkPenumbraShadowState);
+vtkInformationKeyMacro(vtkPenumbraShadowState, SHADOW_STATE, ObjectBase);
+
+struct vtkPenumbraShadowState::Internals
+{
+  std::shared_ptr<const penumbra::Scene> Scene; // the solution refers to it
+  std::unique_ptr<penumbra::ShadowSolution> Solution;
+  std::array<int, 3> SolutionGrid{ 0, 0, 0 };
+  penumbra::UpdateReport LastReport;
+};
+
+vtkPenumbraShadowState::vtkPenumbraShadowState()
+  : Internal(new Internals)
+{
+  this->GridResolution[0] = this->GridResolution[1] = this->GridResolution[2] = 15;
+  this->Internal->LastReport.reason = "no solution yet";
+}
+
+vtkPenumbraShadowState::~vtkPenumbraShadowState() = default;
+
+vtkPenumbraShadowState* vtkPenumbraShadowState::GetFromData(vtkDataObject* data)
+{
+  if (!data || !data->GetInformation())
+  {
+    return nullptr;
+  }
+  return vtkPenumbraShadowState::SafeDownCast(data->GetInformation()->Get(SHADOW_STATE()));
+}
+
+void vtkPenumbraShadowState::AttachToData(vtkDataObject* data, vtkPenumbraShadowState* state)
+{
+  if (!data)
+  {
+    return;
+  }
+  if (state)
+  {
+    data->GetInformation()->Set(SHADOW_STATE(), state);
+  }
+  else
+  {
+    data->GetInformation()->Remove(SHADOW_STATE());
+  }
+}
+
+bool vtkPenumbraShadowState::HasSolution() const
+{
+  return this->Internal->Solution != nullptr;
+}
+
+int vtkPenumbraShadowState::GetFrame() const
+{
+  return this->Internal->Solution ? this->Internal->Solution->frame().frame : -1;
+}
+
+bool vtkPenumbraShadowState::GetLastUpdateIncremental() const
+{
+  return this->Internal->LastReport.incremental;
+}
+
+const char* vtkPenumbraShadowState::GetLastUpdateReason() const
+{
+  return this->Internal->LastReport.reason.c_str();
+}
+
+double vtkPenumbraShadowState::GetLastUpdateSeconds() const
+{
+  return this->Internal->LastReport.secondsTotal;
+}
+
+double vtkPenumbraShadowState::Irradiance(double x, double y, double z, int polygonId) const
+{
+  const penumbra::ShadowSolution* solution = this->Internal->Solution.get();
+  if (!solution || polygonId < 0 ||
+    polygonId >= static_cast<int>(solution->frame().polygons.size()))
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return solution->irradiance(penumbra::Vec3{ x, y, z }, polygonId);
+}
+
+vtkPenumbraShadowState::AdvanceKind vtkPenumbraShadowState::Advance(
+  const vtkPenumbraSceneHandle& handle)
+{
+  Internals& in = *this->Internal;
+  const std::array<int, 3> grid{ this->GridResolution[0], this->GridResolution[1],
+    this->GridResolution[2] };
+  const penumbra::FrameGeometry& next = *handle.GetFrameGeometry();
+
+  const bool sameScene = in.Solution && in.Scene == handle.GetScene();
+  const bool sameGrid = in.SolutionGrid == grid;
+  if (sameScene && sameGrid)
+  {
+    if (in.Solution->frame().frame == next.frame)
+    {
+      this->LastAdvance = NOTHING;
+      return NOTHING;
+    }
+    try
+    {
+      in.LastReport = in.Solution->update(next);
+    }
+    catch (...)
+    {
+      this->Reset();
+      throw;
+    }
+    ++this->NumberOfUpdates;
+    this->LastAdvance = UPDATED;
+    this->Modified();
+    return UPDATED;
+  }
+
+  std::string reason = !in.Solution ? "first frame"
+    : !sameScene                    ? "another scene"
+                                    : "grid resolution changed";
+  this->Reset();
+  const auto start = std::chrono::steady_clock::now();
+  penumbra::MesherOptions options;
+  options.gridResolution = grid;
+  in.Scene = handle.GetScene();
+  try
+  {
+    in.Solution = std::make_unique<penumbra::ShadowSolution>(*in.Scene, next, options);
+  }
+  catch (...)
+  {
+    this->Reset();
+    throw;
+  }
+  in.SolutionGrid = grid;
+  in.LastReport = penumbra::UpdateReport{};
+  in.LastReport.incremental = false;
+  in.LastReport.reason = "full build: " + reason;
+  in.LastReport.secondsTotal =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ++this->NumberOfFullBuilds;
+  this->LastAdvance = FULL;
+  this->Modified();
+  return FULL;
+}
+
+void vtkPenumbraShadowState::Reset()
+{
+  this->Internal->Solution.reset();
+  this->Internal->Scene.reset();
+  this->Internal->SolutionGrid = { 0, 0, 0 };
+}
+
+const penumbra::ShadowSolution* vtkPenumbraShadowState::GetSolution() const
+{
+  return this->Internal->Solution.get();
+}
+
+const penumbra::UpdateReport& vtkPenumbraShadowState::GetLastReport() const
+{
+  return this->Internal->LastReport;
+}
+
+void vtkPenumbraShadowState::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "GridResolution: " << this->GridResolution[0] << " " << this->GridResolution[1]
+     << " " << this->GridResolution[2] << "\n";
+  os << indent << "Frame: " << this->GetFrame() << "\n";
+  os << indent << "NumberOfFullBuilds: " << this->NumberOfFullBuilds << "\n";
+  os << indent << "NumberOfUpdates: " << this->NumberOfUpdates << "\n";
+  os << indent << "LastUpdateIncremental: " << this->GetLastUpdateIncremental() << "\n";
+  os << indent << "LastUpdateReason: " << this->GetLastUpdateReason() << "\n";
+  os << indent << "LastUpdateSeconds: " << this->GetLastUpdateSeconds() << "\n";
+}

@@ -1,0 +1,184 @@
+/**
+ * @class   vtkPenumbraShadowState
+ * @brief   the exact shadow solution a Penumbra pipeline keeps across executions
+ *
+ * vtkPenumbraShadowState holds one penumbra::ShadowSolution (the complete
+ * discontinuity mesh of one frame with its grid, surfaces and per-face
+ * backprojections; algorithms/meshing/ShadowSolution.h) and moves it from
+ * frame to frame. It is what makes the pipeline incremental: Advance()
+ *
+ * - builds the solution from scratch when there is none, when the scene is
+ *   another one (another load, see vtkPenumbraSceneHandle::IsSameSceneAs) or
+ *   when the grid resolution changed;
+ * - calls ShadowSolution::update(next) when only the frame changed (the
+ *   paper's incremental update, §4);
+ * - does nothing when the solution is already at the requested frame.
+ *
+ * vtkPenumbraSurfaceIndex owns a state (it configures the grid) and attaches
+ * it, under the key SHADOW_STATE(), to the information of its outputs;
+ * vtkPenumbraMeshUpdate, vtkPenumbraMotionVolume and
+ * vtkPenumbraBackprojectionIrradiance find it on their input with
+ * GetFromData() and read the solution from it. The state is shared, not
+ * copied: one solution per pipeline, however many filters read it.
+ *
+ * GetLastUpdate*() describe the last Advance() that changed the solution:
+ * a full build (not incremental, with the reason) or the UpdateReport of
+ * ShadowSolution::update() (incremental, or not with its reason).
+ *
+ * From Python: the counters and the last update's description, and
+ * Irradiance() for exact values at points.
+ *
+ * @sa
+ * vtkPenumbraSurfaceIndex vtkPenumbraMeshUpdate vtkPenumbraSceneHandle
+ */
+
+#ifndef vtkPenumbraShadowState_h
+#define vtkPenumbraShadowState_h
+
+#include "penumbraFiltersModule.h" // For export macro
+#include "vtkObject.h"
+
+#ifndef __VTK_WRAP__
+#include <memory> // For std::unique_ptr
+#include <string> // For the last update's reason
+namespace penumbra
+{
+class ShadowSolution;
+struct Scene;
+struct UpdateReport;
+}
+#endif
+
+class vtkDataObject;
+class vtkInformationObjectBaseKey;
+class vtkPenumbraSceneHandle;
+
+class PENUMBRAFILTERS_EXPORT vtkPenumbraShadowState : public vtkObject
+{
+public:
+  static vtkPenumbraShadowState* New();
+  vtkTypeMacro(vtkPenumbraShadowState, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * The key under which a state sits in a data object's information.
+   */
+  static vtkInformationObjectBaseKey* SHADOW_STATE();
+
+  /**
+   * The state attached to `data`, nullptr when there is none (or no data).
+   */
+  static vtkPenumbraShadowState* GetFromData(vtkDataObject* data);
+
+  /**
+   * Attaches `state` to `data` under SHADOW_STATE() (nullptr removes it).
+   */
+  static void AttachToData(vtkDataObject* data, vtkPenumbraShadowState* state);
+
+  /**
+   * What an Advance() did.
+   */
+  enum AdvanceKind
+  {
+    NOTHING = 0,     ///< already at the requested frame
+    FULL = 1,        ///< built from scratch
+    UPDATED = 2      ///< ShadowSolution::update() (see GetLastUpdateIncremental())
+  };
+
+  ///@{
+  /**
+   * Voxels per axis of the regular grid (paper §3.1). Default is 15 15 15.
+   * A change takes effect at the next Advance(), which then builds from
+   * scratch.
+   */
+  vtkSetVector3Macro(GridResolution, int);
+  vtkGetVector3Macro(GridResolution, int);
+  ///@}
+
+  /**
+   * Whether a solution is held.
+   */
+  bool HasSolution() const;
+
+  /**
+   * The frame of the held solution; -1 without one.
+   */
+  int GetFrame() const;
+
+  ///@{
+  /**
+   * How many full builds and update() calls the state has made.
+   */
+  vtkGetMacro(NumberOfFullBuilds, int);
+  vtkGetMacro(NumberOfUpdates, int);
+  ///@}
+
+  /**
+   * What the last Advance() did (AdvanceKind).
+   */
+  vtkGetMacro(LastAdvance, int);
+
+  ///@{
+  /**
+   * The last change of the solution: whether it went the incremental way,
+   * why not when it did not, and its wall time (seconds, mesh and
+   * backprojections).
+   */
+  bool GetLastUpdateIncremental() const;
+  const char* GetLastUpdateReason() const;
+  double GetLastUpdateSeconds() const;
+  ///@}
+
+  /**
+   * Exact irradiance (W/m^2, all lights) at (x, y, z) on the front of scene
+   * polygon `polygonId` at the held frame (ShadowSolution::irradiance). NaN
+   * without a solution or for an unknown polygon.
+   */
+  double Irradiance(double x, double y, double z, int polygonId) const;
+
+#ifndef __VTK_WRAP__
+  /**
+   * Brings the solution to the scene and frame of `scene` (see the class
+   * description). Throws what the algorithms throw; the state is then
+   * empty.
+   */
+  AdvanceKind Advance(const vtkPenumbraSceneHandle& scene);
+
+  /**
+   * Drops the solution (the next Advance() builds from scratch).
+   */
+  void Reset();
+
+  /**
+   * The held solution, nullptr without one (C++ only).
+   */
+  const penumbra::ShadowSolution* GetSolution() const;
+
+  /**
+   * The report of the last change (C++ only): for a full build a
+   * non-incremental report with its reason and secondsTotal; else the copy
+   * of ShadowSolution::lastUpdate().
+   */
+  const penumbra::UpdateReport& GetLastReport() const;
+#endif
+
+protected:
+  vtkPenumbraShadowState();
+  ~vtkPenumbraShadowState() override;
+
+  int GridResolution[3];
+  int NumberOfFullBuilds = 0;
+  int NumberOfUpdates = 0;
+  int LastAdvance = NOTHING;
+
+private:
+  vtkPenumbraShadowState(const vtkPenumbraShadowState&) = delete;
+  void operator=(const vtkPenumbraShadowState&) = delete;
+
+#ifndef __VTK_WRAP__
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+#endif
+};
+
+#endif
