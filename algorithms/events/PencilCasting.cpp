@@ -298,17 +298,34 @@ std::optional<PlaneChart> pencilChart(const Pencil& pencil) {
 
 }  // namespace
 
+namespace {
+
+std::vector<SurfaceIntersection> intersectInChart(const PlaneChart& chart,
+                                                  const std::vector<const ExactTriangle*>& triangles) {
+  std::vector<SurfaceIntersection> intersections;
+  for (const ExactTriangle* triangle : triangles) {
+    const auto cut = cutConvex({triangle->a, triangle->b, triangle->c}, chart.plane(), true);
+    if (!cut) continue;
+    intersections.push_back({triangle->polygonId, triangle->index, chart.toChart(cut->first),
+                             chart.toChart(cut->second)});
+  }
+  return intersections;
+}
+
+}  // namespace
+
+std::vector<SurfaceIntersection> intersectPencil(const Pencil& pencil,
+                                                 const std::vector<const ExactTriangle*>& triangles) {
+  const auto chart = pencilChart(pencil);
+  if (!chart) return {};
+  return intersectInChart(*chart, triangles);
+}
+
 PencilCastResult castPencil(const Pencil& pencil, const std::vector<const ExactTriangle*>& blockers) {
   const auto chart = pencilChart(pencil);
   if (!chart) return {};
   const PencilPlane plane(pencil, *chart);
-  std::vector<SurfaceIntersection> intersections;
-  for (const ExactTriangle* triangle : blockers) {
-    const auto cut = cutConvex({triangle->a, triangle->b, triangle->c}, chart->plane(), true);
-    if (!cut) continue;
-    intersections.push_back({triangle->polygonId, triangle->index, chart->toChart(cut->first),
-                             chart->toChart(cut->second)});
-  }
+  std::vector<SurfaceIntersection> intersections = intersectInChart(*chart, blockers);
   std::map<std::pair<int, int>, const ExactTriangle*> byId;
   for (const ExactTriangle* t : blockers) byId[{t->polygonId, t->index}] = t;
   return sweep(pencil, plane, std::move(intersections),

@@ -56,6 +56,11 @@ struct PencilCastResult {
 /// triangle whose front faces the line's light point.
 PencilCastResult castPencil(const Pencil& pencil, const std::vector<const ExactTriangle*>& blockers);
 
+/// The intersection list alone: the cuts of `triangles` by the pencil's plane
+/// (what an update adds for a moved object before re-sweeping).
+std::vector<SurfaceIntersection> intersectPencil(const Pencil& pencil,
+                                                 const std::vector<const ExactTriangle*>& triangles);
+
 /// Re-runs only the 2D visibility sweep from a stored intersection list (the
 /// incremental update's cheap path, paper §4.4).
 PencilCastResult sweepPencil(const Pencil& pencil, const std::vector<SurfaceIntersection>& intersections,

@@ -17,6 +17,7 @@ using FilteredKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 using ExactFT = ExactKernel::FT;
 using ExactPoint3 = ExactKernel::Point_3;
+using ExactVector3 = ExactKernel::Vector_3;
 using ExactPlane3 = ExactKernel::Plane_3;
 using ExactSegment3 = ExactKernel::Segment_3;
 using ExactPoint2 = ExactKernel::Point_2;

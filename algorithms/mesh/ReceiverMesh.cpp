@@ -60,13 +60,24 @@ void forEachCcbHalfedge(Face_const_handle f, F&& visit) {
 /// middle of a boundary edge, stop halfway to the first boundary it meets
 /// (the open stretch before that lies in f).
 ExactPoint2 interiorPointOf(Face_const_handle f) {
+  // Start from the outer boundary's halfedge with the smallest (source,
+  // target), skipping dangling edges: the point is then a function of the
+  // face's geometry alone, whatever the arrangement's history (an updated
+  // mesh and a rebuilt one give the same point).
   const auto first = f->outer_ccb();
   Halfedge_const_handle h = first;
+  bool found = false;
   auto c = first;
   do {
-    if (c->twin()->face() != f) {
+    if (c->twin()->face() == f) continue;
+    const bool smaller = !found || [&] {
+      const CGAL::Comparison_result s = CGAL::compare_xy(c->source()->point(), h->source()->point());
+      return s == CGAL::SMALLER ||
+             (s == CGAL::EQUAL && CGAL::compare_xy(c->target()->point(), h->target()->point()) == CGAL::SMALLER);
+    }();
+    if (smaller) {
       h = c;
-      break;
+      found = true;
     }
   } while (++c != first);
   const ExactPoint2& p = h->source()->point();

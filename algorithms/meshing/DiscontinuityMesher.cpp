@@ -1,865 +1,965 @@
 #include "meshing/DiscontinuityMesher.h"
 
 #include <algorithm>
-#include <chrono>
-#include <set>
 #include <cmath>
 
 #include "events/EeeCasting.h"
 #include "events/Tangency.h"
-#include "geometry/PlaneChart.h"
 #include "geometry/PolygonTriangulation.h"
+#include "meshing/DiscontinuityMesherImpl.h"
 #include "scene/PolygonPlane.h"
 
 namespace penumbra {
 
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
+/// The box of every polygon over all of the scene's frames (and of `frame`,
+/// which may be a frame built by hand) and of the lights: the grid covers
+/// every pose, so an update never leaves it and a full build of any frame
+/// uses the same cells.
 Box3 sceneBounds(const Scene& scene, const FrameGeometry& frame) {
   Box3 box;
   for (const ScenePolygon& polygon : frame.polygons) box.add(polygon.bounds);
+  for (int k = 1; k < scene.frameCount(); ++k)
+    for (const ScenePolygon& polygon : scene.frame(k).polygons)
+      if (scene.objects[polygon.objectIndex].dynamic) box.add(polygon.bounds);
+  if (scene.frameCount() > 1)
+    for (const ScenePolygon& polygon : scene.frame(0).polygons) box.add(polygon.bounds);
   for (const Light& light : scene.lights)
     for (const Vec3& v : light.polygon) box.add(v);
   return box;
 }
 
-/// A far point on the ray from `origin` through `through`, beyond the scene.
-Vec3 farAlong(const Vec3& origin, const Vec3& through, double reach) {
-  const Vec3 d = through - origin;
-  return origin + d * (1.0 + reach / norm(d));
-}
-
-/// The light as the casting code sees it: its plane (positive side emits),
-/// its vertices, and which polygons lie in its plane (they do not occlude it).
-struct LightFrame {
-  PlaneChart chart;
-  std::vector<Vec3> vertices;
-  std::vector<ExactPoint3> exactVertices;
-  std::vector<bool> polygonInPlane;
-};
-
 }  // namespace
 
-struct DiscontinuityMesher::Impl {
-  const Scene& scene;
-  FrameGeometry frame;  // the current frame: update() moves it
-  MesherOptions options;
-  std::vector<std::vector<ExactTriangle>> triangles;  // per PolygonId
-  SceneTopology topology;
-  UniformGrid grid;
-  std::vector<LightFrame> lights;
-  std::vector<DiscontinuitySurface> surfaces;
-  std::vector<ReceiverMesh> meshes;
-  std::vector<std::vector<SourcedSegment>> pending;  // per receiver
-  MesherStats stats;
-  double reach = 0.0;
-  std::vector<bool> polygonConvex;  // per PolygonId
-
-  static bool isConvex(const ScenePolygon& polygon) {
-    const int axis = dominantAxis(polygon.normal);
-    const auto points = dropAxis(polygon.vertices, axis);
-    const std::size_t n = points.size();
-    CGAL::Orientation turn = CGAL::COLLINEAR;
-    for (std::size_t i = 0; i < n; ++i) {
-      const CGAL::Orientation o = CGAL::orientation(points[i], points[(i + 1) % n], points[(i + 2) % n]);
-      if (o == CGAL::COLLINEAR) continue;
-      if (turn != CGAL::COLLINEAR && o != turn) return false;
-      turn = o;
-    }
-    return true;
+bool DiscontinuityMesher::Impl::isConvex(const ScenePolygon& polygon) {
+  const int axis = dominantAxis(polygon.normal);
+  const auto points = dropAxis(polygon.vertices, axis);
+  const std::size_t n = points.size();
+  CGAL::Orientation turn = CGAL::COLLINEAR;
+  for (std::size_t i = 0; i < n; ++i) {
+    const CGAL::Orientation o = CGAL::orientation(points[i], points[(i + 1) % n], points[(i + 2) % n]);
+    if (o == CGAL::COLLINEAR) continue;
+    if (turn != CGAL::COLLINEAR && o != turn) return false;
+    turn = o;
   }
+  return true;
+}
 
-  Impl(const Scene& s, const FrameGeometry& f, MesherOptions o)
-      : scene(s), frame(f), options(o), topology(s, f), grid(sceneBounds(s, f), o.gridResolution) {
-    reach = 2.0 * sceneBounds(s, f).diagonal();
-    triangles.resize(frame.polygons.size());
-    for (const ScenePolygon& polygon : frame.polygons) {
-      int index = 0;
-      for (const auto& t : triangulatePolygon(polygon.vertices, polygon.normal))
-        triangles[polygon.id].push_back({polygon.id, index++, toExact(polygon.vertices[t[0]]),
-                                         toExact(polygon.vertices[t[1]]), toExact(polygon.vertices[t[2]]),
-                                         polygon.vertices[t[0]], polygon.vertices[t[1]], polygon.vertices[t[2]]});
-      grid.insertPolygon(polygon.id, polygon.vertices);
-      polygonConvex.push_back(triangles[polygon.id].size() + 2 == polygon.vertices.size() &&
-                              isConvex(polygon));
-    }
-    const double inPlaneTolerance = 1e-9 * scene.size;
-    for (const Light& light : scene.lights) {
-      LightFrame lf;
-      const PolygonPlane plane = polygonPlane(light.polygon);
-      lf.chart = PlaneChart(plane.normal, plane.centroid);
-      lf.vertices = light.polygon;
-      for (const Vec3& v : light.polygon) lf.exactVertices.push_back(toExact(v));
-      lf.polygonInPlane.assign(frame.polygons.size(), false);
-      for (const ScenePolygon& polygon : frame.polygons) {
-        bool inPlane = true;
-        for (const Vec3& v : polygon.vertices)
-          inPlane = inPlane && std::fabs(signedPlaneDistance(v, plane)) <= inPlaneTolerance;
-        lf.polygonInPlane[polygon.id] = inPlane;
-      }
-      lights.push_back(std::move(lf));
-    }
-    meshes.reserve(frame.polygons.size());
-    for (const ScenePolygon& polygon : frame.polygons) meshes.emplace_back(polygon);
-    pending.resize(frame.polygons.size());
+DiscontinuityMesher::Impl::Impl(const Scene& s, const FrameGeometry& f, MesherOptions o)
+    : scene(s), frame(f), options(o), topology(s, f), grid(sceneBounds(s, f), o.gridResolution) {
+  reach = 2.0 * grid.bounds().diagonal();
+  triangles.resize(frame.polygons.size());
+  polygonConvex.assign(frame.polygons.size(), false);
+  for (const Light& light : scene.lights) {
+    LightFrame lf;
+    const PolygonPlane plane = polygonPlane(light.polygon);
+    lf.chart = PlaneChart(plane.normal, plane.centroid);
+    lf.vertices = light.polygon;
+    for (const Vec3& v : light.polygon) lf.exactVertices.push_back(toExact(v));
+    lf.polygonInPlane.assign(frame.polygons.size(), false);
+    lights.push_back(std::move(lf));
   }
+  for (const ScenePolygon& polygon : frame.polygons) placePolygon(polygon);
+  meshes.reserve(frame.polygons.size());
+  for (const ScenePolygon& polygon : frame.polygons) meshes.emplace_back(polygon);
+  pending.resize(frame.polygons.size());
+}
 
-  /// Casts one pencil: blockers from the grid voxels its region crosses.
-  void cast(DiscontinuitySurface surface, const Pencil& pencil, const std::vector<std::vector<Vec3>>& region) {
-    std::vector<int> voxels;
-    for (const auto& piece : region) {
-      const auto v = grid.voxelsOfConvexPolygon(piece);
-      voxels.insert(voxels.end(), v.begin(), v.end());
-    }
-    std::sort(voxels.begin(), voxels.end());
-    voxels.erase(std::unique(voxels.begin(), voxels.end()), voxels.end());
-    std::vector<const ExactTriangle*> blockers;
-    for (int polygonId : grid.polygonsNear(voxels)) {
-      if (lights[surface.lightId].polygonInPlane[polygonId]) continue;
-      for (const ExactTriangle& t : triangles[polygonId]) blockers.push_back(&t);
-    }
-    PencilCastResult result = castPencil(pencil, blockers);
-    ++stats.surfacesCast;
-    if (result.pieces.empty()) return;  // hidden everywhere: no mesh edge, nothing to keep
-    surface.id = static_cast<int>(surfaces.size());
-    surface.intersections = std::move(result.intersections);
-    surface.pieces = std::move(result.pieces);
-    grid.addSurface(voxels, surface.id);
-    ++stats.surfacesByType[static_cast<int>(surface.type)];
-    addPieces(surface);
-    surfaces.push_back(std::move(surface));
+void DiscontinuityMesher::Impl::placePolygon(const ScenePolygon& polygon) {
+  std::vector<ExactTriangle>& list = triangles[polygon.id];
+  list.clear();
+  int index = 0;
+  for (const auto& t : triangulatePolygon(polygon.vertices, polygon.normal))
+    list.push_back({polygon.id, index++, toExact(polygon.vertices[t[0]]), toExact(polygon.vertices[t[1]]),
+                    toExact(polygon.vertices[t[2]]), polygon.vertices[t[0]], polygon.vertices[t[1]],
+                    polygon.vertices[t[2]]});
+  grid.removePolygon(polygon.id);
+  grid.insertPolygon(polygon.id, polygon.vertices);
+  polygonConvex[polygon.id] = list.size() + 2 == polygon.vertices.size() && isConvex(polygon);
+  const double inPlaneTolerance = 1e-9 * scene.size;
+  for (std::size_t l = 0; l < lights.size(); ++l) {
+    const PolygonPlane plane = polygonPlane(scene.lights[l].polygon);
+    bool inPlane = true;
+    for (const Vec3& v : polygon.vertices)
+      inPlane = inPlane && std::fabs(signedPlaneDistance(v, plane)) <= inPlaneTolerance;
+    lights[l].polygonInPlane[polygon.id] = inPlane;
   }
+}
 
-  void addPieces(const DiscontinuitySurface& surface) {
-    for (const ReceiverPiece& piece : surface.pieces) {
-      const PlaneChart& chart = meshes[piece.receiverId].chart();
-      pending[piece.receiverId].push_back(
-          {chart.toChart(piece.a), chart.toChart(piece.b), {surface.id, surface.type, surface.lightId}});
-    }
+std::vector<int> DiscontinuityMesher::Impl::voxelsOfRegion(const std::vector<std::vector<Vec3>>& region) const {
+  std::vector<int> voxels;
+  for (const auto& piece : region) {
+    const auto v = grid.voxelsOfConvexPolygon(piece);
+    voxels.insert(voxels.end(), v.begin(), v.end());
   }
+  std::sort(voxels.begin(), voxels.end());
+  voxels.erase(std::unique(voxels.begin(), voxels.end()), voxels.end());
+  return voxels;
+}
 
-  bool isDynamic(int object) const { return scene.objects[object].dynamic; }
-
-  /// Keeps the part of edge (a, b) in front of the light (fa, fb: the light
-  /// plane's values at a and b, at least one positive): only that part sees it.
-  static void clipToFront(ExactPoint3& a, ExactPoint3& b, const ExactFT& fa, const ExactFT& fb) {
-    if (CGAL::sign(fa) == CGAL::NEGATIVE) a = lerp(a, b, fa / (fa - fb));
-    else if (CGAL::sign(fb) == CGAL::NEGATIVE) b = lerp(a, b, fa / (fa - fb));
+std::vector<const ExactTriangle*> DiscontinuityMesher::Impl::blockersIn(const std::vector<int>& voxels,
+                                                                         int lightId) const {
+  std::vector<const ExactTriangle*> blockers;
+  for (int polygonId : grid.polygonsNear(voxels)) {
+    if (lights[lightId].polygonInPlane[polygonId]) continue;
+    for (const ExactTriangle& t : triangles[polygonId]) blockers.push_back(&t);
   }
+  return blockers;
+}
 
-  /// EV with the vertex on the light: light vertex × silhouette edge.
-  void castLightVertexSurfaces(int lightId) {
-    const LightFrame& light = lights[lightId];
-    for (int k = 0; k < static_cast<int>(light.vertices.size()); ++k) {
-      const Vec3& v = light.vertices[k];
-      for (int e = 0; e < topology.edgeCount(); ++e) {
-        const TopologyEdge& edge = topology.edges()[e];
-        if (edge.polygons.empty() || lights[lightId].polygonInPlane[edge.polygons.front()]) continue;
-        ExactPoint3 a = toExact(topology.vertices()[edge.v0].position);
-        ExactPoint3 b = toExact(topology.vertices()[edge.v1].position);
-        const ExactFT fa = light.chart.plane()(a), fb = light.chart.plane()(b);
-        if (CGAL::sign(fa) != CGAL::POSITIVE && CGAL::sign(fb) != CGAL::POSITIVE) continue;
-        if (!planeTangentAtEdge(topology, frame, e, v)) continue;
-        clipToFront(a, b, fa, fb);
-        DiscontinuitySurface surface;
-        surface.type = EventType::EvLightVertex;
-        surface.lightId = lightId;
-        surface.generators.lightVertex = k;
-        surface.generators.edges = {e};
-        surface.dynamic = isDynamic(edge.object);
-        Pencil pencil;
-        pencil.apex = toExact(v);
-        pencil.from = a;
-        pencil.to = b;
-        pencil.light = Pencil::Light::AtApex;
-        const Vec3 da = toVec3(a), db = toVec3(b);
-        cast(std::move(surface), pencil, {{v, farAlong(v, da, reach), farAlong(v, db, reach)}});
-      }
-    }
+void DiscontinuityMesher::Impl::cast(DiscontinuitySurface surface, const Pencil& pencil,
+                                     const std::vector<std::vector<Vec3>>& region) {
+  const std::vector<int> voxels = voxelsOfRegion(region);
+  PencilCastResult result = castPencil(pencil, blockersIn(voxels, surface.lightId));
+  ++stats.surfacesCast;
+  surface.intersections = std::move(result.intersections);
+  surface.pieces = std::move(result.pieces);
+  registerSurface(std::move(surface), voxels, pencil);
+}
+
+int DiscontinuityMesher::Impl::registerSurface(DiscontinuitySurface surface, const std::vector<int>& voxels,
+                                               std::optional<Pencil> pencil) {
+  if (surface.pieces.empty() && !options.keepHiddenSurfaces) return -1;  // hidden everywhere: nothing to keep
+  std::vector<int>& objects = surface.objects;
+  objects.clear();
+  for (int v : surface.generators.vertices) objects.push_back(objectOfVertex(v));
+  for (int e : surface.generators.edges) objects.push_back(objectOfEdge(e));
+  if (surface.receiverPlane >= 0) objects.push_back(frame.polygons[surface.receiverPlane].objectIndex);
+  std::sort(objects.begin(), objects.end());
+  objects.erase(std::unique(objects.begin(), objects.end()), objects.end());
+  surface.dynamic = false;
+  for (int o : objects) surface.dynamic = surface.dynamic || isDynamic(o);
+  surface.removed = false;
+  int id;
+  if (!freeSurfaceIds.empty()) {
+    id = freeSurfaceIds.back();
+    freeSurfaceIds.pop_back();
+  } else {
+    id = static_cast<int>(surfaces.size());
+    surfaces.emplace_back();
+    pencils.emplace_back();
   }
+  surface.id = id;
+  if (!voxels.empty()) grid.addSurface(voxels, id);
+  queuePieces(surface);
+  surfaces[id] = std::move(surface);
+  pencils[id] = std::move(pencil);
+  return id;
+}
 
-  /// The runs of [0, 1] along a → b from which vertex w is an outline
-  /// corner (its status changes only where the point crosses a plane of w's
-  /// faces), as parameter intervals.
-  std::vector<std::pair<ExactFT, ExactFT>> outlineRuns(int w, const ExactPoint3& a, const ExactPoint3& b) const {
-    std::vector<ExactFT> ts = outlineChanges(topology, frame, w, a, b);
-    ts.insert(ts.begin(), ExactFT(0));
-    ts.push_back(ExactFT(1));
-    std::vector<std::pair<ExactFT, ExactFT>> runs;
-    for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
-      if (!isOutlineVertex(topology, frame, w, lerp(a, b, (ts[i] + ts[i + 1]) / 2))) continue;
-      if (!runs.empty() && runs.back().second == ts[i]) runs.back().second = ts[i + 1];
-      else runs.emplace_back(ts[i], ts[i + 1]);
-    }
-    return runs;
+void DiscontinuityMesher::Impl::retireSurface(int id) {
+  DiscontinuitySurface& surface = surfaces[id];
+  grid.removeSurface(id);
+  surface = DiscontinuitySurface{};
+  surface.id = id;
+  surface.removed = true;
+  pencils[id].reset();
+  freeSurfaceIds.push_back(id);
+}
+
+void DiscontinuityMesher::Impl::queuePieces(const DiscontinuitySurface& surface) {
+  for (const ReceiverPiece& piece : surface.pieces) {
+    const PlaneChart& chart = meshes[piece.receiverId].chart();
+    pending[piece.receiverId].push_back(
+        {chart.toChart(piece.a), chart.toChart(piece.b), {surface.id, surface.type, surface.lightId}});
   }
+}
 
-  /// EV with the edge on the light: light edge × occluder vertex, over the
-  /// parts of the light edge from which the vertex is an outline corner (the
-  /// status changes only where the edge crosses a plane of the vertex's faces).
-  void castLightEdgeSurfaces(int lightId) {
-    const LightFrame& light = lights[lightId];
-    const int n = static_cast<int>(light.vertices.size());
-    for (int k = 0; k < n; ++k) {
-      const ExactPoint3& e0 = light.exactVertices[k];
-      const ExactPoint3& e1 = light.exactVertices[(k + 1) % n];
-      for (int w = 0; w < topology.vertexCount(); ++w) {
-        const TopologyVertex& vertex = topology.vertices()[w];
-        if (vertex.polygons.empty()) continue;
-        const ExactPoint3 pw = toExact(vertex.position);
-        if (CGAL::sign(light.chart.plane()(pw)) != CGAL::POSITIVE) continue;
-        if (CGAL::collinear(e0, e1, pw)) continue;
-        for (const auto& [from, to] : outlineRuns(w, e0, e1)) {
-          DiscontinuitySurface surface;
-          surface.type = EventType::EvLightEdge;
-          surface.lightId = lightId;
-          surface.generators.lightEdge = k;
-          surface.generators.vertices = {w};
-          surface.dynamic = isDynamic(vertex.object);
-          Pencil pencil;
-          pencil.apex = pw;
-          pencil.from = lerp(e0, e1, from);
-          pencil.to = lerp(e0, e1, to);
-          pencil.light = Pencil::Light::AtParameter;
-          const Vec3 v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
-          const Vec3& p = vertex.position;
-          cast(std::move(surface), pencil, {{v0, v1, p}, {p, farAlong(v0, p, reach), farAlong(v1, p, reach)}});
-        }
-      }
-    }
-  }
+void DiscontinuityMesher::Impl::clipToFront(ExactPoint3& a, ExactPoint3& b, const ExactFT& fa, const ExactFT& fb) {
+  if (CGAL::sign(fa) == CGAL::NEGATIVE) a = lerp(a, b, fa / (fa - fb));
+  else if (CGAL::sign(fb) == CGAL::NEGATIVE) b = lerp(a, b, fa / (fa - fb));
+}
 
-  /// Voxels of an axis-aligned box (conservatively one cell wider).
-  std::vector<int> voxelsOfBox(const Box3& box) const {
-    const Box3& b = grid.bounds();
-    const auto r = grid.resolution();
-    std::array<int, 3> lo{}, hi{};
-    for (int axis = 0; axis < 3; ++axis) {
-      const double cell = (b.hi[axis] - b.lo[axis]) / r[axis];
-      lo[axis] = std::max(0, static_cast<int>(std::floor((box.lo[axis] - b.lo[axis]) / cell)) - 1);
-      hi[axis] = std::min(r[axis] - 1, static_cast<int>(std::floor((box.hi[axis] - b.lo[axis]) / cell)) + 1);
-      if (lo[axis] > hi[axis]) return {};
-    }
-    std::vector<int> voxels;
-    for (int k = lo[2]; k <= hi[2]; ++k)
-      for (int j = lo[1]; j <= hi[1]; ++j)
-        for (int i = lo[0]; i <= hi[0]; ++i) voxels.push_back(grid.voxelIndex(i, j, k));
-    return voxels;
-  }
-
-  /// Topology edges of the polygons listed in the voxels.
-  std::vector<int> edgesNear(const std::vector<int>& voxels) const {
-    std::vector<int> edges;
-    for (int polygonId : grid.polygonsNear(voxels))
-      for (int i = 0; i < topology.polygonSize(polygonId); ++i) edges.push_back(topology.polygonEdge(polygonId, i));
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    return edges;
-  }
-
-  /// Non-emitter EV: occluder vertex W × occluder edge E whose plane cuts the
-  /// light; the lines through W and E that meet the light, in either order
-  /// (light, E, W or light, W, E). Candidates come from the grid: E near the
-  /// shaft between W and the light, or W near the shaft between E and the light.
-  void castNonEmitterSurfaces(int lightId) {
-    const LightFrame& light = lights[lightId];
-    Box3 lightBox;
-    for (const Vec3& v : light.vertices) lightBox.add(v);
-    std::set<std::pair<int, int>> pairs;
-    for (int w = 0; w < topology.vertexCount(); ++w) {
-      const TopologyVertex& vertex = topology.vertices()[w];
-      if (vertex.polygons.empty()) continue;
-      if (CGAL::sign(light.chart.plane()(toExact(vertex.position))) != CGAL::POSITIVE) continue;
-      Box3 shaft = lightBox;
-      shaft.add(vertex.position);
-      for (int e : edgesNear(voxelsOfBox(shaft))) pairs.insert({w, e});
-    }
+void DiscontinuityMesher::Impl::castLightVertexSurfaces(int lightId) {
+  const LightFrame& light = lights[lightId];
+  for (int k = 0; k < static_cast<int>(light.vertices.size()); ++k) {
+    const Vec3& v = light.vertices[k];
     for (int e = 0; e < topology.edgeCount(); ++e) {
       const TopologyEdge& edge = topology.edges()[e];
-      Box3 shaft = lightBox;
-      shaft.add(topology.vertices()[edge.v0].position);
-      shaft.add(topology.vertices()[edge.v1].position);
-      for (int polygonId : grid.polygonsNear(voxelsOfBox(shaft)))
-        for (int i = 0; i < topology.polygonSize(polygonId); ++i) pairs.insert({topology.polygonVertex(polygonId, i), e});
-    }
-    for (const auto& [w, e] : pairs) castNonEmitter(lightId, w, e);
-  }
-
-  void castNonEmitter(int lightId, int w, int e) {
-    const LightFrame& light = lights[lightId];
-    const TopologyEdge& edge = topology.edges()[e];
-    if (edge.v0 == w || edge.v1 == w) return;
-    const TopologyVertex& vertex = topology.vertices()[w];
-    if (vertex.polygons.empty() || edge.polygons.empty()) return;
-    if (light.polygonInPlane[vertex.polygons.front()] || light.polygonInPlane[edge.polygons.front()]) return;
-    const ExactPoint3 pw = toExact(vertex.position);
-    ExactPoint3 a = toExact(topology.vertices()[edge.v0].position), b = toExact(topology.vertices()[edge.v1].position);
-    if (CGAL::sign(light.chart.plane()(pw)) != CGAL::POSITIVE) return;
-    const ExactFT fa = light.chart.plane()(a), fb = light.chart.plane()(b);
-    if (CGAL::sign(fa) != CGAL::POSITIVE && CGAL::sign(fb) != CGAL::POSITIVE) return;
-    if (CGAL::collinear(pw, a, b)) return;
-    // The plane must cut the light: light vertices strictly on both sides.
-    const ExactPlane3 plane(pw, a, b);
-    bool above = false, below = false;
-    for (const ExactPoint3& v : light.exactVertices) {
-      const CGAL::Oriented_side side = plane.oriented_side(v);
-      above = above || side == CGAL::ON_POSITIVE_SIDE;
-      below = below || side == CGAL::ON_NEGATIVE_SIDE;
-    }
-    if (!above || !below) return;
-    // EEV lines of this plane bound EEE surfaces (light edge, an edge at W, E).
-    {
-      const int n = static_cast<int>(light.exactVertices.size());
-      for (int k = 0; k < n; ++k) {
-        const CGAL::Oriented_side s0 = plane.oriented_side(light.exactVertices[k]);
-        const CGAL::Oriented_side s1 = plane.oriented_side(light.exactVertices[(k + 1) % n]);
-        if (s0 == s1 || s0 == CGAL::ON_ORIENTED_BOUNDARY || s1 == CGAL::ON_ORIENTED_BOUNDARY) continue;
-        for (int e1 : vertex.edges) eeeCandidates.insert(eeeKey(lightId, k, e1, e));
-      }
-    }
-    if (!planeTangentAtEdge(topology, frame, e, vertex.position)) return;
-    clipToFront(a, b, fa, fb);
-    // W must be an outline corner seen along the line: split E where that can change.
-    for (const auto& [from, to] : outlineRuns(w, a, b)) {
+      if (!scope.wants(edge.object)) continue;
+      if (edge.polygons.empty() || lights[lightId].polygonInPlane[edge.polygons.front()]) continue;
+      ExactPoint3 a = toExact(topology.vertices()[edge.v0].position);
+      ExactPoint3 b = toExact(topology.vertices()[edge.v1].position);
+      const ExactFT fa = light.chart.plane()(a), fb = light.chart.plane()(b);
+      if (CGAL::sign(fa) != CGAL::POSITIVE && CGAL::sign(fb) != CGAL::POSITIVE) continue;
+      if (!planeTangentAtEdge(topology, frame, e, v)) continue;
+      clipToFront(a, b, fa, fb);
       DiscontinuitySurface surface;
-      surface.type = EventType::EvNonEmitter;
+      surface.type = EventType::EvLightVertex;
       surface.lightId = lightId;
-      surface.generators.vertices = {w};
+      surface.generators.lightVertex = k;
       surface.generators.edges = {e};
-      surface.dynamic = isDynamic(vertex.object) || isDynamic(edge.object);
       Pencil pencil;
-      pencil.apex = pw;
-      pencil.from = lerp(a, b, from);
-      pencil.to = lerp(a, b, to);
-      pencil.light = Pencil::Light::Crossing;
-      pencil.lightPolygon = light.exactVertices;
-      const Vec3 p = vertex.position, start = toVec3(pencil.from), end = toVec3(pencil.to);
-      // Both nappes: towards and away from E, to the scene's end.
-      cast(std::move(surface), pencil,
-           {{p, farAlong(p, start, reach), farAlong(p, end, reach)},
-            {p, farAlong(p, p + (p - start), reach), farAlong(p, p + (p - end), reach)}});
+      pencil.apex = toExact(v);
+      pencil.from = a;
+      pencil.to = b;
+      pencil.light = Pencil::Light::AtApex;
+      const Vec3 da = toVec3(a), db = toVec3(b);
+      cast(std::move(surface), pencil, {{v, farAlong(v, da, reach), farAlong(v, db, reach)}});
     }
   }
+}
 
-  std::set<std::array<int, 4>> eeeCandidates;  // (light, light edge, E1, E2), E1 < E2
-
-  static std::array<int, 4> eeeKey(int light, int lightEdge, int e1, int e2) {
-    return {light, lightEdge, std::min(e1, e2), std::max(e1, e2)};
+std::vector<std::pair<ExactFT, ExactFT>> DiscontinuityMesher::Impl::outlineRuns(int w, const ExactPoint3& a, const ExactPoint3& b) const {
+  std::vector<ExactFT> ts = outlineChanges(topology, frame, w, a, b);
+  ts.insert(ts.begin(), ExactFT(0));
+  ts.push_back(ExactFT(1));
+  std::vector<std::pair<ExactFT, ExactFT>> runs;
+  for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+    if (!isOutlineVertex(topology, frame, w, lerp(a, b, (ts[i] + ts[i + 1]) / 2))) continue;
+    if (!runs.empty() && runs.back().second == ts[i]) runs.back().second = ts[i + 1];
+    else runs.emplace_back(ts[i], ts[i + 1]);
   }
+  return runs;
+}
 
-  /// VEE lines: seen from a light vertex, two outline edges whose images
-  /// cross. Found by projecting the edges from the vertex onto a plane in
-  /// front of the light (doubles with a margin: candidates only; the EEE
-  /// cast decides exactly).
-  void collectVeeCandidates(int lightId) {
-    const LightFrame& light = lights[lightId];
-    const PolygonPlane plane = polygonPlane(light.vertices);
-    const Vec3 n = plane.normal;
-    const Vec3 u = normalized(cross(n, std::fabs(n.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
-    const Vec3 w = cross(n, u);
-    const double minimumHeight = 1e-9 * scene.size;
-    const int count = static_cast<int>(light.vertices.size());
-    for (int k = 0; k < count; ++k) {
-      const Vec3& v = light.vertices[k];
-      struct Image {
-        int edge;
-        double x0, y0, x1, y1;
-      };
-      std::vector<Image> images;
-      for (int e = 0; e < topology.edgeCount(); ++e) {
-        const TopologyEdge& edge = topology.edges()[e];
-        if (edge.polygons.empty() || light.polygonInPlane[edge.polygons.front()]) continue;
-        Vec3 a = topology.vertices()[edge.v0].position, b = topology.vertices()[edge.v1].position;
-        double ha = dot(n, a - v), hb = dot(n, b - v);
-        if (ha <= minimumHeight && hb <= minimumHeight) continue;
-        if (ha < minimumHeight) { a = a + (b - a) * ((minimumHeight - ha) / (hb - ha)); ha = minimumHeight; }
-        if (hb < minimumHeight) { b = b + (a - b) * ((minimumHeight - hb) / (ha - hb)); hb = minimumHeight; }
-        if (!planeTangentAtEdge(topology, frame, e, v)) continue;
-        const Vec3 pa = (a - v) / ha, pb = (b - v) / hb;
-        images.push_back({e, dot(pa, u), dot(pa, w), dot(pb, u), dot(pb, w)});
-      }
-      std::sort(images.begin(), images.end(),
-                [](const Image& a, const Image& b) { return std::min(a.x0, a.x1) < std::min(b.x0, b.x1); });
-      auto orient = [](double ax, double ay, double bx, double by, double cx, double cy) {
-        return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
-      };
-      for (std::size_t i = 0; i < images.size(); ++i) {
-        const Image& a = images[i];
-        const double aHi = std::max(a.x0, a.x1);
-        const double scale = 1e-9 * (1 + std::fabs(a.x0) + std::fabs(a.y0) + std::fabs(a.x1) + std::fabs(a.y1));
-        for (std::size_t j = i + 1; j < images.size() && std::min(images[j].x0, images[j].x1) <= aHi + scale; ++j) {
-          const Image& b = images[j];
-          if (std::max(a.y0, a.y1) + scale < std::min(b.y0, b.y1) || std::max(b.y0, b.y1) + scale < std::min(a.y0, a.y1))
-            continue;
-          const double o1 = orient(a.x0, a.y0, a.x1, a.y1, b.x0, b.y0), o2 = orient(a.x0, a.y0, a.x1, a.y1, b.x1, b.y1);
-          const double o3 = orient(b.x0, b.y0, b.x1, b.y1, a.x0, a.y0), o4 = orient(b.x0, b.y0, b.x1, b.y1, a.x1, a.y1);
-          const double margin = scale * scale + 1e-12;
-          if ((o1 > margin && o2 > margin) || (o1 < -margin && o2 < -margin)) continue;
-          if ((o3 > margin && o4 > margin) || (o3 < -margin && o4 < -margin)) continue;
-          if (topology.edges()[a.edge].object == topology.edges()[b.edge].object &&
-              sharesVertex(a.edge, b.edge))
-            continue;  // adjacent edges meet at their vertex: an EV event, not EEE
-          eeeCandidates.insert(eeeKey(lightId, k, a.edge, b.edge));
-          eeeCandidates.insert(eeeKey(lightId, (k + count - 1) % count, a.edge, b.edge));
-        }
-      }
-    }
-  }
-
-  bool sharesVertex(int e1, int e2) const {
-    const TopologyEdge &a = topology.edges()[e1], &b = topology.edges()[e2];
-    return a.v0 == b.v0 || a.v0 == b.v1 || a.v1 == b.v0 || a.v1 == b.v1;
-  }
-
-  /// Where along the light edge the family can change: the line passes an
-  /// end of E1 or E2, or the light point crosses a plane of their faces.
-  std::vector<ExactFT> eeeBreaks(const ExactPoint3& l0, const ExactPoint3& l1, int e1, int e2) const {
-    std::vector<ExactFT> ts;
-    auto crossing = [&](const ExactPlane3& plane) {
-      if (plane.is_degenerate()) return;
-      const ExactFT f0 = plane.a() * l0.x() + plane.b() * l0.y() + plane.c() * l0.z() + plane.d();
-      const ExactFT f1 = plane.a() * l1.x() + plane.b() * l1.y() + plane.c() * l1.z() + plane.d();
-      if (CGAL::sign(f0) * CGAL::sign(f1) == CGAL::NEGATIVE) ts.push_back(f0 / (f0 - f1));
-    };
-    const TopologyEdge &a = topology.edges()[e1], &b = topology.edges()[e2];
-    auto position = [&](int v) { return toExact(topology.vertices()[v].position); };
-    for (int v : {a.v0, a.v1}) crossing(ExactPlane3(position(v), position(b.v0), position(b.v1)));
-    for (int v : {b.v0, b.v1}) crossing(ExactPlane3(position(v), position(a.v0), position(a.v1)));
-    for (int e : {e1, e2})
-      for (int polygonId : topology.edges()[e].polygons) {
-        const auto& q = frame.polygons[polygonId].vertices;
-        for (std::size_t i = 0; i + 2 < q.size() + 2 && i < q.size(); ++i) {
-          const ExactPlane3 plane(toExact(q[i]), toExact(q[(i + 1) % q.size()]), toExact(q[(i + 2) % q.size()]));
-          if (!plane.is_degenerate()) { crossing(plane); break; }
-        }
-      }
-    std::sort(ts.begin(), ts.end());
-    ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
-    return ts;
-  }
-
-  void castEeeSurfaces(int lightId) {
-    const LightFrame& light = lights[lightId];
-    const int n = static_cast<int>(light.exactVertices.size());
-    EeeCastOptions eeeOptions;
-    eeeOptions.chordTolerance = 1e-6 * scene.size;
-    for (const auto& key : eeeCandidates) {
-      if (key[0] != lightId) continue;
-      const int k = key[1], e1 = key[2], e2 = key[3];
-      const ExactPoint3& l0 = light.exactVertices[k];
-      const ExactPoint3& l1 = light.exactVertices[(k + 1) % n];
-      const TopologyEdge &edge1 = topology.edges()[e1], &edge2 = topology.edges()[e2];
-      EeeFamily family{l0, l1, toExact(topology.vertices()[edge1.v0].position),
-                       toExact(topology.vertices()[edge1.v1].position), toExact(topology.vertices()[edge2.v0].position),
-                       toExact(topology.vertices()[edge2.v1].position)};
-      std::vector<ExactFT> ts = eeeBreaks(l0, l1, e1, e2);
-      ts.insert(ts.begin(), ExactFT(0));
-      ts.push_back(ExactFT(1));
-      std::vector<std::pair<ExactFT, ExactFT>> intervals;
-      for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
-        const ExactFT mid = (ts[i] + ts[i + 1]) / 2;
-        const auto line = eeeLineAt(family, light.chart.plane(), mid);
-        if (!line || !eeeLineValid(*line)) continue;
-        const ExactPoint3 eye = lerp(l0, l1, mid);
-        if (!planeTangentAtEdge(topology, frame, e1, eye) || !planeTangentAtEdge(topology, frame, e2, eye)) continue;
-        if (!intervals.empty() && intervals.back().second == ts[i]) intervals.back().second = ts[i + 1];
-        else intervals.emplace_back(ts[i], ts[i + 1]);
-      }
-      if (intervals.empty()) continue;
-      // Blockers: the box of the light edge, both edges and the lines' far ends.
-      Box3 region;
-      std::vector<Vec3> lightEnds{toVec3(l0), toVec3(l1)};
-      std::vector<Vec3> ends{toVec3(family.a1), toVec3(family.b1), toVec3(family.a2), toVec3(family.b2)};
-      for (const Vec3& p : lightEnds) region.add(p);
-      for (const Vec3& e : ends) {
-        region.add(e);
-        for (const Vec3& p : lightEnds) region.add(farAlong(p, e, reach));
-      }
-      const std::vector<int> voxels = voxelsOfBox(region);
-      std::vector<const ExactTriangle*> blockers;
-      // The generators' own faces only touch the lines (they are outline edges
-      // over these intervals); a convex face cannot reach the line elsewhere.
-      auto adjacentConvex = [&](int polygonId) {
-        for (int e : {e1, e2})
-          for (int face : topology.edges()[e].polygons)
-            if (face == polygonId && polygonConvex[polygonId]) return true;
-        return false;
-      };
-      for (int polygonId : grid.polygonsNear(voxels)) {
-        if (light.polygonInPlane[polygonId] || adjacentConvex(polygonId)) continue;
-        for (const ExactTriangle& t : triangles[polygonId]) blockers.push_back(&t);
-      }
-      ++stats.surfacesCast;
-      std::vector<ReceiverPiece> pieces = castEee(family, light.chart.plane(), intervals, blockers, eeeOptions);
-      if (pieces.empty()) continue;
-      DiscontinuitySurface surface;
-      surface.id = static_cast<int>(surfaces.size());
-      surface.type = EventType::EeeLightEdge;
-      surface.lightId = lightId;
-      surface.generators.lightEdge = k;
-      surface.generators.edges = {e1, e2};
-      surface.dynamic = isDynamic(edge1.object) || isDynamic(edge2.object);
-      surface.pieces = std::move(pieces);
-      grid.addSurface(voxels, surface.id);
-      ++stats.surfacesByType[static_cast<int>(surface.type)];
-      addPieces(surface);
-      surfaces.push_back(std::move(surface));
-    }
-  }
-
-  /// A convex polygon whose vertices are exactly coplanar: the only faces
-  /// that can lie exactly in a pencil's plane.
-  static bool exactlyPlanarConvex(const std::vector<ExactPoint3>& q) {
-    const std::size_t n = q.size();
-    if (n < 3 || CGAL::collinear(q[0], q[1], q[2])) return false;
-    for (std::size_t i = 3; i < n; ++i)
-      if (CGAL::orientation(q[0], q[1], q[2], q[i]) != CGAL::COPLANAR) return false;
-    const PlaneChart chart(affineOf(ExactPlane3(q[0], q[1], q[2])));
-    CGAL::Orientation turn = CGAL::COLLINEAR;
-    for (std::size_t i = 0; i < n; ++i) {
-      const CGAL::Orientation o = CGAL::orientation(chart.toChart(q[i]), chart.toChart(q[(i + 1) % n]),
-                                                    chart.toChart(q[(i + 2) % n]));
-      if (o == CGAL::COLLINEAR) continue;
-      if (turn != CGAL::COLLINEAR && o != turn) return false;
-      turn = o;
-    }
-    return turn != CGAL::COLLINEAR;
-  }
-
-  /// Lines in the plane of face F through a light point on that plane: seen
-  /// from a receiver point crossing F's plane, F turns from front to back and
-  /// the outline swaps F's edges where the light meets them. (EEE with a light
-  /// edge and two edges of one face, or EV at a light vertex in F's plane.)
-  void castFacePlaneSurfaces(int lightId) {
-    const LightFrame& light = lights[lightId];
-    const int n = static_cast<int>(light.vertices.size());
-    for (const ScenePolygon& polygon : frame.polygons) {
-      if (light.polygonInPlane[polygon.id]) continue;
-      std::vector<ExactPoint3> face;
-      for (const Vec3& v : polygon.vertices) face.push_back(toExact(v));
-      if (!exactlyPlanarConvex(face)) continue;
-      const ExactPlane3 plane(face[0], face[1], face[2]);
-      const ExactAffine f = affineOf(plane);
-      std::vector<ExactFT> side;
-      for (const ExactPoint3& v : light.exactVertices) side.push_back(f(v));
-      bool anyPositive = false, anyNegative = false;
-      for (const ExactFT& value : side) {
-        anyPositive = anyPositive || CGAL::sign(value) == CGAL::POSITIVE;
-        anyNegative = anyNegative || CGAL::sign(value) == CGAL::NEGATIVE;
-      }
-      bool anyZero = false;
-      for (const ExactFT& value : side) anyZero = anyZero || CGAL::sign(value) == CGAL::ZERO;
-      if (!anyZero && (!anyPositive || !anyNegative)) continue;  // the plane misses the light
-      bool inFront = true;  // only faces wholly in front of the light see it edge-on
-      for (const ExactPoint3& q : face) inFront = inFront && CGAL::sign(light.chart.plane()(q)) == CGAL::POSITIVE;
-      if (!inFront) continue;
-      std::vector<ExactPoint3> chordEnds;  // where the face's plane meets the light's boundary
-      for (int k = 0; k < n; ++k) {
-        const int k1 = (k + 1) % n;
-        const CGAL::Sign s0 = CGAL::sign(side[k]), s1 = CGAL::sign(side[k1]);
-        ExactPoint3 apex;
+void DiscontinuityMesher::Impl::castLightEdgeSurfaces(int lightId) {
+  const LightFrame& light = lights[lightId];
+  const int n = static_cast<int>(light.vertices.size());
+  for (int k = 0; k < n; ++k) {
+    const ExactPoint3& e0 = light.exactVertices[k];
+    const ExactPoint3& e1 = light.exactVertices[(k + 1) % n];
+    for (int w = 0; w < topology.vertexCount(); ++w) {
+      const TopologyVertex& vertex = topology.vertices()[w];
+      if (vertex.polygons.empty() || !scope.wants(vertex.object)) continue;
+      const ExactPoint3 pw = toExact(vertex.position);
+      if (CGAL::sign(light.chart.plane()(pw)) != CGAL::POSITIVE) continue;
+      if (CGAL::collinear(e0, e1, pw)) continue;
+      for (const auto& [from, to] : outlineRuns(w, e0, e1)) {
         DiscontinuitySurface surface;
+        surface.type = EventType::EvLightEdge;
         surface.lightId = lightId;
-        if (s0 == CGAL::ZERO) {  // a light vertex in the face's plane
-          apex = light.exactVertices[k];
-          surface.type = EventType::EvLightVertex;
-          surface.generators.lightVertex = k;
-        } else if (s0 * s1 == CGAL::NEGATIVE) {
-          apex = lerp(light.exactVertices[k], light.exactVertices[k1], side[k] / (side[k] - side[k1]));
-          surface.type = EventType::EeeLightEdge;
-          surface.generators.lightEdge = k;
-        } else {
-          continue;
-        }
-        for (int i = 0; i < topology.polygonSize(polygon.id); ++i)
-          surface.generators.edges.push_back(topology.polygonEdge(polygon.id, i));
-        surface.dynamic = isDynamic(polygon.objectIndex);
-        // The face's extreme vertices as seen from the apex bound the pencil.
-        const PlaneChart chart(f);
-        const ExactPoint2 o = chart.toChart(apex);
-        std::size_t right = 0, left = 0;
-        for (std::size_t i = 1; i < face.size(); ++i) {
-          if (CGAL::orientation(o, chart.toChart(face[right]), chart.toChart(face[i])) == CGAL::RIGHT_TURN) right = i;
-          if (CGAL::orientation(o, chart.toChart(face[left]), chart.toChart(face[i])) == CGAL::LEFT_TURN) left = i;
-        }
-        chordEnds.push_back(apex);
-        if (right == left) continue;
+        surface.generators.lightEdge = k;
+        surface.generators.vertices = {w};
         Pencil pencil;
-        pencil.apex = apex;
-        pencil.from = face[right];
-        pencil.to = face[left];
-        pencil.light = Pencil::Light::AtApex;
-        pencil.inPlaneFace = face;
-        const Vec3 a = toVec3(apex), from = toVec3(face[right]), to = toVec3(face[left]);
-        cast(std::move(surface), pencil, {{a, farAlong(a, from, reach), farAlong(a, to, reach)}});
-      }
-      // The lines from the light's chord in this plane through the face fill
-      // the event between the two pencils above: a pencil through each vertex
-      // of the face, over the chord.
-      if (chordEnds.size() < 2 || chordEnds.front() == chordEnds.back()) continue;
-      for (std::size_t i = 0; i < face.size(); ++i) {
-        DiscontinuitySurface surface;
-        surface.lightId = lightId;
-        surface.type = EventType::EeeLightEdge;
-        for (int j = 0; j < topology.polygonSize(polygon.id); ++j)
-          surface.generators.edges.push_back(topology.polygonEdge(polygon.id, j));
-        surface.generators.vertices = {topology.polygonVertex(polygon.id, static_cast<int>(i))};
-        surface.dynamic = isDynamic(polygon.objectIndex);
-        Pencil pencil;
-        pencil.apex = face[i];
-        pencil.from = chordEnds.front();
-        pencil.to = chordEnds.back();
+        pencil.apex = pw;
+        pencil.from = lerp(e0, e1, from);
+        pencil.to = lerp(e0, e1, to);
         pencil.light = Pencil::Light::AtParameter;
-        const Vec3 p = toVec3(face[i]), v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
+        const Vec3 v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
+        const Vec3& p = vertex.position;
         cast(std::move(surface), pencil, {{v0, v1, p}, {p, farAlong(v0, p, reach), farAlong(v1, p, reach)}});
       }
     }
   }
+}
 
-  /// Horizon events (contract: where a receiver's plane cuts a light, the
-  /// cutting line counts as a light edge and its ends as light vertices).
-  /// Seen from x on the receiver the horizon line H is fixed; the
-  /// backprojection changes where an occluder edge's image passes an end of
-  /// H, or two images cross on H. Those critical lines lie in the receiver's
-  /// own plane, through the points q where occluder edges pierce it: a 2D
-  /// visibility problem in that plane, blockers being the occluders' traces.
-  void addHorizonEvents(int lightId) {
-    const LightFrame& light = lights[lightId];
-    const int n = static_cast<int>(light.exactVertices.size());
-    for (const ScenePolygon& receiver : frame.polygons) {
-      const PlaneChart& chart = meshes[receiver.id].chart();
-      const ExactAffine& f = chart.plane();
-      std::vector<ExactFT> side;
-      bool above = false, below = false;
-      for (const ExactPoint3& v : light.exactVertices) {
-        side.push_back(f(v));
-        above = above || CGAL::sign(side.back()) == CGAL::POSITIVE;
-        below = below || CGAL::sign(side.back()) == CGAL::NEGATIVE;
-      }
-      if (!above || !below) continue;
-      std::vector<ExactPoint3> ends;
-      for (int k = 0; k < n; ++k) {
-        const int k1 = (k + 1) % n;
-        if (CGAL::sign(side[k]) == CGAL::ZERO) ends.push_back(light.exactVertices[k]);
-        else if (CGAL::sign(side[k]) * CGAL::sign(side[k1]) == CGAL::NEGATIVE)
-          ends.push_back(lerp(light.exactVertices[k], light.exactVertices[k1], side[k] / (side[k] - side[k1])));
-      }
-      if (ends.size() != 2) continue;
-      const ExactPoint2 h0 = chart.toChart(ends[0]), h1 = chart.toChart(ends[1]);
-      Box3 region = receiver.bounds;
-      region.add(toVec3(ends[0]));
-      region.add(toVec3(ends[1]));
-      struct Pierce {
-        ExactPoint2 q;
-        int edge;
-      };
-      std::vector<Pierce> pierces;
-      std::vector<ExactSegment2> traces;
-      std::set<int> edgesSeen;
-      for (int polygonId : grid.polygonsNear(voxelsOfBox(region))) {
-        if (polygonId == receiver.id || light.polygonInPlane[polygonId]) continue;
-        for (const ExactTriangle& t : triangles[polygonId]) {
-          const ExactFT fa = f(t.a), fb = f(t.b), fc = f(t.c);
-          const std::array<const ExactPoint3*, 3> p{&t.a, &t.b, &t.c};
-          const std::array<const ExactFT*, 3> v{&fa, &fb, &fc};
-          std::vector<ExactPoint2> cut;
-          bool pos = false, neg = false;
-          for (int i = 0; i < 3; ++i) {
-            pos = pos || CGAL::sign(*v[i]) == CGAL::POSITIVE;
-            neg = neg || CGAL::sign(*v[i]) == CGAL::NEGATIVE;
-          }
-          if (!pos || !neg) continue;  // touching only: grazing lines pass
-          for (int i = 0; i < 3; ++i) {
-            const int j = (i + 1) % 3;
-            if (CGAL::sign(*v[i]) == CGAL::ZERO) cut.push_back(chart.toChart(*p[i]));
-            if (CGAL::sign(*v[i]) * CGAL::sign(*v[j]) == CGAL::NEGATIVE)
-              cut.push_back(chart.toChart(lerp(*p[i], *p[j], *v[i] / (*v[i] - *v[j]))));
-          }
-          if (cut.size() == 2 && cut[0] != cut[1]) traces.emplace_back(cut[0], cut[1]);
-        }
-        for (int i = 0; i < topology.polygonSize(polygonId); ++i) {
-          const int e = topology.polygonEdge(polygonId, i);
-          if (!edgesSeen.insert(e).second) continue;
-          const ExactPoint3 a = toExact(topology.vertices()[topology.edges()[e].v0].position);
-          const ExactPoint3 b = toExact(topology.vertices()[topology.edges()[e].v1].position);
-          const ExactFT fa = f(a), fb = f(b);
-          if (CGAL::sign(fa) * CGAL::sign(fb) != CGAL::NEGATIVE) continue;
-          pierces.push_back({chart.toChart(lerp(a, b, fa / (fa - fb))), e});
-        }
-      }
-      // Candidate critical lines: (apex on H, generators in order).
-      struct Candidate {
-        ExactPoint2 apex;
-        std::vector<int> generators;  // indices into pierces, nearest first
-        EventType type;
-      };
-      std::vector<Candidate> candidates;
-      for (std::size_t i = 0; i < pierces.size(); ++i)
-        for (const ExactPoint2& h : {h0, h1}) candidates.push_back({h, {static_cast<int>(i)}, EventType::EvLightVertex});
-      const ExactSegment2 horizon(h0, h1);
-      for (std::size_t i = 0; i < pierces.size(); ++i)
-        for (std::size_t j = i + 1; j < pierces.size(); ++j) {
-          if (pierces[i].q == pierces[j].q || sharesVertex(pierces[i].edge, pierces[j].edge)) continue;
-          const auto meeting = CGAL::intersection(ExactKernel::Line_2(pierces[i].q, pierces[j].q), horizon);
-          const ExactPoint2* h = meeting ? boost::get<ExactPoint2>(&*meeting) : nullptr;
-          if (!h || *h == h0 || *h == h1) continue;
-          const bool iFirst = CGAL::has_smaller_distance_to_point(*h, pierces[i].q, pierces[j].q);
-          candidates.push_back({*h, iFirst ? std::vector<int>{int(i), int(j)} : std::vector<int>{int(j), int(i)},
-                                EventType::EeeLightEdge});
-        }
-      for (const Candidate& c : candidates) castHorizonLine(lightId, receiver, chart, c.apex, c.generators, c.type,
-                                                            pierces, traces);
+std::vector<int> DiscontinuityMesher::Impl::voxelsOfBox(const Box3& box) const {
+  const Box3& b = grid.bounds();
+  const auto r = grid.resolution();
+  std::array<int, 3> lo{}, hi{};
+  for (int axis = 0; axis < 3; ++axis) {
+    const double cell = (b.hi[axis] - b.lo[axis]) / r[axis];
+    lo[axis] = std::max(0, static_cast<int>(std::floor((box.lo[axis] - b.lo[axis]) / cell)) - 1);
+    hi[axis] = std::min(r[axis] - 1, static_cast<int>(std::floor((box.hi[axis] - b.lo[axis]) / cell)) + 1);
+    if (lo[axis] > hi[axis]) return {};
+  }
+  std::vector<int> voxels;
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int i = lo[0]; i <= hi[0]; ++i) voxels.push_back(grid.voxelIndex(i, j, k));
+  return voxels;
+}
+
+std::vector<int> DiscontinuityMesher::Impl::edgesNear(const std::vector<int>& voxels) const {
+  std::vector<int> edges;
+  for (int polygonId : grid.polygonsNear(voxels))
+    for (int i = 0; i < topology.polygonSize(polygonId); ++i) edges.push_back(topology.polygonEdge(polygonId, i));
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+std::vector<int> DiscontinuityMesher::Impl::verticesNear(const std::vector<int>& voxels) const {
+  std::vector<int> vertices;
+  for (int polygonId : grid.polygonsNear(voxels))
+    for (int i = 0; i < topology.polygonSize(polygonId); ++i) vertices.push_back(topology.polygonVertex(polygonId, i));
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  return vertices;
+}
+
+// Every line through the light, W and E meets them in the order light, E, W
+// (then E's point lies in the box of the light and W) or light, W, E (W in
+// the box of the light and E). The full build looks for E near each W's box
+// and W near each E's box. An update looks only from the moved features, so
+// it also needs the far side: the features beyond a moved W (or E) seen
+// from the light lie in the box of its shadow frustum. Either way every pair
+// with a line is found; a pair without one casts nothing.
+void DiscontinuityMesher::Impl::castNonEmitterSurfaces(int lightId, std::set<EeeKey>& eee) {
+  const LightFrame& light = lights[lightId];
+  Box3 lightBox;
+  for (const Vec3& v : light.vertices) lightBox.add(v);
+  auto shaftBox = [&](std::initializer_list<Vec3> points) {
+    Box3 box = lightBox;
+    for (const Vec3& p : points) box.add(p);
+    return box;
+  };
+  auto frustumBox = [&](std::initializer_list<Vec3> points) {
+    Box3 box;
+    for (const Vec3& p : points) {
+      box.add(p);
+      for (const Vec3& v : light.vertices) box.add(farAlong(v, p, reach));
+    }
+    return box;
+  };
+  std::set<std::pair<int, int>> pairs;
+  for (int w = 0; w < topology.vertexCount(); ++w) {
+    const TopologyVertex& vertex = topology.vertices()[w];
+    if (vertex.polygons.empty() || !scope.wants(vertex.object)) continue;
+    if (CGAL::sign(light.chart.plane()(toExact(vertex.position))) != CGAL::POSITIVE) continue;
+    for (int e : edgesNear(voxelsOfBox(shaftBox({vertex.position})))) pairs.insert({w, e});
+    if (!scope.everything())
+      for (int e : edgesNear(voxelsOfBox(frustumBox({vertex.position})))) pairs.insert({w, e});
+  }
+  for (int e = 0; e < topology.edgeCount(); ++e) {
+    const TopologyEdge& edge = topology.edges()[e];
+    if (!scope.wants(edge.object)) continue;
+    const Vec3& a = topology.vertices()[edge.v0].position;
+    const Vec3& b = topology.vertices()[edge.v1].position;
+    for (int w : verticesNear(voxelsOfBox(shaftBox({a, b})))) pairs.insert({w, e});
+    if (!scope.everything())
+      for (int w : verticesNear(voxelsOfBox(frustumBox({a, b})))) pairs.insert({w, e});
+  }
+  for (const auto& [w, e] : pairs) castNonEmitter(lightId, w, e, eee);
+}
+
+void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::set<EeeKey>& eee) {
+  const LightFrame& light = lights[lightId];
+  const TopologyEdge& edge = topology.edges()[e];
+  if (edge.v0 == w || edge.v1 == w) return;
+  const TopologyVertex& vertex = topology.vertices()[w];
+  if (vertex.polygons.empty() || edge.polygons.empty()) return;
+  if (light.polygonInPlane[vertex.polygons.front()] || light.polygonInPlane[edge.polygons.front()]) return;
+  const ExactPoint3 pw = toExact(vertex.position);
+  ExactPoint3 a = toExact(topology.vertices()[edge.v0].position), b = toExact(topology.vertices()[edge.v1].position);
+  if (CGAL::sign(light.chart.plane()(pw)) != CGAL::POSITIVE) return;
+  const ExactFT fa = light.chart.plane()(a), fb = light.chart.plane()(b);
+  if (CGAL::sign(fa) != CGAL::POSITIVE && CGAL::sign(fb) != CGAL::POSITIVE) return;
+  if (CGAL::collinear(pw, a, b)) return;
+  // The plane must cut the light: light vertices strictly on both sides.
+  const ExactPlane3 plane(pw, a, b);
+  bool above = false, below = false;
+  for (const ExactPoint3& v : light.exactVertices) {
+    const CGAL::Oriented_side side = plane.oriented_side(v);
+    above = above || side == CGAL::ON_POSITIVE_SIDE;
+    below = below || side == CGAL::ON_NEGATIVE_SIDE;
+  }
+  if (!above || !below) return;
+  clipToFront(a, b, fa, fb);
+  // Lines of the plane through W and a point of E form a double wedge; the
+  // pair has critical lines only if the light's chord in the plane meets it.
+  // Side of X about the lines W–a and W–b; X is in the wedge when they differ
+  // (or vanish); outside, both name the same half of the complement.
+  const ExactVector3 normal = CGAL::cross_product(a - pw, b - pw);
+  auto sideOf = [&](const ExactPoint3& from, const ExactPoint3& x) {
+    return CGAL::sign(CGAL::cross_product(from - pw, x - pw) * normal);
+  };
+  auto inWedge = [&](const ExactPoint3& x) { return sideOf(a, x) * sideOf(b, x) != CGAL::POSITIVE; };
+  const int n = static_cast<int>(light.exactVertices.size());
+  std::vector<ExactPoint3> chord;
+  bool lineExists = false;
+  for (int k = 0; k < n; ++k) {
+    const ExactPoint3& l0 = light.exactVertices[k];
+    const ExactPoint3& l1 = light.exactVertices[(k + 1) % n];
+    const ExactFT s0 = plane.a() * l0.x() + plane.b() * l0.y() + plane.c() * l0.z() + plane.d();
+    const ExactFT s1 = plane.a() * l1.x() + plane.b() * l1.y() + plane.c() * l1.z() + plane.d();
+    if (CGAL::sign(s0) == CGAL::ZERO) chord.push_back(l0);
+    if (CGAL::sign(s0) * CGAL::sign(s1) != CGAL::NEGATIVE) continue;
+    const ExactPoint3 cut = lerp(l0, l1, s0 / (s0 - s1));
+    chord.push_back(cut);
+    // An EEV line (light edge k, W, E) bounds the EEE families of light
+    // edge k with an edge at W and E.
+    if (inWedge(cut)) {
+      lineExists = true;
+      for (int e1 : vertex.edges) eee.insert(eeeKey(lightId, k, e1, e));
     }
   }
-
-  template <class Pierces>
-  void castHorizonLine(int lightId, const ScenePolygon& receiver, const PlaneChart& chart, const ExactPoint2& apex,
-                       const std::vector<int>& generators, EventType type, const Pierces& pierces,
-                       const std::vector<ExactSegment2>& traces) {
-    const ExactPoint3 eye = chart.lift(apex);
-    for (int g : generators)
-      if (!planeTangentAtEdge(topology, frame, pierces[g].edge, eye)) return;
-    const ExactPoint2& last = pierces[generators.back()].q;
-    if (apex == last) return;
-    // Positions s along apex + s (last − apex); generators sit at their own s.
-    const ExactKernel::Vector_2 d = last - apex;
-    auto positionOf = [&](const ExactPoint2& p) { return ((p - apex) * d) / (d * d); };
-    std::vector<ExactFT> generatorPositions;
-    for (int g : generators) generatorPositions.push_back(positionOf(pierces[g].q));
-    const ExactKernel::Line_2 line(apex, last);
-    std::optional<ExactFT> end;
-    for (const ExactSegment2& trace : traces) {
-      const auto meeting = CGAL::intersection(line, trace);
-      const ExactPoint2* p = meeting ? boost::get<ExactPoint2>(&*meeting) : nullptr;
-      if (!p) continue;  // misses, or runs along the line: grazing
-      const ExactFT s = positionOf(*p);
-      if (std::find(generatorPositions.begin(), generatorPositions.end(), s) != generatorPositions.end()) continue;
-      if (CGAL::sign(s) == CGAL::POSITIVE && s < 1) return;  // blocked between the light and the generators
-      if (s > 1 && (!end || s < *end)) end = s;
-    }
-    // Beyond the last generator up to the first trace, or far past the receiver.
-    const ExactFT reachFactor = end ? *end : ExactFT(1 + 4 * receiver.bounds.diagonal() / std::sqrt(CGAL::to_double(d * d)));
-    const ExactPoint2 stop = apex + d * reachFactor;
+  for (const ExactPoint3& x : chord) lineExists = lineExists || inWedge(x);
+  if (!lineExists && chord.size() >= 2) {
+    const CGAL::Sign s0 = sideOf(a, chord.front()), s1 = sideOf(a, chord.back());
+    lineExists = s0 != s1;  // the chord passes from one half of the complement to the other
+  }
+  if (!lineExists) return;
+  if (!planeTangentAtEdge(topology, frame, e, vertex.position)) return;
+  // W must be an outline corner seen along the line: split E where that can change.
+  for (const auto& [from, to] : outlineRuns(w, a, b)) {
     DiscontinuitySurface surface;
-    surface.id = static_cast<int>(surfaces.size());
-    surface.type = type;
+    surface.type = EventType::EvNonEmitter;
     surface.lightId = lightId;
-    for (int g : generators) surface.generators.edges.push_back(pierces[g].edge);
-    surface.dynamic = isDynamic(receiver.objectIndex);
-    for (int e : surface.generators.edges) surface.dynamic = surface.dynamic || isDynamic(topology.edges()[e].object);
-    surface.pieces.push_back({receiver.id, chart.lift(last), chart.lift(stop)});
-    pending[receiver.id].push_back({last, stop, {surface.id, surface.type, surface.lightId}});
-    ++stats.surfacesByType[static_cast<int>(surface.type)];
-    surfaces.push_back(std::move(surface));
+    surface.generators.vertices = {w};
+    surface.generators.edges = {e};
+    Pencil pencil;
+    pencil.apex = pw;
+    pencil.from = lerp(a, b, from);
+    pencil.to = lerp(a, b, to);
+    pencil.light = Pencil::Light::Crossing;
+    pencil.lightPolygon = light.exactVertices;
+    const Vec3 p = vertex.position, start = toVec3(pencil.from), end = toVec3(pencil.to);
+    // Both nappes: towards and away from E, to the scene's end.
+    cast(std::move(surface), pencil,
+         {{p, farAlong(p, start, reach), farAlong(p, end, reach)},
+          {p, farAlong(p, p + (p - start), reach), farAlong(p, p + (p - end), reach)}});
   }
+}
 
-  /// Where a light's plane cuts a receiver: beyond that line the receiver is
-  /// behind the emitter and gets nothing from it (the whole light edge-on).
-  void addLightPlaneTraces(int lightId) {
-    const LightFrame& light = lights[lightId];
-    const ExactAffine& f = light.chart.plane();
-    for (const ScenePolygon& receiver : frame.polygons) {
-      const std::size_t n = receiver.vertices.size();
-      std::vector<ExactPoint3> crossings;
-      bool above = false, below = false;
-      for (std::size_t i = 0; i < n; ++i) {
-        const ExactPoint3 a = toExact(receiver.vertices[i]), b = toExact(receiver.vertices[(i + 1) % n]);
-        const ExactFT fa = f(a), fb = f(b);
-        above = above || CGAL::sign(fa) == CGAL::POSITIVE;
-        below = below || CGAL::sign(fa) == CGAL::NEGATIVE;
-        if (CGAL::sign(fa) == CGAL::ZERO) crossings.push_back(a);
-        else if (CGAL::sign(fa) * CGAL::sign(fb) == CGAL::NEGATIVE) crossings.push_back(lerp(a, b, fa / (fa - fb)));
+EeeKey DiscontinuityMesher::Impl::eeeKey(int light, int lightEdge, int e1, int e2) {
+  return {light, lightEdge, std::min(e1, e2), std::max(e1, e2)};
+}
+
+void DiscontinuityMesher::Impl::collectVeeCandidates(int lightId, std::set<EeeKey>& eee) {
+  const LightFrame& light = lights[lightId];
+  const PolygonPlane plane = polygonPlane(light.vertices);
+  const Vec3 n = plane.normal;
+  const Vec3 u = normalized(cross(n, std::fabs(n.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
+  const Vec3 w = cross(n, u);
+  const double minimumHeight = 1e-9 * scene.size;
+  const int count = static_cast<int>(light.vertices.size());
+  for (int k = 0; k < count; ++k) {
+    const Vec3& v = light.vertices[k];
+    struct Image {
+      int edge;
+      double x0, y0, x1, y1;
+    };
+    std::vector<Image> images;
+    for (int e = 0; e < topology.edgeCount(); ++e) {
+      const TopologyEdge& edge = topology.edges()[e];
+      if (edge.polygons.empty() || light.polygonInPlane[edge.polygons.front()]) continue;
+      Vec3 a = topology.vertices()[edge.v0].position, b = topology.vertices()[edge.v1].position;
+      double ha = dot(n, a - v), hb = dot(n, b - v);
+      if (ha <= minimumHeight && hb <= minimumHeight) continue;
+      if (ha < minimumHeight) { a = a + (b - a) * ((minimumHeight - ha) / (hb - ha)); ha = minimumHeight; }
+      if (hb < minimumHeight) { b = b + (a - b) * ((minimumHeight - hb) / (ha - hb)); hb = minimumHeight; }
+      if (!planeTangentAtEdge(topology, frame, e, v)) continue;
+      const Vec3 pa = (a - v) / ha, pb = (b - v) / hb;
+      images.push_back({e, dot(pa, u), dot(pa, w), dot(pb, u), dot(pb, w)});
+    }
+    std::sort(images.begin(), images.end(),
+              [](const Image& a, const Image& b) { return std::min(a.x0, a.x1) < std::min(b.x0, b.x1); });
+    auto orient = [](double ax, double ay, double bx, double by, double cx, double cy) {
+      return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+    };
+    for (std::size_t i = 0; i < images.size(); ++i) {
+      const Image& a = images[i];
+      const double aHi = std::max(a.x0, a.x1);
+      const double scale = 1e-9 * (1 + std::fabs(a.x0) + std::fabs(a.y0) + std::fabs(a.x1) + std::fabs(a.y1));
+      for (std::size_t j = i + 1; j < images.size() && std::min(images[j].x0, images[j].x1) <= aHi + scale; ++j) {
+        const Image& b = images[j];
+        if (!scope.wantsAny({objectOfEdge(a.edge), objectOfEdge(b.edge)})) continue;
+        if (std::max(a.y0, a.y1) + scale < std::min(b.y0, b.y1) || std::max(b.y0, b.y1) + scale < std::min(a.y0, a.y1))
+          continue;
+        const double o1 = orient(a.x0, a.y0, a.x1, a.y1, b.x0, b.y0), o2 = orient(a.x0, a.y0, a.x1, a.y1, b.x1, b.y1);
+        const double o3 = orient(b.x0, b.y0, b.x1, b.y1, a.x0, a.y0), o4 = orient(b.x0, b.y0, b.x1, b.y1, a.x1, a.y1);
+        const double margin = scale * scale + 1e-12;
+        if ((o1 > margin && o2 > margin) || (o1 < -margin && o2 < -margin)) continue;
+        if ((o3 > margin && o4 > margin) || (o3 < -margin && o4 < -margin)) continue;
+        if (topology.edges()[a.edge].object == topology.edges()[b.edge].object &&
+            sharesVertex(a.edge, b.edge))
+          continue;  // adjacent edges meet at their vertex: an EV event, not EEE
+        eee.insert(eeeKey(lightId, k, a.edge, b.edge));
+        eee.insert(eeeKey(lightId, (k + count - 1) % count, a.edge, b.edge));
       }
-      if (!above || !below || crossings.size() < 2) continue;
-      const PlaneChart& chart = meshes[receiver.id].chart();
-      std::vector<ExactPoint2> points;
-      for (const ExactPoint3& q : crossings) points.push_back(chart.toChart(q));
-      const auto [lo, hi] = std::minmax_element(points.begin(), points.end());
-      if (*lo == *hi) continue;
+    }
+  }
+}
+
+bool DiscontinuityMesher::Impl::sharesVertex(int e1, int e2) const {
+  const TopologyEdge &a = topology.edges()[e1], &b = topology.edges()[e2];
+  return a.v0 == b.v0 || a.v0 == b.v1 || a.v1 == b.v0 || a.v1 == b.v1;
+}
+
+std::vector<ExactFT> DiscontinuityMesher::Impl::eeeBreaks(const ExactPoint3& l0, const ExactPoint3& l1, int e1, int e2) const {
+  std::vector<ExactFT> ts;
+  auto crossing = [&](const ExactPlane3& plane) {
+    if (plane.is_degenerate()) return;
+    const ExactFT f0 = plane.a() * l0.x() + plane.b() * l0.y() + plane.c() * l0.z() + plane.d();
+    const ExactFT f1 = plane.a() * l1.x() + plane.b() * l1.y() + plane.c() * l1.z() + plane.d();
+    if (CGAL::sign(f0) * CGAL::sign(f1) == CGAL::NEGATIVE) ts.push_back(f0 / (f0 - f1));
+  };
+  const TopologyEdge &a = topology.edges()[e1], &b = topology.edges()[e2];
+  auto position = [&](int v) { return toExact(topology.vertices()[v].position); };
+  for (int v : {a.v0, a.v1}) crossing(ExactPlane3(position(v), position(b.v0), position(b.v1)));
+  for (int v : {b.v0, b.v1}) crossing(ExactPlane3(position(v), position(a.v0), position(a.v1)));
+  for (int e : {e1, e2})
+    for (int polygonId : topology.edges()[e].polygons) {
+      const auto& q = frame.polygons[polygonId].vertices;
+      for (std::size_t i = 0; i + 2 < q.size() + 2 && i < q.size(); ++i) {
+        const ExactPlane3 plane(toExact(q[i]), toExact(q[(i + 1) % q.size()]), toExact(q[(i + 2) % q.size()]));
+        if (!plane.is_degenerate()) { crossing(plane); break; }
+      }
+    }
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  return ts;
+}
+
+std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::castEeeFamily(const EeeKey& key) {
+  const int lightId = key[0], k = key[1], e1 = key[2], e2 = key[3];
+  const LightFrame& light = lights[lightId];
+  const int n = static_cast<int>(light.exactVertices.size());
+  const ExactPoint3& l0 = light.exactVertices[k];
+  const ExactPoint3& l1 = light.exactVertices[(k + 1) % n];
+  const TopologyEdge &edge1 = topology.edges()[e1], &edge2 = topology.edges()[e2];
+  EeeFamily family{l0, l1, toExact(topology.vertices()[edge1.v0].position),
+                   toExact(topology.vertices()[edge1.v1].position), toExact(topology.vertices()[edge2.v0].position),
+                   toExact(topology.vertices()[edge2.v1].position)};
+  std::vector<ExactFT> ts = eeeBreaks(l0, l1, e1, e2);
+  ts.insert(ts.begin(), ExactFT(0));
+  ts.push_back(ExactFT(1));
+  std::vector<std::pair<ExactFT, ExactFT>> intervals;
+  for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+    const ExactFT mid = (ts[i] + ts[i + 1]) / 2;
+    const auto line = eeeLineAt(family, light.chart.plane(), mid);
+    if (!line || !eeeLineValid(*line)) continue;
+    const ExactPoint3 eye = lerp(l0, l1, mid);
+    if (!planeTangentAtEdge(topology, frame, e1, eye) || !planeTangentAtEdge(topology, frame, e2, eye)) continue;
+    if (!intervals.empty() && intervals.back().second == ts[i]) intervals.back().second = ts[i + 1];
+    else intervals.emplace_back(ts[i], ts[i + 1]);
+  }
+  if (intervals.empty()) return std::nullopt;
+  // Blockers: the box of the light edge, both edges and the lines' far ends.
+  Box3 region;
+  std::vector<Vec3> lightEnds{toVec3(l0), toVec3(l1)};
+  std::vector<Vec3> ends{toVec3(family.a1), toVec3(family.b1), toVec3(family.a2), toVec3(family.b2)};
+  for (const Vec3& p : lightEnds) region.add(p);
+  for (const Vec3& e : ends) {
+    region.add(e);
+    for (const Vec3& p : lightEnds) region.add(farAlong(p, e, reach));
+  }
+  EeeCast result;
+  result.voxels = voxelsOfBox(region);
+  std::vector<const ExactTriangle*> blockers;
+  // The generators' own faces only touch the lines (they are outline edges
+  // over these intervals); a convex face cannot reach the line elsewhere.
+  auto adjacentConvex = [&](int polygonId) {
+    for (int e : {e1, e2})
+      for (int face : topology.edges()[e].polygons)
+        if (face == polygonId && polygonConvex[polygonId]) return true;
+    return false;
+  };
+  for (int polygonId : grid.polygonsNear(result.voxels)) {
+    if (light.polygonInPlane[polygonId] || adjacentConvex(polygonId)) continue;
+    for (const ExactTriangle& t : triangles[polygonId]) blockers.push_back(&t);
+  }
+  EeeCastOptions eeeOptions;
+  eeeOptions.chordTolerance = 1e-6 * scene.size;
+  ++stats.surfacesCast;
+  result.pieces = castEee(family, light.chart.plane(), intervals, blockers, eeeOptions);
+  return result;
+}
+
+void DiscontinuityMesher::Impl::castEeeSurfaces(int lightId, const std::set<EeeKey>& eee) {
+  for (const EeeKey& key : eee) {
+    if (key[0] != lightId) continue;
+    auto cast = castEeeFamily(key);
+    if (!cast) continue;
+    DiscontinuitySurface surface;
+    surface.type = EventType::EeeLightEdge;
+    surface.lightId = lightId;
+    surface.generators.lightEdge = key[1];
+    surface.generators.edges = {key[2], key[3]};
+    surface.pieces = std::move(cast->pieces);
+    registerSurface(std::move(surface), cast->voxels, std::nullopt);
+  }
+}
+
+bool DiscontinuityMesher::Impl::exactlyPlanarConvex(const std::vector<ExactPoint3>& q) {
+  const std::size_t n = q.size();
+  if (n < 3 || CGAL::collinear(q[0], q[1], q[2])) return false;
+  for (std::size_t i = 3; i < n; ++i)
+    if (CGAL::orientation(q[0], q[1], q[2], q[i]) != CGAL::COPLANAR) return false;
+  const PlaneChart chart(affineOf(ExactPlane3(q[0], q[1], q[2])));
+  CGAL::Orientation turn = CGAL::COLLINEAR;
+  for (std::size_t i = 0; i < n; ++i) {
+    const CGAL::Orientation o = CGAL::orientation(chart.toChart(q[i]), chart.toChart(q[(i + 1) % n]),
+                                                  chart.toChart(q[(i + 2) % n]));
+    if (o == CGAL::COLLINEAR) continue;
+    if (turn != CGAL::COLLINEAR && o != turn) return false;
+    turn = o;
+  }
+  return turn != CGAL::COLLINEAR;
+}
+
+void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
+  const LightFrame& light = lights[lightId];
+  const int n = static_cast<int>(light.vertices.size());
+  for (const ScenePolygon& polygon : frame.polygons) {
+    if (light.polygonInPlane[polygon.id] || !scope.wants(polygon.objectIndex)) continue;
+    std::vector<ExactPoint3> face;
+    for (const Vec3& v : polygon.vertices) face.push_back(toExact(v));
+    if (!exactlyPlanarConvex(face)) continue;
+    const ExactPlane3 plane(face[0], face[1], face[2]);
+    const ExactAffine f = affineOf(plane);
+    std::vector<ExactFT> side;
+    for (const ExactPoint3& v : light.exactVertices) side.push_back(f(v));
+    bool anyPositive = false, anyNegative = false;
+    for (const ExactFT& value : side) {
+      anyPositive = anyPositive || CGAL::sign(value) == CGAL::POSITIVE;
+      anyNegative = anyNegative || CGAL::sign(value) == CGAL::NEGATIVE;
+    }
+    bool anyZero = false;
+    for (const ExactFT& value : side) anyZero = anyZero || CGAL::sign(value) == CGAL::ZERO;
+    if (!anyZero && (!anyPositive || !anyNegative)) continue;  // the plane misses the light
+    bool inFront = true;  // only faces wholly in front of the light see it edge-on
+    for (const ExactPoint3& q : face) inFront = inFront && CGAL::sign(light.chart.plane()(q)) == CGAL::POSITIVE;
+    if (!inFront) continue;
+    std::vector<ExactPoint3> chordEnds;  // where the face's plane meets the light's boundary
+    for (int k = 0; k < n; ++k) {
+      const int k1 = (k + 1) % n;
+      const CGAL::Sign s0 = CGAL::sign(side[k]), s1 = CGAL::sign(side[k1]);
+      ExactPoint3 apex;
       DiscontinuitySurface surface;
-      surface.id = static_cast<int>(surfaces.size());
-      surface.type = EventType::EvLightEdge;
       surface.lightId = lightId;
-      surface.dynamic = isDynamic(receiver.objectIndex);
-      surface.pieces.push_back({receiver.id, chart.lift(*lo), chart.lift(*hi)});
-      pending[receiver.id].push_back({*lo, *hi, {surface.id, surface.type, surface.lightId}});
-      ++stats.surfacesByType[static_cast<int>(surface.type)];
-      surfaces.push_back(std::move(surface));
+      if (s0 == CGAL::ZERO) {  // a light vertex in the face's plane
+        apex = light.exactVertices[k];
+        surface.type = EventType::EvLightVertex;
+        surface.generators.lightVertex = k;
+      } else if (s0 * s1 == CGAL::NEGATIVE) {
+        apex = lerp(light.exactVertices[k], light.exactVertices[k1], side[k] / (side[k] - side[k1]));
+        surface.type = EventType::EeeLightEdge;
+        surface.generators.lightEdge = k;
+      } else {
+        continue;
+      }
+      for (int i = 0; i < topology.polygonSize(polygon.id); ++i)
+        surface.generators.edges.push_back(topology.polygonEdge(polygon.id, i));
+      // The face's extreme vertices as seen from the apex bound the pencil.
+      const PlaneChart chart(f);
+      const ExactPoint2 o = chart.toChart(apex);
+      std::size_t right = 0, left = 0;
+      for (std::size_t i = 1; i < face.size(); ++i) {
+        if (CGAL::orientation(o, chart.toChart(face[right]), chart.toChart(face[i])) == CGAL::RIGHT_TURN) right = i;
+        if (CGAL::orientation(o, chart.toChart(face[left]), chart.toChart(face[i])) == CGAL::LEFT_TURN) left = i;
+      }
+      chordEnds.push_back(apex);
+      if (right == left) continue;
+      Pencil pencil;
+      pencil.apex = apex;
+      pencil.from = face[right];
+      pencil.to = face[left];
+      pencil.light = Pencil::Light::AtApex;
+      pencil.inPlaneFace = face;
+      const Vec3 a = toVec3(apex), from = toVec3(face[right]), to = toVec3(face[left]);
+      cast(std::move(surface), pencil, {{a, farAlong(a, from, reach), farAlong(a, to, reach)}});
+    }
+    // The lines from the light's chord in this plane through the face fill
+    // the event between the two pencils above: a pencil through each vertex
+    // of the face, over the chord.
+    if (chordEnds.size() < 2 || chordEnds.front() == chordEnds.back()) continue;
+    for (std::size_t i = 0; i < face.size(); ++i) {
+      DiscontinuitySurface surface;
+      surface.lightId = lightId;
+      surface.type = EventType::EeeLightEdge;
+      for (int j = 0; j < topology.polygonSize(polygon.id); ++j)
+        surface.generators.edges.push_back(topology.polygonEdge(polygon.id, j));
+      surface.generators.vertices = {topology.polygonVertex(polygon.id, static_cast<int>(i))};
+      Pencil pencil;
+      pencil.apex = face[i];
+      pencil.from = chordEnds.front();
+      pencil.to = chordEnds.back();
+      pencil.light = Pencil::Light::AtParameter;
+      const Vec3 p = toVec3(face[i]), v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
+      cast(std::move(surface), pencil, {{v0, v1, p}, {p, farAlong(v0, p, reach), farAlong(v1, p, reach)}});
     }
   }
+}
 
-  /// D0: an occluder edge lying on a receiver, with a face rising to its front.
-  void addContactEdges() {
-    for (const ScenePolygon& receiver : frame.polygons) {
-      const auto& receiverTriangles = triangles[receiver.id];
-      if (receiverTriangles.empty()) continue;
-      const ExactTriangle& plane = receiverTriangles.front();
-      auto onPlane = [&](const Vec3& p) {
-        return CGAL::orientation(plane.a, plane.b, plane.c, toExact(p)) == CGAL::COPLANAR;
-      };
-      std::vector<int> edgesSeen;
-      for (int polygonId : grid.polygonsNear(grid.voxelsOfPolygon(receiver.id))) {
-        if (polygonId == receiver.id) continue;
-        for (int i = 0; i < topology.polygonSize(polygonId); ++i) {
-          const int e = topology.polygonEdge(polygonId, i);
-          const TopologyEdge& edge = topology.edges()[e];
-          const Vec3& a = topology.vertices()[edge.v0].position;
-          const Vec3& b = topology.vertices()[edge.v1].position;
-          if (!onPlane(a) || !onPlane(b)) continue;
-          if (std::find(edgesSeen.begin(), edgesSeen.end(), e) != edgesSeen.end()) continue;
-          bool rises = false;
-          for (int face : edge.polygons) {
-            for (const Vec3& q : frame.polygons[face].vertices)
-              rises = rises || CGAL::orientation(plane.a, plane.b, plane.c, toExact(q)) == CGAL::POSITIVE;
-          }
-          if (!rises) continue;
-          edgesSeen.push_back(e);
-          DiscontinuitySurface surface;
-          surface.id = static_cast<int>(surfaces.size());
-          surface.type = EventType::Contact;
-          surface.generators.edges = {e};
-          surface.dynamic = isDynamic(edge.object) || isDynamic(receiver.objectIndex);
-          surface.pieces.push_back({receiver.id, toExact(a), toExact(b)});
-          addPieces(surface);
-          ++stats.contactEdges;
-          ++stats.surfacesByType[static_cast<int>(EventType::Contact)];
-          surfaces.push_back(std::move(surface));
+std::optional<Box3> DiscontinuityMesher::Impl::horizonRegion(int lightId, const ScenePolygon& receiver) const {
+  const LightFrame& light = lights[lightId];
+  const ExactAffine& f = meshes[receiver.id].chart().plane();
+  Box3 region = receiver.bounds;
+  bool above = false, below = false;
+  const int n = static_cast<int>(light.exactVertices.size());
+  for (int k = 0; k < n; ++k) {
+    const CGAL::Sign s = CGAL::sign(f(light.exactVertices[k]));
+    above = above || s == CGAL::POSITIVE;
+    below = below || s == CGAL::NEGATIVE;
+    region.add(light.vertices[k]);  // the horizon's ends lie on the light
+  }
+  if (!above || !below) return std::nullopt;
+  return region;
+}
+
+std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int lightId, const ScenePolygon& receiver,
+                                                                          std::vector<int>& voxels) const {
+  voxels.clear();
+  const LightFrame& light = lights[lightId];
+  const int n = static_cast<int>(light.exactVertices.size());
+  const std::optional<Box3> region = horizonRegion(lightId, receiver);
+  if (!region) return {};
+  const PlaneChart& chart = meshes[receiver.id].chart();
+  const ExactAffine& f = chart.plane();
+  std::vector<ExactFT> side;
+  for (const ExactPoint3& v : light.exactVertices) side.push_back(f(v));
+  std::vector<ExactPoint3> ends;
+  for (int k = 0; k < n; ++k) {
+    const int k1 = (k + 1) % n;
+    if (CGAL::sign(side[k]) == CGAL::ZERO) ends.push_back(light.exactVertices[k]);
+    else if (CGAL::sign(side[k]) * CGAL::sign(side[k1]) == CGAL::NEGATIVE)
+      ends.push_back(lerp(light.exactVertices[k], light.exactVertices[k1], side[k] / (side[k] - side[k1])));
+  }
+  if (ends.size() != 2) return {};
+  const ExactPoint2 h0 = chart.toChart(ends[0]), h1 = chart.toChart(ends[1]);
+  std::vector<HorizonPierce> pierces;
+  std::vector<ExactSegment2> traces;
+  std::set<int> edgesSeen;
+  voxels = voxelsOfBox(*region);
+  for (int polygonId : grid.polygonsNear(voxels)) {
+    if (polygonId == receiver.id || light.polygonInPlane[polygonId]) continue;
+    for (const ExactTriangle& t : triangles[polygonId]) {
+      const ExactFT fa = f(t.a), fb = f(t.b), fc = f(t.c);
+      const std::array<const ExactPoint3*, 3> p{&t.a, &t.b, &t.c};
+      const std::array<const ExactFT*, 3> v{&fa, &fb, &fc};
+      std::vector<ExactPoint2> cut;
+      bool pos = false, neg = false;
+      for (int i = 0; i < 3; ++i) {
+        pos = pos || CGAL::sign(*v[i]) == CGAL::POSITIVE;
+        neg = neg || CGAL::sign(*v[i]) == CGAL::NEGATIVE;
+      }
+      if (!pos || !neg) continue;  // touching only: grazing lines pass
+      for (int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3;
+        if (CGAL::sign(*v[i]) == CGAL::ZERO) cut.push_back(chart.toChart(*p[i]));
+        if (CGAL::sign(*v[i]) * CGAL::sign(*v[j]) == CGAL::NEGATIVE)
+          cut.push_back(chart.toChart(lerp(*p[i], *p[j], *v[i] / (*v[i] - *v[j]))));
+      }
+      if (cut.size() == 2 && cut[0] != cut[1]) traces.emplace_back(cut[0], cut[1]);
+    }
+    for (int i = 0; i < topology.polygonSize(polygonId); ++i) {
+      const int e = topology.polygonEdge(polygonId, i);
+      if (!edgesSeen.insert(e).second) continue;
+      const ExactPoint3 a = toExact(topology.vertices()[topology.edges()[e].v0].position);
+      const ExactPoint3 b = toExact(topology.vertices()[topology.edges()[e].v1].position);
+      const ExactFT fa = f(a), fb = f(b);
+      if (CGAL::sign(fa) * CGAL::sign(fb) != CGAL::NEGATIVE) continue;
+      pierces.push_back({chart.toChart(lerp(a, b, fa / (fa - fb))), e});
+    }
+  }
+  // Candidate critical lines: (apex on H, generators in order).
+  struct Candidate {
+    ExactPoint2 apex;
+    std::vector<int> generators;  // indices into pierces, nearest first
+    EventType type;
+  };
+  std::vector<Candidate> candidates;
+  for (std::size_t i = 0; i < pierces.size(); ++i)
+    for (const ExactPoint2& h : {h0, h1}) candidates.push_back({h, {static_cast<int>(i)}, EventType::EvLightVertex});
+  const ExactSegment2 horizon(h0, h1);
+  for (std::size_t i = 0; i < pierces.size(); ++i)
+    for (std::size_t j = i + 1; j < pierces.size(); ++j) {
+      if (pierces[i].q == pierces[j].q || sharesVertex(pierces[i].edge, pierces[j].edge)) continue;
+      const auto meeting = CGAL::intersection(ExactKernel::Line_2(pierces[i].q, pierces[j].q), horizon);
+      const ExactPoint2* h = meeting ? boost::get<ExactPoint2>(&*meeting) : nullptr;
+      if (!h || *h == h0 || *h == h1) continue;
+      const bool iFirst = CGAL::has_smaller_distance_to_point(*h, pierces[i].q, pierces[j].q);
+      candidates.push_back({*h, iFirst ? std::vector<int>{int(i), int(j)} : std::vector<int>{int(j), int(i)},
+                            EventType::EeeLightEdge});
+    }
+  std::vector<DiscontinuitySurface> lines;
+  for (const Candidate& c : candidates)
+    if (auto line = horizonLine(lightId, receiver, chart, c.apex, c.generators, c.type, pierces, traces))
+      lines.push_back(std::move(*line));
+  return lines;
+}
+
+std::optional<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLine(
+    int lightId, const ScenePolygon& receiver, const PlaneChart& chart, const ExactPoint2& apex,
+    const std::vector<int>& generators, EventType type, const std::vector<HorizonPierce>& pierces,
+    const std::vector<ExactSegment2>& traces) const {
+  const ExactPoint3 eye = chart.lift(apex);
+  for (int g : generators)
+    if (!planeTangentAtEdge(topology, frame, pierces[g].edge, eye)) return std::nullopt;
+  const ExactPoint2& last = pierces[generators.back()].q;
+  if (apex == last) return std::nullopt;
+  // Positions s along apex + s (last − apex); generators sit at their own s.
+  const ExactKernel::Vector_2 d = last - apex;
+  auto positionOf = [&](const ExactPoint2& p) { return ((p - apex) * d) / (d * d); };
+  std::vector<ExactFT> generatorPositions;
+  for (int g : generators) generatorPositions.push_back(positionOf(pierces[g].q));
+  const ExactKernel::Line_2 line(apex, last);
+  std::optional<ExactFT> end;
+  for (const ExactSegment2& trace : traces) {
+    const auto meeting = CGAL::intersection(line, trace);
+    const ExactPoint2* p = meeting ? boost::get<ExactPoint2>(&*meeting) : nullptr;
+    if (!p) continue;  // misses, or runs along the line: grazing
+    const ExactFT s = positionOf(*p);
+    if (std::find(generatorPositions.begin(), generatorPositions.end(), s) != generatorPositions.end()) continue;
+    if (CGAL::sign(s) == CGAL::POSITIVE && s < 1) return std::nullopt;  // blocked between the light and the generators
+    if (s > 1 && (!end || s < *end)) end = s;
+  }
+  // Beyond the last generator up to the first trace, or far past the receiver.
+  const ExactFT reachFactor =
+      end ? *end : ExactFT(1 + 4 * receiver.bounds.diagonal() / std::sqrt(CGAL::to_double(d * d)));
+  const ExactPoint2 stop = apex + d * reachFactor;
+  DiscontinuitySurface surface;
+  surface.type = type;
+  surface.lightId = lightId;
+  surface.receiverPlane = receiver.id;
+  for (int g : generators) surface.generators.edges.push_back(pierces[g].edge);
+  surface.pieces.push_back({receiver.id, chart.lift(last), chart.lift(stop)});
+  return surface;
+}
+
+void DiscontinuityMesher::Impl::addHorizonEvents(int lightId) {
+  std::vector<int> voxels;
+  for (const ScenePolygon& receiver : frame.polygons)
+    for (DiscontinuitySurface& line : horizonLines(lightId, receiver, voxels))
+      registerSurface(std::move(line), voxels, std::nullopt);
+}
+
+void DiscontinuityMesher::Impl::addLightPlaneTraces(int lightId) {
+  const LightFrame& light = lights[lightId];
+  const ExactAffine& f = light.chart.plane();
+  for (const ScenePolygon& receiver : frame.polygons) {
+    if (!scope.wants(receiver.objectIndex)) continue;
+    const std::size_t n = receiver.vertices.size();
+    std::vector<ExactPoint3> crossings;
+    bool above = false, below = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const ExactPoint3 a = toExact(receiver.vertices[i]), b = toExact(receiver.vertices[(i + 1) % n]);
+      const ExactFT fa = f(a), fb = f(b);
+      above = above || CGAL::sign(fa) == CGAL::POSITIVE;
+      below = below || CGAL::sign(fa) == CGAL::NEGATIVE;
+      if (CGAL::sign(fa) == CGAL::ZERO) crossings.push_back(a);
+      else if (CGAL::sign(fa) * CGAL::sign(fb) == CGAL::NEGATIVE) crossings.push_back(lerp(a, b, fa / (fa - fb)));
+    }
+    if (!above || !below || crossings.size() < 2) continue;
+    const PlaneChart& chart = meshes[receiver.id].chart();
+    std::vector<ExactPoint2> points;
+    for (const ExactPoint3& q : crossings) points.push_back(chart.toChart(q));
+    const auto [lo, hi] = std::minmax_element(points.begin(), points.end());
+    if (*lo == *hi) continue;
+    DiscontinuitySurface surface;
+    surface.type = EventType::EvLightEdge;
+    surface.lightId = lightId;
+    surface.receiverPlane = receiver.id;
+    surface.pieces.push_back({receiver.id, chart.lift(*lo), chart.lift(*hi)});
+    registerSurface(std::move(surface), grid.voxelsOfPolygon(receiver.id), std::nullopt);
+  }
+}
+
+void DiscontinuityMesher::Impl::addContactEdges() {
+  // An update looks only at receivers near a moved object's polygons.
+  std::vector<int> receivers;
+  if (scope.everything()) {
+    for (const ScenePolygon& receiver : frame.polygons) receivers.push_back(receiver.id);
+  } else {
+    std::vector<int> voxels;
+    for (const ScenePolygon& polygon : frame.polygons)
+      if (scope.wants(polygon.objectIndex)) {
+        const auto& v = grid.voxelsOfPolygon(polygon.id);
+        voxels.insert(voxels.end(), v.begin(), v.end());
+      }
+    std::sort(voxels.begin(), voxels.end());
+    voxels.erase(std::unique(voxels.begin(), voxels.end()), voxels.end());
+    receivers = grid.polygonsNear(voxels);
+  }
+  for (int receiverId : receivers) {
+    const ScenePolygon& receiver = frame.polygons[receiverId];
+    const auto& receiverTriangles = triangles[receiver.id];
+    if (receiverTriangles.empty()) continue;
+    const ExactTriangle& plane = receiverTriangles.front();
+    auto onPlane = [&](const Vec3& p) {
+      return CGAL::orientation(plane.a, plane.b, plane.c, toExact(p)) == CGAL::COPLANAR;
+    };
+    std::vector<int> edgesSeen;
+    for (int polygonId : grid.polygonsNear(grid.voxelsOfPolygon(receiver.id))) {
+      if (polygonId == receiver.id) continue;
+      if (!scope.wantsAny({frame.polygons[polygonId].objectIndex, receiver.objectIndex})) continue;
+      for (int i = 0; i < topology.polygonSize(polygonId); ++i) {
+        const int e = topology.polygonEdge(polygonId, i);
+        const TopologyEdge& edge = topology.edges()[e];
+        const Vec3& a = topology.vertices()[edge.v0].position;
+        const Vec3& b = topology.vertices()[edge.v1].position;
+        if (!onPlane(a) || !onPlane(b)) continue;
+        if (std::find(edgesSeen.begin(), edgesSeen.end(), e) != edgesSeen.end()) continue;
+        bool rises = false;
+        for (int face : edge.polygons) {
+          for (const Vec3& q : frame.polygons[face].vertices)
+            rises = rises || CGAL::orientation(plane.a, plane.b, plane.c, toExact(q)) == CGAL::POSITIVE;
         }
+        if (!rises) continue;
+        edgesSeen.push_back(e);
+        DiscontinuitySurface surface;
+        surface.type = EventType::Contact;
+        surface.receiverPlane = receiver.id;
+        surface.generators.edges = {e};
+        surface.pieces.push_back({receiver.id, toExact(a), toExact(b)});
+        registerSurface(std::move(surface), grid.voxelsOfPolygon(receiver.id), std::nullopt);
       }
     }
   }
+}
 
-  void build() {
-    const auto start = std::chrono::steady_clock::now();
-    for (int l = 0; l < static_cast<int>(lights.size()); ++l) {
-      castLightVertexSurfaces(l);
-      castLightEdgeSurfaces(l);
-      castFacePlaneSurfaces(l);
-      castNonEmitterSurfaces(l);
-      collectVeeCandidates(l);
-      castEeeSurfaces(l);
-      addHorizonEvents(l);
-      addLightPlaneTraces(l);
-    }
-    addContactEdges();
-    stats.secondsEnumerateAndCast = secondsSince(start);
-    const auto insertStart = std::chrono::steady_clock::now();
-    for (std::size_t r = 0; r < meshes.size(); ++r) {
-      if (!pending[r].empty()) meshes[r].insertSegments(pending[r]);
-      pending[r].clear();
-    }
-    stats.secondsInsert = secondsSince(insertStart);
+void DiscontinuityMesher::Impl::castAllFamilies() {
+  for (int l = 0; l < static_cast<int>(lights.size()); ++l) {
+    std::set<EeeKey> eee;
+    castLightVertexSurfaces(l);
+    castLightEdgeSurfaces(l);
+    castFacePlaneSurfaces(l);
+    castNonEmitterSurfaces(l, eee);
+    collectVeeCandidates(l, eee);
+    castEeeSurfaces(l, eee);
+    if (scope.everything()) addHorizonEvents(l);  // an update diffs them per receiver
+    addLightPlaneTraces(l);
   }
-};
+  addContactEdges();
+}
+
+void DiscontinuityMesher::Impl::insertPending() {
+  for (std::size_t r = 0; r < meshes.size(); ++r) {
+    if (!pending[r].empty()) meshes[r].insertSegments(pending[r]);
+    pending[r].clear();
+  }
+}
+
+void DiscontinuityMesher::Impl::countSurfaces() {
+  stats.surfacesByType = {};
+  stats.contactEdges = 0;
+  for (const DiscontinuitySurface& surface : surfaces) {
+    if (surface.removed || surface.pieces.empty()) continue;
+    ++stats.surfacesByType[static_cast<int>(surface.type)];
+    if (surface.type == EventType::Contact) ++stats.contactEdges;
+  }
+}
+
+void DiscontinuityMesher::Impl::build() {
+  const auto start = std::chrono::steady_clock::now();
+  scope = CastScope{};
+  castAllFamilies();
+  stats.secondsEnumerateAndCast = secondsSince(start);
+  const auto insertStart = std::chrono::steady_clock::now();
+  insertPending();
+  countSurfaces();
+  stats.secondsInsert = secondsSince(insertStart);
+}
 
 DiscontinuityMesher::DiscontinuityMesher(const Scene& scene, const FrameGeometry& frame, MesherOptions options)
     : impl_(std::make_unique<Impl>(scene, frame, options)) {}
 DiscontinuityMesher::~DiscontinuityMesher() = default;
 void DiscontinuityMesher::build() { impl_->build(); }
+UpdateReport DiscontinuityMesher::update(const FrameGeometry& next) {
+  const auto start = std::chrono::steady_clock::now();
+  UpdateReport report = impl_->update(next);
+  if (report.incremental) return report;
+  // The update could not go incrementally (report.reason): from scratch.
+  const Scene& scene = impl_->scene;
+  const MesherOptions options = impl_->options;
+  impl_ = std::make_unique<Impl>(scene, next, options);
+  impl_->build();
+  report.motionVolumes.clear();
+  report.modifiedRegions.clear();
+  report.editedReceivers.clear();
+  for (const ScenePolygon& polygon : next.polygons) report.editedReceivers.push_back(polygon.id);
+  report.rebuiltReceivers = report.editedReceivers;
+  report.secondsTotal = secondsSince(start);
+  return report;
+}
+const FrameGeometry& DiscontinuityMesher::frame() const { return impl_->frame; }
+void DiscontinuityMesher::clearModifiedFaces() {
+  for (ReceiverMesh& mesh : impl_->meshes) mesh.clearModified();
+}
 const std::vector<DiscontinuitySurface>& DiscontinuityMesher::surfaces() const { return impl_->surfaces; }
 const ReceiverMesh& DiscontinuityMesher::mesh(int polygonId) const { return impl_->meshes.at(polygonId); }
 const std::vector<ReceiverMesh>& DiscontinuityMesher::meshes() const { return impl_->meshes; }

@@ -62,6 +62,9 @@ class DiscontinuityMesher {
   /// scratch for `next` (up to surface and face ids).
   UpdateReport update(const FrameGeometry& next);
   const FrameGeometry& frame() const;
+  /// Clears every receiver mesh's modified flags (once the caller has
+  /// rebuilt the backprojections of the modified faces).
+  void clearModifiedFaces();
 
   /// Every surface ever made, indexed by id; removed ones (an update
   /// replaced them) have `removed` set and no pieces.
@@ -73,6 +76,7 @@ class DiscontinuityMesher {
   const SceneTopology& topology() const;
 
  private:
+  friend class IncrementalUpdate;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,39 +1,105 @@
 #include "meshing/ShadowSolution.h"
 
 #include <chrono>
+#include <limits>
+#include <set>
 #include <map>
 #include <optional>
 
 #include "irradiance/AspectEvaluation.h"
+#include "meshing/MotionVolumeBuilder.h"
 
 namespace penumbra {
 
 struct ShadowSolution::Impl {
   const Scene& scene;
   FrameGeometry frame;
+  MesherOptions options;
   DiscontinuityMesher mesher;
-  ReferenceIrradiance reference;
+  std::unique_ptr<ReferenceIrradiance> reference;
   std::vector<SolvedFace> faces;
   std::map<std::pair<int, int>, std::size_t> faceIndex;  // (polygon, mesh face id) → faces
   double secondsBackprojection = 0.0;
+  UpdateReport lastUpdate;
 
-  Impl(const Scene& s, const FrameGeometry& f, MesherOptions options)
-      : scene(s), frame(f), mesher(s, frame, options), reference(s, frame), options(options) {
+  Impl(const Scene& s, const FrameGeometry& f, MesherOptions o)
+      : scene(s), frame(f), options(o), mesher(s, frame, o),
+        reference(std::make_unique<ReferenceIrradiance>(s, frame)) {
     mesher.build();
     const auto start = std::chrono::steady_clock::now();
-    for (const ReceiverMesh& mesh : mesher.meshes()) {
-      for (const MeshFace& face : mesh.faces()) {
-        SolvedFace solved;
-        solved.polygonId = mesh.polygonId();
-        solved.faceId = face.faceId;
-        const Vec3 seed = toVec3(mesh.chart().lift(face.interiorPoint));
-        for (int l = 0; l < static_cast<int>(scene.lights.size()); ++l)
-          solved.aspects.push_back(reference.visibleRegion(seed, mesh.polygonId(), l));
-        faceIndex[{solved.polygonId, solved.faceId}] = faces.size();
-        faces.push_back(std::move(solved));
-      }
-    }
+    for (const ReceiverMesh& mesh : mesher.meshes())
+      for (const MeshFace& face : mesh.faces()) faces.push_back(solve(mesh, face));
+    reindex();
+    mesher.clearModifiedFaces();
     secondsBackprojection = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  /// A face's backprojection: seeded by the reference at an interior point.
+  SolvedFace solve(const ReceiverMesh& mesh, const MeshFace& face) const {
+    SolvedFace solved;
+    solved.polygonId = mesh.polygonId();
+    solved.faceId = face.faceId;
+    const Vec3 seed = toVec3(mesh.chart().lift(face.interiorPoint));
+    for (int l = 0; l < static_cast<int>(scene.lights.size()); ++l)
+      solved.aspects.push_back(reference->visibleRegion(seed, mesh.polygonId(), l));
+    return solved;
+  }
+
+  void reindex() {
+    faceIndex.clear();
+    for (std::size_t i = 0; i < faces.size(); ++i) faceIndex[{faces[i].polygonId, faces[i].faceId}] = i;
+  }
+
+  /// After a mesh update: backprojections of the faces that are new or
+  /// changed, or whose interior lies in a motion volume (their shaft may
+  /// hold the moved object), rebuilt; every other face keeps its own.
+  void updateFaces(const UpdateReport& report) {
+    const auto start = std::chrono::steady_clock::now();
+    std::set<int> receivers(report.editedReceivers.begin(), report.editedReceivers.end());
+    for (const ModifiedRegion& region : report.modifiedRegions) receivers.insert(region.polygonId);
+    const std::set<int> rebuilt(report.rebuiltReceivers.begin(), report.rebuiltReceivers.end());
+    const double margin = 1e-7 * scene.size;
+    std::vector<char> drop(faces.size(), 0);
+    std::vector<SolvedFace> added;
+    int reevaluated = 0;
+    for (int r : receivers) {
+      const ReceiverMesh& mesh = mesher.mesh(r);
+      const std::vector<int> modifiedList = mesh.modifiedFaces();
+      const std::set<int> modified(modifiedList.begin(), modifiedList.end());
+      std::set<int> alive;
+      for (const MeshFace& face : mesh.faces()) {
+        alive.insert(face.faceId);
+        const auto it = rebuilt.count(r) ? faceIndex.end() : faceIndex.find({r, face.faceId});
+        bool fresh = it == faceIndex.end() || modified.count(face.faceId);
+        if (!fresh) {
+          // The whole face, not one point of it: a face partly inside a
+          // volume may have changed there (its seed point may lie there).
+          Box3 box;
+          for (const auto& loop : face.boundary)
+            for (const ExactPoint2& q : loop) box.add(toVec3(mesh.chart().lift(q)));
+          for (const MotionVolume& volume : report.motionVolumes) fresh = fresh || mayIntersect(volume, box, margin);
+        }
+        if (!fresh) continue;
+        if (it != faceIndex.end()) drop[it->second] = 1;
+        added.push_back(solve(mesh, face));
+        ++reevaluated;
+      }
+      // Faces gone from the mesh (merged, split, or the whole mesh rebuilt).
+      for (auto it = faceIndex.lower_bound({r, std::numeric_limits<int>::min()});
+           it != faceIndex.end() && it->first.first == r; ++it)
+        if (rebuilt.count(r) || !alive.count(it->first.second)) drop[it->second] = 1;
+    }
+    std::vector<SolvedFace> kept;
+    kept.reserve(faces.size() + added.size());
+    for (std::size_t i = 0; i < faces.size(); ++i)
+      if (!drop[i]) kept.push_back(std::move(faces[i]));
+    for (SolvedFace& face : added) kept.push_back(std::move(face));
+    faces = std::move(kept);
+    reindex();
+    mesher.clearModifiedFaces();
+    lastUpdate.facesReevaluated = reevaluated;
+    lastUpdate.facesTotal = static_cast<int>(faces.size());
+    lastUpdate.secondsBackprojection = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
   /// The face's backprojections rebuilt at p, or nothing where one does not
@@ -59,17 +125,15 @@ struct ShadowSolution::Impl {
       return *value;
     }
     ++referenceCorners;
-    return reference.irradiance(p, face.polygonId);
+    return reference->irradiance(p, face.polygonId);
   }
 
   double evaluate(const SolvedFace& face, const Vec3& p) const {
     if (const auto value = evaluateChecked(face, p)) return *value;
     ++referenceCorners;
-    return reference.irradiance(p, face.polygonId);
+    return reference->irradiance(p, face.polygonId);
   }
 
-  MesherOptions options;
-  UpdateReport lastUpdate;
   mutable int nudgedCorners = 0;
   mutable int referenceCorners = 0;
 };
@@ -79,15 +143,24 @@ ShadowSolution::ShadowSolution(const Scene& scene, const FrameGeometry& frame, M
 ShadowSolution::~ShadowSolution() = default;
 
 const UpdateReport& ShadowSolution::update(const FrameGeometry& next) {
-  // Interim: recompute from scratch (the incremental path is being written).
+  Impl& s = *impl_;
   const auto start = std::chrono::steady_clock::now();
-  const MesherOptions options = impl_->options;
-  const Scene& scene = impl_->scene;
-  impl_ = std::make_unique<Impl>(scene, next, options);
-  impl_->lastUpdate.incremental = false;
-  impl_->lastUpdate.reason = "incremental update not written yet: recomputed from scratch";
-  impl_->lastUpdate.secondsTotal = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return impl_->lastUpdate;
+  s.lastUpdate = s.mesher.update(next);
+  s.frame = next;
+  s.reference = std::make_unique<ReferenceIrradiance>(s.scene, s.frame);
+  if (s.lastUpdate.incremental) {
+    s.updateFaces(s.lastUpdate);
+  } else {
+    s.faces.clear();
+    for (const ReceiverMesh& mesh : s.mesher.meshes())
+      for (const MeshFace& face : mesh.faces()) s.faces.push_back(s.solve(mesh, face));
+    s.reindex();
+    s.mesher.clearModifiedFaces();
+    s.lastUpdate.facesReevaluated = static_cast<int>(s.faces.size());
+    s.lastUpdate.facesTotal = static_cast<int>(s.faces.size());
+  }
+  s.lastUpdate.secondsTotal = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return s.lastUpdate;
 }
 
 const UpdateReport& ShadowSolution::lastUpdate() const { return impl_->lastUpdate; }
@@ -103,7 +176,7 @@ double ShadowSolution::irradiance(const Vec3& p, int polygonId) const {
   const ReceiverMesh& mesh = impl_->mesher.mesh(polygonId);
   const int faceId = mesh.locateFace(mesh.chart().toChart(p));
   const auto it = impl_->faceIndex.find({polygonId, faceId});
-  if (faceId < 0 || it == impl_->faceIndex.end()) return impl_->reference.irradiance(p, polygonId);
+  if (faceId < 0 || it == impl_->faceIndex.end()) return impl_->reference->irradiance(p, polygonId);
   return impl_->evaluate(impl_->faces[it->second], p);
 }
 

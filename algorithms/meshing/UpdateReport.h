@@ -70,6 +70,13 @@ struct UpdateReport {
   int facesModified = 0;            ///< created or changed by the edits
   int facesReevaluated = 0;         ///< backprojections rebuilt (modified, or inside a volume)
   int facesTotal = 0;
+  /// Pieces removed or inserted outside every motion volume (off the moved
+  /// polygons): 0 when the volume bounds the change, as it must.
+  int piecesOutsideVolume = 0;
+  /// Receivers whose mesh changed, and those rebuilt whole (the moved
+  /// polygons: their meshes live in their own moving plane), ascending.
+  std::vector<int> editedReceivers;
+  std::vector<int> rebuiltReceivers;
 
   // Memory of the incremental structures after the update.
   std::size_t intersectionListBytes = 0;

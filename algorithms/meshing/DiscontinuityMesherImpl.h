@@ -1,0 +1,216 @@
+#pragma once
+// Private to the mesher: its state, shared by the full build
+// (DiscontinuityMesher.cpp, every family of surface) and the incremental
+// update (IncrementalUpdate.cpp, paper §4). Not an installed header.
+
+#include <array>
+#include <chrono>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "events/DiscontinuitySurface.h"
+#include "events/PencilCasting.h"
+#include "geometry/PlaneChart.h"
+#include "grid/UniformGrid.h"
+#include "mesh/ReceiverMesh.h"
+#include "meshing/DiscontinuityMesher.h"
+#include "meshing/UpdateReport.h"
+#include "scene/Scene.h"
+#include "topology/SceneTopology.h"
+
+namespace penumbra {
+
+inline double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// A far point on the ray from `origin` through `through`, beyond the scene.
+inline Vec3 farAlong(const Vec3& origin, const Vec3& through, double reach) {
+  const Vec3 d = through - origin;
+  return origin + d * (1.0 + reach / norm(d));
+}
+
+/// The light as the casting code sees it: its plane (positive side emits),
+/// its vertices, and which polygons lie in its plane (they do not occlude it).
+struct LightFrame {
+  PlaneChart chart;
+  std::vector<Vec3> vertices;
+  std::vector<ExactPoint3> exactVertices;
+  std::vector<bool> polygonInPlane;
+};
+
+/// Which surfaces an enumeration makes: all of them (the full build), or
+/// only those with a generator on a moved object (an update's DS_d anew).
+struct CastScope {
+  const std::vector<char>* moved = nullptr;  ///< per object; null: everything
+
+  bool everything() const { return moved == nullptr; }
+  bool wants(int object) const { return moved == nullptr || (*moved)[object]; }
+  bool wantsAny(std::initializer_list<int> objects) const {
+    for (int o : objects)
+      if (wants(o)) return true;
+    return false;
+  }
+};
+
+/// (light, light edge, E1, E2) with E1 < E2: an EEE family to cast.
+using EeeKey = std::array<int, 4>;
+
+/// Where an occluder edge pierces a receiver's plane (horizon events).
+struct HorizonPierce {
+  ExactPoint2 q;
+  int edge = -1;
+};
+
+struct DiscontinuityMesher::Impl {
+  const Scene& scene;
+  FrameGeometry frame;  // the current frame: update() moves it
+  MesherOptions options;
+  std::vector<std::vector<ExactTriangle>> triangles;  // per PolygonId
+  SceneTopology topology;
+  UniformGrid grid;
+  std::vector<LightFrame> lights;
+  std::vector<DiscontinuitySurface> surfaces;
+  /// The pencil of every surface cast as one (what a re-sweep needs), by id.
+  std::vector<std::optional<Pencil>> pencils;
+  std::vector<int> freeSurfaceIds;  // removed slots, reused
+  std::vector<ReceiverMesh> meshes;
+  std::vector<std::vector<SourcedSegment>> pending;  // per receiver
+  MesherStats stats;
+  double reach = 0.0;
+  std::vector<bool> polygonConvex;  // per PolygonId
+  CastScope scope;
+
+  Impl(const Scene& s, const FrameGeometry& f, MesherOptions o);
+
+  // --- Scene state ---------------------------------------------------------
+  static bool isConvex(const ScenePolygon& polygon);
+  /// Triangles, convexity, grid cells and in-light-plane flags of a polygon
+  /// at the current frame.
+  void placePolygon(const ScenePolygon& polygon);
+  bool isDynamic(int object) const { return scene.objects[object].dynamic; }
+  int objectOfVertex(int v) const { return topology.vertices()[v].object; }
+  int objectOfEdge(int e) const { return topology.edges()[e].object; }
+
+  // --- Surfaces ------------------------------------------------------------
+  /// Gives the surface an id (a free slot first), its objects, files it in
+  /// the grid's voxel lists and queues its pieces for insertion. Surfaces
+  /// hidden everywhere are kept (for a later motion) when the options say so.
+  int registerSurface(DiscontinuitySurface surface, const std::vector<int>& voxels, std::optional<Pencil> pencil);
+  /// Marks the surface removed, drops it from the grid, frees its slot.
+  /// Its edges are the caller's to remove from the meshes.
+  void retireSurface(int id);
+  void queuePieces(const DiscontinuitySurface& surface);
+
+  /// Casts one pencil: blockers from the grid voxels its region crosses.
+  void cast(DiscontinuitySurface surface, const Pencil& pencil, const std::vector<std::vector<Vec3>>& region);
+  std::vector<int> voxelsOfRegion(const std::vector<std::vector<Vec3>>& region) const;
+  std::vector<const ExactTriangle*> blockersIn(const std::vector<int>& voxels, int lightId) const;
+
+  /// Keeps the part of edge (a, b) in front of the light (fa, fb: the light
+  /// plane's values at a and b, at least one positive): only that part sees it.
+  static void clipToFront(ExactPoint3& a, ExactPoint3& b, const ExactFT& fa, const ExactFT& fb);
+
+  // --- Families (each honours `scope`) -----------------------------------
+  /// EV with the vertex on the light: light vertex × silhouette edge.
+  void castLightVertexSurfaces(int lightId);
+
+  /// The runs of [0, 1] along a → b from which vertex w is an outline
+  /// corner (its status changes only where the point crosses a plane of w's
+  /// faces), as parameter intervals.
+  std::vector<std::pair<ExactFT, ExactFT>> outlineRuns(int w, const ExactPoint3& a, const ExactPoint3& b) const;
+
+  /// EV with the edge on the light: light edge × occluder vertex, over the
+  /// parts of the light edge from which the vertex is an outline corner (the
+  /// status changes only where the edge crosses a plane of the vertex's faces).
+  void castLightEdgeSurfaces(int lightId);
+
+  /// Voxels of an axis-aligned box (conservatively one cell wider).
+  std::vector<int> voxelsOfBox(const Box3& box) const;
+
+  /// Topology edges of the polygons listed in the voxels.
+  std::vector<int> edgesNear(const std::vector<int>& voxels) const;
+  /// Topology vertices of the polygons listed in the voxels.
+  std::vector<int> verticesNear(const std::vector<int>& voxels) const;
+
+  /// Non-emitter EV: occluder vertex W × occluder edge E whose plane cuts the
+  /// light; the lines through W and E that meet the light, in either order
+  /// (light, E, W or light, W, E). Candidates come from the grid. Records
+  /// the EEE families its EEV lines bound in `eee`.
+  void castNonEmitterSurfaces(int lightId, std::set<EeeKey>& eee);
+  void castNonEmitter(int lightId, int w, int e, std::set<EeeKey>& eee);
+
+  static EeeKey eeeKey(int light, int lightEdge, int e1, int e2);
+
+  /// VEE lines: seen from a light vertex, two outline edges whose images
+  /// cross (the paper's checkForEEE, Fig. 12: EV surfaces of one light vertex
+  /// that cross bound two EEE surfaces). Found by projecting the edges from
+  /// the vertex onto a plane in front of the light (doubles with a margin:
+  /// candidates only; the EEE cast decides exactly).
+  void collectVeeCandidates(int lightId, std::set<EeeKey>& eee);
+
+  bool sharesVertex(int e1, int e2) const;
+
+  /// Where along the light edge the family can change: the line passes an
+  /// end of E1 or E2, or the light point crosses a plane of their faces.
+  std::vector<ExactFT> eeeBreaks(const ExactPoint3& l0, const ExactPoint3& l1, int e1, int e2) const;
+
+  /// One EEE family with a light edge, cast against the grid's blockers:
+  /// its pieces and the voxels of its region; nothing when no part of the
+  /// light edge makes both edges outline edges.
+  struct EeeCast {
+    std::vector<ReceiverPiece> pieces;
+    std::vector<int> voxels;
+  };
+  std::optional<EeeCast> castEeeFamily(const EeeKey& key);
+  void castEeeSurfaces(int lightId, const std::set<EeeKey>& eee);
+
+  /// A convex polygon whose vertices are exactly coplanar: the only faces
+  /// that can lie exactly in a pencil's plane.
+  static bool exactlyPlanarConvex(const std::vector<ExactPoint3>& q);
+
+  /// Lines in the plane of face F through a light point on that plane: seen
+  /// from a receiver point crossing F's plane, F turns from front to back and
+  /// the outline swaps F's edges where the light meets them. (EEE with a light
+  /// edge and two edges of one face, or EV at a light vertex in F's plane.)
+  void castFacePlaneSurfaces(int lightId);
+
+  /// Horizon events (contract: where a receiver's plane cuts a light, the
+  /// cutting line counts as a light edge and its ends as light vertices).
+  /// Seen from x on the receiver the horizon line H is fixed; the
+  /// backprojection changes where an occluder edge's image passes an end of
+  /// H, or two images cross on H. Those critical lines lie in the receiver's
+  /// own plane, through the points q where occluder edges pierce it: a 2D
+  /// visibility problem in that plane, blockers being the occluders' traces.
+  /// Returns the lines (unregistered) and the voxels of the region searched.
+  std::vector<DiscontinuitySurface> horizonLines(int lightId, const ScenePolygon& receiver,
+                                                 std::vector<int>& voxels) const;
+  std::optional<DiscontinuitySurface> horizonLine(int lightId, const ScenePolygon& receiver, const PlaneChart& chart,
+                                                  const ExactPoint2& apex, const std::vector<int>& generators,
+                                                  EventType type, const std::vector<HorizonPierce>& pierces,
+                                                  const std::vector<ExactSegment2>& traces) const;
+  /// The box the horizon lines of a receiver search for occluders; empty
+  /// when the receiver's plane does not cut the light.
+  std::optional<Box3> horizonRegion(int lightId, const ScenePolygon& receiver) const;
+  void addHorizonEvents(int lightId);
+
+  /// Where a light's plane cuts a receiver: beyond that line the receiver is
+  /// behind the emitter and gets nothing from it (the whole light edge-on).
+  void addLightPlaneTraces(int lightId);
+
+  /// D0: an occluder edge lying on a receiver, with a face rising to its front.
+  void addContactEdges();
+
+  /// Every family of every light (and the contacts), within `scope`.
+  void castAllFamilies();
+  /// Recounts the stats' surfaces per type (visible ones).
+  void countSurfaces();
+  void insertPending();
+  void build();
+
+  // --- Incremental update (IncrementalUpdate.cpp) --------------------------
+  UpdateReport update(const FrameGeometry& next);
+};
+
+}  // namespace penumbra

@@ -1,0 +1,506 @@
+// The incremental update of paper §4: when objects move, only the
+// discontinuity surfaces they generate (DS_d) are replaced, only the static
+// surfaces whose lines they cross (DS_s) are re-swept from their stored
+// intersection lists, and only the edges of those surfaces are removed and
+// re-inserted, all inside the motion volume (R2d on each receiver). Each
+// step is one function of IncrementalUpdate, named as in the paper where it
+// names one.
+//
+// How this departs from the paper, on purpose:
+// - DS_s is read from the grid's voxel lists of the moved object's own
+//   polygons (old and new pose) rather than of the whole motion volume: a
+//   static surface can change only where its lines cross the object, and the
+//   object's voxels are a subset of the volume's. The volume still bounds
+//   every changed edge; the report counts pieces found outside it (zero when
+//   the volume is right; the tests check it).
+// - The edges to delete are found from the surfaces' pieces (each knows its
+//   receiver) rather than by walking the mesh from a corner of R2d; the same
+//   edges, without a walk over faces that did not change.
+// - Static EEE surfaces with a light edge keep no intersection list (their
+//   lines do not lie in one plane): when a moved polygon is in their region
+//   they are re-cast against the grid's blockers.
+// - Horizon lines (in a receiver's own plane) of receivers near the object
+//   are recomputed and compared with the stored ones; only the ones that
+//   differ are replaced.
+// Every other surface family of the moved objects is enumerated by the same
+// code as the full build, restricted to candidates with a generator on a
+// moved object (CastScope), so the result equals a full recompute.
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "meshing/DiscontinuityMesherImpl.h"
+#include "meshing/MotionVolumeBuilder.h"
+
+namespace penumbra {
+
+namespace {
+
+/// Pieces as a set of segments: each oriented from its lexicographically
+/// smaller end, sorted, so that two casts of one surface compare equal.
+std::vector<std::tuple<int, ExactPoint3, ExactPoint3>> canonicalPieces(const std::vector<ReceiverPiece>& pieces) {
+  std::vector<std::tuple<int, ExactPoint3, ExactPoint3>> out;
+  for (const ReceiverPiece& p : pieces) {
+    if (CGAL::compare_xyz(p.a, p.b) == CGAL::LARGER) out.emplace_back(p.receiverId, p.b, p.a);
+    else out.emplace_back(p.receiverId, p.a, p.b);
+  }
+  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) {
+    if (std::get<0>(x) != std::get<0>(y)) return std::get<0>(x) < std::get<0>(y);
+    const CGAL::Comparison_result a = CGAL::compare_xyz(std::get<1>(x), std::get<1>(y));
+    if (a != CGAL::EQUAL) return a == CGAL::SMALLER;
+    return CGAL::compare_xyz(std::get<2>(x), std::get<2>(y)) == CGAL::SMALLER;
+  });
+  return out;
+}
+
+bool samePieces(const std::vector<ReceiverPiece>& a, const std::vector<ReceiverPiece>& b) {
+  return a.size() == b.size() && canonicalPieces(a) == canonicalPieces(b);
+}
+
+bool sameHorizonLine(const DiscontinuitySurface& a, const DiscontinuitySurface& b) {
+  return a.type == b.type && a.lightId == b.lightId && a.receiverPlane == b.receiverPlane &&
+         a.generators.edges == b.generators.edges && samePieces(a.pieces, b.pieces);
+}
+
+bool samePolygon(const ScenePolygon& a, const ScenePolygon& b) {
+  if (a.objectIndex != b.objectIndex || a.vertices.size() != b.vertices.size()) return false;
+  for (std::size_t i = 0; i < a.vertices.size(); ++i)
+    if (!(a.vertices[i] == b.vertices[i])) return false;
+  return true;
+}
+
+std::vector<int> sortedUnion(std::vector<int> a, const std::vector<int>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  std::sort(a.begin(), a.end());
+  a.erase(std::unique(a.begin(), a.end()), a.end());
+  return a;
+}
+
+/// Sutherland–Hodgman: the part of a convex polygon inside the volume.
+std::vector<Vec3> clipToVolume(std::vector<Vec3> polygon, const MotionVolume& volume) {
+  for (std::size_t i = 0; i < volume.planeNormals.size() && !polygon.empty(); ++i) {
+    const Vec3& n = volume.planeNormals[i];
+    const double d = volume.planeOffsets[i];
+    std::vector<Vec3> out;
+    for (std::size_t k = 0; k < polygon.size(); ++k) {
+      const Vec3& p = polygon[k];
+      const Vec3& q = polygon[(k + 1) % polygon.size()];
+      const double fp = dot(n, p) - d, fq = dot(n, q) - d;
+      if (fp <= 0) out.push_back(p);
+      if ((fp < 0 && fq > 0) || (fp > 0 && fq < 0)) out.push_back(p + (q - p) * (fp / (fp - fq)));
+    }
+    polygon = std::move(out);
+  }
+  return polygon.size() >= 3 ? polygon : std::vector<Vec3>{};
+}
+
+double secondsBetween(std::chrono::steady_clock::time_point& mark) {
+  const auto now = std::chrono::steady_clock::now();
+  const double s = std::chrono::duration<double>(now - mark).count();
+  mark = now;
+  return s;
+}
+
+}  // namespace
+
+/// One update, step by step (paper §4.1–4.4). Works on the mesher's state.
+class IncrementalUpdate {
+ public:
+  using Impl = DiscontinuityMesher::Impl;
+
+  IncrementalUpdate(Impl& mesher, const FrameGeometry& next, UpdateReport& report)
+      : m_(mesher), next_(next), report_(report) {}
+
+  /// False (with report.reason) when the update cannot go incrementally;
+  /// the caller then rebuilds from scratch.
+  bool run() {
+    auto mark = std::chrono::steady_clock::now();
+    const auto start = mark;
+    if (!moveObjects()) return false;
+    if (movedObjects_.empty()) {
+      report_.incremental = true;
+      report_.reason = "no object moved";
+      report_.volumeKind.assign(m_.lights.size(), "none");
+      return true;
+    }
+    buildMotionVolumes();
+    report_.secondsMotionVolume = secondsBetween(mark);
+    findChangedSpaceAndDS();
+    report_.secondsFindChanged = secondsBetween(mark);
+    updateStaticVisibility();
+    updateHorizonEvents();
+    report_.secondsStaticVisibility = secondsBetween(mark);
+    processModifiedEdges();
+    report_.secondsProcessEdges = secondsBetween(mark);
+    cleanupEdges();
+    double cleanup = secondsBetween(mark);
+    castDynamicSurfaces();
+    report_.secondsDynamicSurfaces = secondsBetween(mark);
+    reinsertEdges();
+    report_.secondsCleanupAndInsert = cleanup + secondsBetween(mark);
+    finishReport();
+    report_.incremental = true;
+    report_.secondsTotal = secondsSince(start);
+    return true;
+  }
+
+ private:
+  bool involvesMoved(const DiscontinuitySurface& surface) const {
+    for (int o : surface.objects)
+      if (moved_[o]) return true;
+    return false;
+  }
+
+  /// Poses: which objects moved; the frame, topology, triangles and grid
+  /// cells of their polygons brought to the new pose.
+  bool moveObjects() {
+    if (next_.polygons.size() != m_.frame.polygons.size()) {
+      report_.reason = "the new frame has another number of polygons: recomputed from scratch";
+      return false;
+    }
+    moved_.assign(m_.scene.objects.size(), 0);
+    for (std::size_t p = 0; p < next_.polygons.size(); ++p)
+      if (!samePolygon(next_.polygons[p], m_.frame.polygons[p])) moved_[m_.frame.polygons[p].objectIndex] = 1;
+    for (std::size_t o = 0; o < moved_.size(); ++o)
+      if (moved_[o]) movedObjects_.push_back(static_cast<int>(o));
+    report_.movedObjects = movedObjects_;
+    m_.frame.frame = next_.frame;
+    if (movedObjects_.empty()) return true;
+    const Box3& gridBox = m_.grid.bounds();
+    const double slack = 1e-9 * m_.scene.size;
+    movedPolygon_.assign(m_.frame.polygons.size(), 0);
+    oldBoxes_.assign(m_.scene.objects.size(), Box3{});
+    newBoxes_.assign(m_.scene.objects.size(), Box3{});
+    for (const ScenePolygon& polygon : next_.polygons) {
+      if (!moved_[polygon.objectIndex]) continue;
+      for (const Vec3& v : polygon.vertices)
+        for (int axis = 0; axis < 3; ++axis)
+          if (v[axis] < gridBox.lo[axis] - slack || v[axis] > gridBox.hi[axis] + slack) {
+            report_.reason = "a moved object left the grid's bounds: recomputed from scratch";
+            return false;
+          }
+      movedPolygon_[polygon.id] = 1;
+      movedPolygons_.push_back(polygon.id);
+      oldBoxes_[polygon.objectIndex].add(m_.frame.polygons[polygon.id].bounds);
+      newBoxes_[polygon.objectIndex].add(polygon.bounds);
+      oldVoxels_ = sortedUnion(oldVoxels_, m_.grid.voxelsOfPolygon(polygon.id));
+    }
+    for (int id : movedPolygons_) m_.frame.polygons[id] = next_.polygons[id];
+    for (int o : movedObjects_)
+      if (m_.topology.updatePositions(o, m_.frame) != 0) {
+        report_.reason = "a moved object's welding changed: recomputed from scratch";
+        return false;
+      }
+    for (int id : movedPolygons_) {
+      m_.placePolygon(m_.frame.polygons[id]);
+      // A moved polygon's mesh lives in its own plane: it starts afresh there.
+      m_.meshes[id] = ReceiverMesh(m_.frame.polygons[id]);
+      edited_.insert(id);
+    }
+    for (int id : movedPolygons_) newVoxels_ = sortedUnion(newVoxels_, m_.grid.voxelsOfPolygon(id));
+    movedVoxels_ = sortedUnion(oldVoxels_, newVoxels_);
+    return true;
+  }
+
+  /// Paper §3.2 and §6: per light and moved object, one hull of the old and
+  /// new pose when they overlap enough, else one per pose; none when the
+  /// object is behind the light at both poses.
+  void buildMotionVolumes() {
+    margin_ = 1e-9 * m_.scene.size;
+    report_.volumeKind.assign(m_.lights.size(), "none");
+    lightTouched_.assign(m_.lights.size(), 0);
+    for (std::size_t l = 0; l < m_.lights.size(); ++l) {
+      const LightFrame& light = m_.lights[l];
+      std::set<std::string> kinds;
+      for (int o : movedObjects_) {
+        bool inFront = false;
+        for (const Box3* box : {&oldBoxes_[o], &newBoxes_[o]})
+          for (int corner = 0; corner < 8; ++corner) {
+            const Vec3 c{(corner & 1) ? box->hi.x : box->lo.x, (corner & 2) ? box->hi.y : box->lo.y,
+                         (corner & 4) ? box->hi.z : box->lo.z};
+            inFront = inFront || CGAL::sign(light.chart.plane()(toExact(c))) == CGAL::POSITIVE;
+          }
+        if (!inFront) continue;
+        lightTouched_[l] = 1;
+        MotionVolume both = buildMotionVolume(static_cast<int>(l), light.vertices, {oldBoxes_[o], newBoxes_[o]},
+                                              m_.reach, margin_);
+        MotionVolume before = buildMotionVolume(static_cast<int>(l), light.vertices, {oldBoxes_[o]}, m_.reach, margin_);
+        MotionVolume after = buildMotionVolume(static_cast<int>(l), light.vertices, {newBoxes_[o]}, m_.reach, margin_);
+        if (both.volume > before.volume + after.volume) {
+          before.part = 1;
+          after.part = 2;
+          report_.motionVolumes.push_back(std::move(before));
+          report_.motionVolumes.push_back(std::move(after));
+          kinds.insert("separate");
+        } else {
+          report_.motionVolumes.push_back(std::move(both));
+          kinds.insert("union");
+        }
+      }
+      if (kinds.size() == 1) report_.volumeKind[l] = *kinds.begin();
+      else if (kinds.size() > 1) report_.volumeKind[l] = "mixed";
+    }
+  }
+
+  bool insideVolumeOfLight(int lightId, const Vec3& p) const {
+    for (const MotionVolume& v : report_.motionVolumes)
+      if ((lightId < 0 || v.lightId == lightId) && v.contains(p, 1e-7 * m_.scene.size)) return true;
+    return false;
+  }
+
+  /// Paper §4.1: DS_d (surfaces generated by a moved object) and DS_s
+  /// (static surfaces that may cross it) from the grid, and R2d, the part of
+  /// each receiver inside a motion volume.
+  void findChangedSpaceAndDS() {
+    for (int id : m_.grid.surfacesNear(movedVoxels_)) {
+      const DiscontinuitySurface& surface = m_.surfaces[id];
+      if (surface.removed) continue;
+      (involvesMoved(surface) ? dsDynamic_ : dsStatic_).push_back(id);
+    }
+    report_.dynamicSurfacesRemoved = static_cast<int>(dsDynamic_.size());
+    report_.staticSurfacesConsidered = static_cast<int>(dsStatic_.size());
+    for (const MotionVolume& volume : report_.motionVolumes) {
+      std::vector<int> voxels;
+      for (int v = 0; v < m_.grid.voxelCount(); ++v)
+        if (mayIntersect(volume, m_.grid.voxelBounds(v), margin_)) voxels.push_back(v);
+      for (int polygonId : m_.grid.polygonsNear(voxels)) {
+        ModifiedRegion region;
+        region.polygonId = polygonId;
+        region.lightId = volume.lightId;
+        for (const ExactTriangle& t : m_.triangles[polygonId]) {
+          std::vector<Vec3> piece = clipToVolume({t.da, t.db, t.dc}, volume);
+          if (!piece.empty()) region.pieces.push_back(std::move(piece));
+        }
+        if (!region.pieces.empty()) report_.modifiedRegions.push_back(std::move(region));
+      }
+    }
+  }
+
+  /// Paper §4.2, static surfaces: re-intersect each with the moved object
+  /// only, update its stored intersection list, re-sweep its visibility.
+  void updateStaticVisibility() {
+    std::vector<std::vector<const ExactTriangle*>> movedTriangles(m_.lights.size());
+    for (std::size_t l = 0; l < m_.lights.size(); ++l)
+      for (int id : movedPolygons_)
+        if (!m_.lights[l].polygonInPlane[id])
+          for (const ExactTriangle& t : m_.triangles[id]) movedTriangles[l].push_back(&t);
+    auto triangleOf = [&](int polygonId, int index) -> const ExactTriangle& { return m_.triangles[polygonId][index]; };
+    for (int id : dsStatic_) {
+      DiscontinuitySurface& surface = m_.surfaces[id];
+      if (surface.lightId < 0 || !lightTouched_[surface.lightId]) continue;
+      if (const std::optional<Pencil>& pencil = m_.pencils[id]) {
+        const bool crossedBefore = std::any_of(surface.intersections.begin(), surface.intersections.end(),
+                                               [&](const SurfaceIntersection& i) { return movedPolygon_[i.polygonId]; });
+        std::vector<SurfaceIntersection> fresh = intersectPencil(*pencil, movedTriangles[surface.lightId]);
+        if (!crossedBefore && fresh.empty()) continue;
+        ++report_.staticSurfacesResswept;
+        std::vector<SurfaceIntersection>& list = surface.intersections;
+        list.erase(std::remove_if(list.begin(), list.end(),
+                                  [&](const SurfaceIntersection& i) { return movedPolygon_[i.polygonId]; }),
+                   list.end());
+        list.insert(list.end(), fresh.begin(), fresh.end());
+        PencilCastResult result = sweepPencil(*pencil, list, triangleOf);
+        if (!samePieces(surface.pieces, result.pieces)) changedStatic_.emplace_back(id, std::move(result.pieces));
+      } else if (surface.type == EventType::EeeLightEdge && surface.receiverPlane < 0 &&
+                 surface.generators.lightEdge >= 0 && surface.generators.edges.size() == 2) {
+        ++report_.staticSurfacesResswept;
+        const EeeKey key = Impl::eeeKey(surface.lightId, surface.generators.lightEdge, surface.generators.edges[0],
+                                        surface.generators.edges[1]);
+        auto cast = m_.castEeeFamily(key);
+        std::vector<ReceiverPiece> pieces = cast ? std::move(cast->pieces) : std::vector<ReceiverPiece>{};
+        if (!samePieces(surface.pieces, pieces)) changedStatic_.emplace_back(id, std::move(pieces));
+      }
+    }
+  }
+
+  /// Horizon lines lie in a receiver's own plane; for the receivers whose
+  /// horizon region holds the moved object, recompute them and keep the
+  /// stored ones that did not change.
+  void updateHorizonEvents() {
+    std::vector<int> voxels;
+    for (std::size_t l = 0; l < m_.lights.size(); ++l) {
+      if (!lightTouched_[l]) continue;
+      for (const ScenePolygon& receiver : m_.frame.polygons) {
+        const std::optional<Box3> region = m_.horizonRegion(static_cast<int>(l), receiver);
+        if (!region) continue;
+        const bool receiverMoved = movedPolygon_[receiver.id];
+        bool near = receiverMoved;
+        for (int o : movedObjects_) near = near || region->overlaps(oldBoxes_[o]) || region->overlaps(newBoxes_[o]);
+        if (!near) continue;
+        std::vector<DiscontinuitySurface> fresh = m_.horizonLines(static_cast<int>(l), receiver, voxels);
+        std::vector<int> stored;
+        if (!receiverMoved)
+          for (int id : m_.grid.surfacesNear(voxels)) {
+            const DiscontinuitySurface& s = m_.surfaces[id];
+            if (!s.removed && s.receiverPlane == receiver.id && s.lightId == static_cast<int>(l) &&
+                s.type != EventType::Contact && !s.generators.edges.empty() && !involvesMoved(s))
+              stored.push_back(id);
+          }
+        std::vector<char> kept(stored.size(), 0);
+        for (DiscontinuitySurface& line : fresh) {
+          bool found = false;
+          for (std::size_t i = 0; i < stored.size() && !found; ++i)
+            if (!kept[i] && sameHorizonLine(m_.surfaces[stored[i]], line)) found = kept[i] = 1;
+          if (!found) horizonAdded_.emplace_back(std::move(line), voxels);
+        }
+        for (std::size_t i = 0; i < stored.size(); ++i)
+          if (!kept[i]) horizonRemoved_.push_back(stored[i]);
+      }
+    }
+  }
+
+  /// Paper §4.2: the edges to delete, dynamic (dynEdgeDelList: edges of
+  /// DS_d) and static (statEdgeDelList: edges of static surfaces whose
+  /// visibility changed), per receiver.
+  void processModifiedEdges() {
+    auto collect = [&](int id, std::vector<std::pair<int, int>>& list) {
+      const DiscontinuitySurface& surface = m_.surfaces[id];
+      for (const ReceiverPiece& piece : surface.pieces) {
+        list.emplace_back(piece.receiverId, id);
+        checkInsideVolume(surface, piece);
+      }
+    };
+    for (int id : dsDynamic_) collect(id, dynEdgeDelList_);
+    for (const auto& [id, pieces] : changedStatic_) collect(id, statEdgeDelList_);
+    for (int id : horizonRemoved_) collect(id, statEdgeDelList_);
+    report_.dynamicEdgesDeleted = static_cast<int>(dynEdgeDelList_.size());
+    report_.staticEdgesDeleted = static_cast<int>(statEdgeDelList_.size());
+  }
+
+  void checkInsideVolume(const DiscontinuitySurface& surface, const ReceiverPiece& piece) {
+    if (movedPolygon_[piece.receiverId]) return;  // the moved object lies inside its volume
+    const Vec3 mid = (toVec3(piece.a) + toVec3(piece.b)) * 0.5;
+    if (!insideVolumeOfLight(surface.type == EventType::Contact ? -1 : surface.lightId, mid))
+      ++report_.piecesOutsideVolume;
+  }
+
+  /// Removes the deleted edges from their receivers, gives the moved
+  /// polygons fresh meshes in their new pose, retires the replaced surfaces.
+  void cleanupEdges() {
+    std::map<int, std::vector<int>> removals;
+    for (const auto& [receiver, id] : dynEdgeDelList_) removals[receiver].push_back(id);
+    for (const auto& [receiver, id] : statEdgeDelList_) removals[receiver].push_back(id);
+    for (auto& [receiver, ids] : removals) {
+      if (movedPolygon_[receiver]) continue;
+      std::sort(ids.begin(), ids.end());
+      ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+      m_.meshes[receiver].removeSources(ids);
+      edited_.insert(receiver);
+    }
+    for (int id : dsDynamic_) m_.retireSurface(id);
+    for (int id : horizonRemoved_) m_.retireSurface(id);
+    std::set<int> changed;
+    for (auto& [id, pieces] : changedStatic_) {
+      m_.surfaces[id].pieces = std::move(pieces);
+      m_.queuePieces(m_.surfaces[id]);
+      changed.insert(id);
+    }
+    report_.staticSurfacesChanged = static_cast<int>(changedStatic_.size()) + static_cast<int>(horizonRemoved_.size());
+    // Unchanged static surfaces that draw on a moved polygon (its mesh was
+    // rebuilt) draw there again.
+    for (int id : dsStatic_) {
+      if (changed.count(id)) continue;
+      const DiscontinuitySurface& surface = m_.surfaces[id];
+      for (const ReceiverPiece& piece : surface.pieces)
+        if (movedPolygon_[piece.receiverId]) {
+          const PlaneChart& chart = m_.meshes[piece.receiverId].chart();
+          m_.pending[piece.receiverId].push_back(
+              {chart.toChart(piece.a), chart.toChart(piece.b), {surface.id, surface.type, surface.lightId}});
+        }
+    }
+  }
+
+  /// Paper §4.3–4.4, dynamic surfaces: every family cast anew for the moved
+  /// objects' features at their new pose (checkForEEE among them: EV
+  /// surfaces of one light vertex whose images cross bound EEE surfaces).
+  void castDynamicSurfaces() {
+    const std::size_t before = m_.surfaces.size() - m_.freeSurfaceIds.size();
+    m_.scope.moved = &moved_;
+    for (int l = 0; l < static_cast<int>(m_.lights.size()); ++l) {
+      if (!lightTouched_[l]) continue;
+      std::set<EeeKey> eee;
+      m_.castLightVertexSurfaces(l);
+      m_.castLightEdgeSurfaces(l);
+      m_.castFacePlaneSurfaces(l);
+      m_.castNonEmitterSurfaces(l, eee);
+      checkForEEE(l, eee);
+      m_.castEeeSurfaces(l, eee);
+      m_.addLightPlaneTraces(l);
+    }
+    m_.addContactEdges();
+    m_.scope = CastScope{};
+    for (auto& [line, voxels] : horizonAdded_) m_.registerSurface(std::move(line), voxels, std::nullopt);
+    report_.dynamicSurfacesAdded =
+        static_cast<int>(m_.surfaces.size() - m_.freeSurfaceIds.size()) - static_cast<int>(before);
+  }
+
+  /// Paper §4.4, Fig. 12: EEE surfaces with a light edge appear or vanish
+  /// where EV surfaces of one light vertex start or stop crossing; with a
+  /// moved edge among the two, the pair is a candidate.
+  void checkForEEE(int lightId, std::set<EeeKey>& eee) { m_.collectVeeCandidates(lightId, eee); }
+
+  /// Re-insertion of the new and re-swept pieces into the receivers' meshes.
+  void reinsertEdges() {
+    for (std::size_t r = 0; r < m_.pending.size(); ++r) {
+      if (m_.pending[r].empty()) continue;
+      edited_.insert(static_cast<int>(r));
+      report_.segmentsInserted += static_cast<int>(m_.pending[r].size());
+    }
+    checkQueuedInsideVolume();
+    m_.insertPending();
+  }
+
+  /// New pieces off the moved polygons must lie in a motion volume too.
+  void checkQueuedInsideVolume() {
+    for (std::size_t r = 0; r < m_.pending.size(); ++r) {
+      if (movedPolygon_[r]) continue;
+      for (const SourcedSegment& segment : m_.pending[r]) {
+        const PlaneChart& chart = m_.meshes[r].chart();
+        const Vec3 mid = (toVec3(chart.lift(segment.a)) + toVec3(chart.lift(segment.b))) * 0.5;
+        const int light = segment.source.type == EventType::Contact ? -1 : segment.source.lightId;
+        if (!insideVolumeOfLight(light, mid)) ++report_.piecesOutsideVolume;
+      }
+    }
+  }
+
+  void finishReport() {
+    m_.countSurfaces();
+    report_.editedReceivers.assign(edited_.begin(), edited_.end());
+    report_.rebuiltReceivers = movedPolygons_;
+    report_.receiversTouched = static_cast<int>(edited_.size());
+    for (const int r : edited_) report_.facesModified += static_cast<int>(m_.meshes[r].modifiedFaces().size());
+    std::size_t listBytes = 0;
+    for (const DiscontinuitySurface& s : m_.surfaces) listBytes += s.intersections.capacity() * sizeof(SurfaceIntersection);
+    report_.intersectionListBytes = listBytes;
+    report_.voxelSurfaceListBytes = m_.grid.surfaceListBytes();
+  }
+
+  Impl& m_;
+  const FrameGeometry& next_;
+  UpdateReport& report_;
+  double margin_ = 0.0;
+  std::vector<char> moved_;          // per object
+  std::vector<int> movedObjects_;
+  std::vector<char> movedPolygon_;   // per polygon
+  std::vector<int> movedPolygons_;
+  std::vector<Box3> oldBoxes_, newBoxes_;  // per object
+  std::vector<int> oldVoxels_, newVoxels_, movedVoxels_;
+  std::vector<char> lightTouched_;
+  std::vector<int> dsDynamic_, dsStatic_;
+  std::vector<std::pair<int, std::vector<ReceiverPiece>>> changedStatic_;
+  std::vector<int> horizonRemoved_;
+  std::vector<std::pair<DiscontinuitySurface, std::vector<int>>> horizonAdded_;
+  std::vector<std::pair<int, int>> dynEdgeDelList_, statEdgeDelList_;  // (receiver, surface)
+  std::set<int> edited_;
+};
+
+UpdateReport DiscontinuityMesher::Impl::update(const FrameGeometry& next) {
+  UpdateReport report;
+  IncrementalUpdate step(*this, next, report);
+  if (!step.run()) report.incremental = false;
+  return report;
+}
+
+}  // namespace penumbra

@@ -1,0 +1,27 @@
+#pragma once
+// The motion volume of paper §3.2 for one light: every line from the light
+// through a moving object (its bounding box) lies inside the convex hull of
+// the light, the box and the box's far shadow (its corners pushed away from
+// every light vertex beyond the scene). The paper bounds the same region by
+// planes: those of the maximal EV surfaces, planes parallel to the light,
+// the out-plane and the four planes from the boxes; the hull is that region
+// computed directly (CGAL's convex_hull_3 with exact predicates).
+
+#include <vector>
+
+#include "geometry/Vec3.h"
+#include "meshing/UpdateReport.h"
+
+namespace penumbra {
+
+/// The volume swept by lines from the light polygon through any of `boxes`
+/// (all in one hull), reaching `reach` beyond them. `margin` widens the
+/// boxes (metres) so that the volume is conservative.
+MotionVolume buildMotionVolume(int lightId, const std::vector<Vec3>& lightPolygon, const std::vector<Box3>& boxes,
+                               double reach, double margin);
+
+/// Whether an axis-aligned box may meet the volume (false only when the box
+/// lies wholly outside one of its half-spaces).
+bool mayIntersect(const MotionVolume& volume, const Box3& box, double margin);
+
+}  // namespace penumbra

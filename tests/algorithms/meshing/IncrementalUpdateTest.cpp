@@ -1,0 +1,212 @@
+// The incremental update (paper §4) against a full recompute of every frame:
+// the same mesh edge for edge with the same event types, the same
+// backprojection (irradiance) in every face, valid arrangements after every
+// edit, every change inside the motion volume.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "SceneBuilders.h"
+#include "irradiance/ReferenceIrradiance.h"
+#include "meshing/MotionVolumeBuilder.h"
+#include "meshing/ShadowSolution.h"
+
+namespace penumbra {
+namespace {
+
+using test::SceneBuilder;
+
+/// A light over a floor with a static box and a dynamic box whose poses are
+/// the sequence to follow.
+Scene roomWithMovingBox(const std::vector<RigidScaleTransform>& poses, bool secondLight = false) {
+  SceneBuilder b;
+  b.light(test::horizontalRect(-0.4, -0.3, 0.4, 0.3, 2.0, false), 50.0);
+  if (secondLight) b.light(test::horizontalRect(1.0, 0.8, 1.5, 1.2, 1.8, false), 30.0);
+  b.object({test::horizontalRect(-2, -2, 2, 2, 0.0, true)});
+  b.object(test::boxFaces({0.3, -0.6, 0.0}, {0.9, 0.1, 0.5}));
+  b.object(test::boxFaces({-0.25, -0.2, 0.9}, {0.15, 0.2, 1.1}));
+  Scene scene = b.build();
+  scene.objects[2].dynamic = true;
+  scene.objects[2].poses = poses;
+  scene.size = scene.computeSize();
+  return scene;
+}
+
+RigidScaleTransform translation(double x, double y, double z) {
+  RigidScaleTransform t;
+  t.translate = {x, y, z};
+  return t;
+}
+
+struct EdgeKey {
+  ExactPoint2 a, b;
+  std::vector<std::pair<int, int>> kinds;  // (event type, light), sorted
+};
+
+std::vector<EdgeKey> edgeKeys(const ReceiverMesh& mesh) {
+  std::vector<EdgeKey> keys;
+  for (const MeshEdge& edge : mesh.edges()) {
+    EdgeKey key{edge.a, edge.b, {}};
+    for (const EdgeSource& s : edge.sources) key.kinds.emplace_back(static_cast<int>(s.type), s.lightId);
+    std::sort(key.kinds.begin(), key.kinds.end());
+    keys.push_back(std::move(key));
+  }
+  std::sort(keys.begin(), keys.end(), [](const EdgeKey& x, const EdgeKey& y) {
+    if (x.a != y.a) return CGAL::compare_xy(x.a, y.a) == CGAL::SMALLER;
+    if (x.b != y.b) return CGAL::compare_xy(x.b, y.b) == CGAL::SMALLER;
+    return x.kinds < y.kinds;
+  });
+  return keys;
+}
+
+double maximumIrradiance(const ShadowSolution& solution) {
+  double maximum = 0.0;
+  for (const SolvedFace& face : solution.faces())
+    for (const VisibleRegion& aspect : face.aspects) maximum = std::max(maximum, aspect.irradiance);
+  return maximum;
+}
+
+/// The incremental solution equals the one built from scratch for its frame.
+void expectSameAsFullRecompute(const Scene& scene, const ShadowSolution& incremental, const std::string& what) {
+  const ShadowSolution full(scene, incremental.frame());
+  const double tolerance = 1e-9 * std::max(1.0, maximumIrradiance(full));
+  const auto& meshesA = incremental.mesher().meshes();
+  const auto& meshesB = full.mesher().meshes();
+  ASSERT_EQ(meshesA.size(), meshesB.size());
+  for (std::size_t r = 0; r < meshesA.size(); ++r) {
+    ASSERT_TRUE(meshesA[r].isValid()) << what << ": receiver " << r;
+    const std::vector<EdgeKey> a = edgeKeys(meshesA[r]), b = edgeKeys(meshesB[r]);
+    ASSERT_EQ(a.size(), b.size()) << what << ": edge count on receiver " << r;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_TRUE(a[i].a == b[i].a && a[i].b == b[i].b) << what << ": edge " << i << " of receiver " << r;
+      ASSERT_EQ(a[i].kinds, b[i].kinds) << what << ": event types of edge " << i << " of receiver " << r;
+    }
+    ASSERT_EQ(meshesA[r].faceCount(), meshesB[r].faceCount()) << what << ": receiver " << r;
+  }
+  // Every face's stored backprojection against the full one, inside and at its corners.
+  std::map<std::pair<int, int>, const SolvedFace*> fullFaces;
+  for (const SolvedFace& f : full.faces()) fullFaces[{f.polygonId, f.faceId}] = &f;
+  std::map<std::pair<int, int>, const SolvedFace*> incrementalFaces;
+  for (const SolvedFace& f : incremental.faces()) incrementalFaces[{f.polygonId, f.faceId}] = &f;
+  ASSERT_EQ(incrementalFaces.size(), fullFaces.size()) << what;
+  for (std::size_t r = 0; r < meshesA.size(); ++r) {
+    for (const MeshFace& face : meshesA[r].faces()) {
+      const auto it = incrementalFaces.find({static_cast<int>(r), face.faceId});
+      ASSERT_NE(it, incrementalFaces.end()) << what << ": face without backprojection on receiver " << r;
+      const int fullId = meshesB[r].locateFace(face.interiorPoint);
+      ASSERT_GE(fullId, 0) << what;
+      const SolvedFace& other = *fullFaces.at({static_cast<int>(r), fullId});
+      std::vector<Vec3> points{toVec3(meshesA[r].chart().lift(face.interiorPoint))};
+      for (const ExactPoint2& corner : face.boundary.front()) points.push_back(toVec3(meshesA[r].chart().lift(corner)));
+      for (const Vec3& p : points)
+        ASSERT_NEAR(incremental.faceIrradiance(*it->second, p), full.faceIrradiance(other, p), tolerance)
+            << what << ": receiver " << r << " face " << face.faceId;
+    }
+  }
+}
+
+void expectReportSound(const UpdateReport& report, const std::string& what) {
+  EXPECT_TRUE(report.incremental) << what << ": " << report.reason;
+  EXPECT_EQ(report.piecesOutsideVolume, 0) << what;
+}
+
+TEST(MotionVolume, HoldsEveryLineFromTheLightThroughTheBox) {
+  const std::vector<Vec3> light = test::horizontalRect(-0.4, -0.3, 0.4, 0.3, 2.0, false);
+  Box3 box;
+  box.add({-0.2, -0.1, 0.9});
+  box.add({0.1, 0.2, 1.1});
+  const MotionVolume volume = buildMotionVolume(0, light, {box}, 20.0, 1e-9);
+  EXPECT_GT(volume.volume, 0.0);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 l{-0.4 + 0.8 * unit(random), -0.3 + 0.6 * unit(random), 2.0};
+    const Vec3 q{box.lo.x + (box.hi.x - box.lo.x) * unit(random), box.lo.y + (box.hi.y - box.lo.y) * unit(random),
+                 box.lo.z + (box.hi.z - box.lo.z) * unit(random)};
+    for (double s : {0.0, 0.5, 1.0, 2.0, 5.0}) EXPECT_TRUE(volume.contains(l + (q - l) * s, 1e-9));
+  }
+  // A point beside the box, off every such line, is outside.
+  EXPECT_FALSE(volume.contains({1.5, 1.5, 0.0}, 1e-9));
+}
+
+TEST(IncrementalUpdate, SmallMoveAboveTheFloorEqualsFullRecompute) {
+  // The box low over a corner of the floor: its volume covers a small part.
+  const Scene scene = roomWithMovingBox({translation(1.0, 1.1, -0.75), translation(1.05, 1.12, -0.75)});
+  ShadowSolution solution(scene, scene.frame(0));
+  const UpdateReport& report = solution.update(scene.frame(1));
+  expectReportSound(report, "frame 1");
+  EXPECT_EQ(report.movedObjects, std::vector<int>{2});
+  EXPECT_EQ(report.volumeKind.at(0), "union");
+  EXPECT_GT(report.dynamicSurfacesRemoved, 0);
+  EXPECT_GT(report.dynamicSurfacesAdded, 0);
+  EXPECT_GT(report.facesReevaluated, 0);
+  EXPECT_LT(report.facesReevaluated, report.facesTotal);  // only the modified faces
+  expectSameAsFullRecompute(scene, solution, "frame 1");
+}
+
+TEST(IncrementalUpdate, LargeJumpUsesTwoVolumesAndEqualsFullRecompute) {
+  const Scene scene = roomWithMovingBox({translation(-1.2, -1.0, 0), translation(1.3, 1.0, -0.3)});
+  ShadowSolution solution(scene, scene.frame(0));
+  const UpdateReport& report = solution.update(scene.frame(1));
+  expectReportSound(report, "jump");
+  EXPECT_EQ(report.volumeKind.at(0), "separate");
+  expectSameAsFullRecompute(scene, solution, "jump");
+}
+
+TEST(IncrementalUpdate, UnchangedPoseCostsNothing) {
+  const Scene scene = roomWithMovingBox({translation(0, 0, 0), translation(0, 0, 0)});
+  ShadowSolution solution(scene, scene.frame(0));
+  const UpdateReport& report = solution.update(scene.frame(1));
+  EXPECT_TRUE(report.incremental);
+  EXPECT_TRUE(report.movedObjects.empty());
+  EXPECT_EQ(report.facesReevaluated, 0);
+  EXPECT_EQ(report.segmentsInserted, 0);
+}
+
+// Random sequences: translations, rotations, scales, moves into contact
+// with and through the static box, out of the light's view and back.
+TEST(IncrementalUpdate, RandomMotionSequenceEqualsFullRecomputeEveryFrame) {
+  std::mt19937 random(20261213);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<RigidScaleTransform> poses{translation(0, 0, 0)};
+  for (int k = 0; k < 7; ++k) {
+    RigidScaleTransform t;
+    t.translate = {0.6 * unit(random), 0.6 * unit(random), -0.3 + 0.25 * unit(random)};
+    if (k % 2 == 1) {
+      t.rotationAxis = normalized(Vec3{unit(random), unit(random), 1.0});
+      t.rotationDegrees = 40.0 * unit(random);
+    }
+    if (k % 3 == 2) t.scale = {1.0 + 0.3 * unit(random), 1.0 + 0.3 * unit(random), 1.0 + 0.3 * unit(random)};
+    poses.push_back(t);
+  }
+  poses.push_back(translation(0.55, -0.25, -0.55));  // through the static box's top
+  poses.push_back(translation(0.5, -0.25, -0.4));    // resting on the static box (contact)
+  poses.push_back(translation(0.0, 0.0, 1.5));       // behind the light: out of its view
+  poses.push_back(translation(0.1, 0.1, 0.0));       // back
+  const Scene scene = roomWithMovingBox(poses);
+  ShadowSolution solution(scene, scene.frame(0));
+  for (int k = 1; k < scene.frameCount(); ++k) {
+    const std::string what = "frame " + std::to_string(k);
+    const UpdateReport& report = solution.update(scene.frame(k));
+    expectReportSound(report, what);
+    expectSameAsFullRecompute(scene, solution, what);
+  }
+}
+
+TEST(IncrementalUpdate, TwoLightsUpdateIndependently) {
+  const Scene scene = roomWithMovingBox({translation(0, 0, 0), translation(-0.1, 0.05, 0.05)}, true);
+  ShadowSolution solution(scene, scene.frame(0));
+  const UpdateReport& report = solution.update(scene.frame(1));
+  expectReportSound(report, "two lights");
+  ASSERT_EQ(report.volumeKind.size(), 2u);
+  int volumesPerLight[2] = {0, 0};
+  for (const MotionVolume& v : report.motionVolumes) ++volumesPerLight[v.lightId];
+  EXPECT_GT(volumesPerLight[0], 0);
+  EXPECT_GT(volumesPerLight[1], 0);
+  expectSameAsFullRecompute(scene, solution, "two lights");
+}
+
+}  // namespace
+}  // namespace penumbra
