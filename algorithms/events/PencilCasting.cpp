@@ -67,6 +67,14 @@ class PencilPlane {
     }
   }
 
+  /// Whether the segment has a part inside the cone: only then can it block
+  /// or receive a pencil line.
+  bool meetsCone(const Point2& a, const Point2& b) const {
+    std::vector<ConePiece> pieces;
+    addPieces(-1, a, b, pieces);
+    return !pieces.empty();
+  }
+
   /// Position s along the pencil line through X(t): apex + s (X(t) − apex).
   ExactFT positionOnLine(const Point2& x, const ConePiece& piece) const {
     const ExactFT dx = x.x() - apex_.x(), dy = x.y() - apex_.y();
@@ -300,14 +308,16 @@ std::optional<PlaneChart> pencilChart(const Pencil& pencil) {
 
 namespace {
 
-std::vector<SurfaceIntersection> intersectInChart(const PlaneChart& chart,
+std::vector<SurfaceIntersection> intersectInChart(const PencilPlane& plane,
                                                   const std::vector<const ExactTriangle*>& triangles) {
   std::vector<SurfaceIntersection> intersections;
+  const PlaneChart& chart = plane.chart();
   for (const ExactTriangle* triangle : triangles) {
     const auto cut = cutConvex({triangle->a, triangle->b, triangle->c}, chart.plane(), true);
     if (!cut) continue;
-    intersections.push_back({triangle->polygonId, triangle->index, chart.toChart(cut->first),
-                             chart.toChart(cut->second)});
+    const ExactPoint2 a = chart.toChart(cut->first), b = chart.toChart(cut->second);
+    if (!plane.meetsCone(a, b)) continue;  // off every pencil line: cannot matter
+    intersections.push_back({triangle->polygonId, triangle->index, a, b});
   }
   return intersections;
 }
@@ -318,14 +328,14 @@ std::vector<SurfaceIntersection> intersectPencil(const Pencil& pencil,
                                                  const std::vector<const ExactTriangle*>& triangles) {
   const auto chart = pencilChart(pencil);
   if (!chart) return {};
-  return intersectInChart(*chart, triangles);
+  return intersectInChart(PencilPlane(pencil, *chart), triangles);
 }
 
 PencilCastResult castPencil(const Pencil& pencil, const std::vector<const ExactTriangle*>& blockers) {
   const auto chart = pencilChart(pencil);
   if (!chart) return {};
   const PencilPlane plane(pencil, *chart);
-  std::vector<SurfaceIntersection> intersections = intersectInChart(*chart, blockers);
+  std::vector<SurfaceIntersection> intersections = intersectInChart(plane, blockers);
   std::map<std::pair<int, int>, const ExactTriangle*> byId;
   for (const ExactTriangle* t : blockers) byId[{t->polygonId, t->index}] = t;
   return sweep(pencil, plane, std::move(intersections),

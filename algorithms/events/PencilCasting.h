@@ -57,7 +57,9 @@ struct PencilCastResult {
 PencilCastResult castPencil(const Pencil& pencil, const std::vector<const ExactTriangle*>& blockers);
 
 /// The intersection list alone: the cuts of `triangles` by the pencil's plane
-/// (what an update adds for a moved object before re-sweeping).
+/// that reach into the cone of its lines (others cannot block or receive
+/// one); what an update adds for a moved object before re-sweeping. The
+/// lists castPencil stores are made the same way.
 std::vector<SurfaceIntersection> intersectPencil(const Pencil& pencil,
                                                  const std::vector<const ExactTriangle*>& triangles);
 

@@ -185,6 +185,7 @@ class IncrementalUpdate {
       movedPolygons_.push_back(polygon.id);
       oldBoxes_[polygon.objectIndex].add(m_.frame.polygons[polygon.id].bounds);
       newBoxes_[polygon.objectIndex].add(polygon.bounds);
+
       oldVoxels_ = sortedUnion(oldVoxels_, m_.grid.voxelsOfPolygon(polygon.id));
     }
     for (int id : movedPolygons_) m_.frame.polygons[id] = next_.polygons[id];
@@ -201,6 +202,10 @@ class IncrementalUpdate {
     }
     for (int id : movedPolygons_) newVoxels_ = sortedUnion(newVoxels_, m_.grid.voxelsOfPolygon(id));
     movedVoxels_ = sortedUnion(oldVoxels_, newVoxels_);
+    for (int o : movedObjects_) {
+      report_.movedBoxes.push_back(oldBoxes_[o]);
+      report_.movedBoxes.push_back(newBoxes_[o]);
+    }
     return true;
   }
 
@@ -355,25 +360,24 @@ class IncrementalUpdate {
   /// DS_d) and static (statEdgeDelList: edges of static surfaces whose
   /// visibility changed), per receiver.
   void processModifiedEdges() {
-    auto collect = [&](int id, std::vector<std::pair<int, int>>& list) {
+    auto collect = [&](int id, std::vector<std::pair<int, int>>& list, bool dynamic) {
       const DiscontinuitySurface& surface = m_.surfaces[id];
       for (const ReceiverPiece& piece : surface.pieces) {
         list.emplace_back(piece.receiverId, id);
-        checkInsideVolume(surface, piece);
+        if (dynamic) checkInsideVolume(surface.type, surface.lightId, piece.receiverId, toVec3(piece.a), toVec3(piece.b));
       }
     };
-    for (int id : dsDynamic_) collect(id, dynEdgeDelList_);
-    for (const auto& [id, pieces] : changedStatic_) collect(id, statEdgeDelList_);
-    for (int id : horizonRemoved_) collect(id, statEdgeDelList_);
+    for (int id : dsDynamic_) collect(id, dynEdgeDelList_, true);
+    for (const auto& [id, pieces] : changedStatic_) collect(id, statEdgeDelList_, false);
+    for (int id : horizonRemoved_) collect(id, statEdgeDelList_, false);
     report_.dynamicEdgesDeleted = static_cast<int>(dynEdgeDelList_.size());
     report_.staticEdgesDeleted = static_cast<int>(statEdgeDelList_.size());
   }
 
-  void checkInsideVolume(const DiscontinuitySurface& surface, const ReceiverPiece& piece) {
-    if (movedPolygon_[piece.receiverId]) return;  // the moved object lies inside its volume
-    const Vec3 mid = (toVec3(piece.a) + toVec3(piece.b)) * 0.5;
-    if (!insideVolumeOfLight(surface.type == EventType::Contact ? -1 : surface.lightId, mid))
-      ++report_.piecesOutsideVolume;
+  void checkInsideVolume(EventType type, int lightId, int receiverId, const Vec3& a, const Vec3& b) {
+    if (movedPolygon_[receiverId]) return;  // the moved object lies inside its volume
+    const int light = type == EventType::Contact ? -1 : lightId;
+    if (!insideVolumeOfLight(light, a) || !insideVolumeOfLight(light, b)) ++report_.piecesOutsideVolume;
   }
 
   /// Removes the deleted edges from their receivers, gives the moved
@@ -452,17 +456,16 @@ class IncrementalUpdate {
     m_.insertPending();
   }
 
-  /// New pieces off the moved polygons must lie in a motion volume too.
+  /// New pieces of the moved objects' surfaces must lie in a motion volume too.
   void checkQueuedInsideVolume() {
-    for (std::size_t r = 0; r < m_.pending.size(); ++r) {
-      if (movedPolygon_[r]) continue;
+    for (std::size_t r = 0; r < m_.pending.size(); ++r)
       for (const SourcedSegment& segment : m_.pending[r]) {
+        const DiscontinuitySurface& surface = m_.surfaces[segment.source.surfaceId];
+        if (!involvesMoved(surface)) continue;
         const PlaneChart& chart = m_.meshes[r].chart();
-        const Vec3 mid = (toVec3(chart.lift(segment.a)) + toVec3(chart.lift(segment.b))) * 0.5;
-        const int light = segment.source.type == EventType::Contact ? -1 : segment.source.lightId;
-        if (!insideVolumeOfLight(light, mid)) ++report_.piecesOutsideVolume;
+        checkInsideVolume(surface.type, surface.lightId, static_cast<int>(r), toVec3(chart.lift(segment.a)),
+                          toVec3(chart.lift(segment.b)));
       }
-    }
   }
 
   void finishReport() {

@@ -30,6 +30,7 @@ MotionVolume buildMotionVolume(int lightId, const std::vector<Vec3>& lightPolygo
                    (corner & 2) ? box.hi.y + margin : box.lo.y - margin,
                    (corner & 4) ? box.hi.z + margin : box.lo.z - margin};
       points.emplace_back(c.x, c.y, c.z);
+      if (reach <= 0.0) continue;  // the shaft between the light and the boxes alone
       for (const Vec3& v : lightPolygon) {
         const Vec3 d = c - v;
         const double length = norm(d);

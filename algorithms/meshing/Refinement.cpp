@@ -76,41 +76,99 @@ struct PolygonState {
 
 class Refiner {
  public:
-  Refiner(const ShadowSolution& solution, const RefinementOptions& options)
-      : solution_(solution), options_(options) {}
+  /// Works on the polygons listed (PolygonIds), in that order.
+  Refiner(const ShadowSolution& solution, const RefinementOptions& options, std::vector<int> polygonIds)
+      : solution_(solution), options_(options), ids_(std::move(polygonIds)) {}
 
-  RefinedLighting run() {
-    const auto start = std::chrono::steady_clock::now();
+  /// Triangulates every face and lights the corners; returns each polygon's
+  /// largest corner value.
+  std::vector<double> setUpAndLight() {
     setUp();
-    double maximum = 0.0;
-    for (PolygonState& polygon : polygons_)
+    std::vector<double> maxima;
+    for (PolygonState& polygon : polygons_) {
+      double maximum = 0.0;
+      PolygonCounts counts(*this);
       for (FaceState& state : polygon.states)
         for (const MeshTriangle& t : state.triangles)
           for (const ExactPoint2* c : {&t.a, &t.b, &t.c}) maximum = std::max(maximum, value(polygon, state, *c));
-    stats_.maximumIrradiance = maximum;
-    stats_.absoluteTolerance = options_.tolerance > 0.0 ? options_.tolerance * maximum : 0.0;
-    if (options_.tolerance > 0.0 && maximum > 0.0) {
-      threshold_ = options_.sampleMargin * stats_.absoluteTolerance;
-      for (PolygonState& polygon : polygons_) refinePolygon(polygon);
+      maxima.push_back(maximum);
+      perPolygon_.push_back(counts.taken());
     }
-    RefinedLighting out;
-    out.triangles = output();
-    out.stats = stats_;
-    out.stats.nonFiniteTriangles = nonFiniteTriangles_;
-    for (const LitTriangle& t : out.triangles)
-      for (double e : t.irradiance) out.stats.nonFiniteVertices += std::isfinite(e) ? 0 : 1;
-    out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return maxima;
+  }
+
+  /// Refines every polygon to the tolerance relative to `maximum` (the
+  /// frame's) and returns each polygon's triangles (face ids from 0 within
+  /// the polygon) and counts.
+  void refine(double maximum) {
+    const double absolute = options_.tolerance > 0.0 ? options_.tolerance * maximum : 0.0;
+    if (options_.tolerance > 0.0 && maximum > 0.0) {
+      threshold_ = options_.sampleMargin * absolute;
+      for (std::size_t i = 0; i < polygons_.size(); ++i) {
+        PolygonCounts counts(*this);
+        refinePolygon(polygons_[i]);
+        add(perPolygon_[i], counts.taken());
+      }
+    }
+  }
+
+  std::vector<std::vector<LitTriangle>> output() {
+    std::vector<std::vector<LitTriangle>> out;
+    for (std::size_t i = 0; i < polygons_.size(); ++i) {
+      PolygonCounts counts(*this);
+      out.push_back(outputPolygon(polygons_[i]));
+      add(perPolygon_[i], counts.taken());
+      for (const LitTriangle& t : out.back())
+        for (double e : t.irradiance) perPolygon_[i].nonFiniteVertices += std::isfinite(e) ? 0 : 1;
+    }
     return out;
   }
 
+  const std::vector<RefinementStats>& perPolygon() const { return perPolygon_; }
+
  private:
+  /// The additive counts a piece of work adds to stats_.
+  class PolygonCounts {
+   public:
+    explicit PolygonCounts(Refiner& r) : r_(r), before_(r.stats_), nonFiniteBefore_(r.nonFiniteTriangles_) {}
+    RefinementStats taken() const {
+      RefinementStats d;
+      d.rounds = r_.stats_.rounds;
+      d.steinerPoints = r_.stats_.steinerPoints - before_.steinerPoints;
+      d.boundarySplits = r_.stats_.boundarySplits - before_.boundarySplits;
+      d.facesRefined = r_.stats_.facesRefined - before_.facesRefined;
+      d.facesAtCap = r_.stats_.facesAtCap - before_.facesAtCap;
+      d.facesOverTolerance = r_.stats_.facesOverTolerance - before_.facesOverTolerance;
+      d.evaluations = r_.stats_.evaluations - before_.evaluations;
+      d.nonFiniteTriangles = r_.nonFiniteTriangles_ - nonFiniteBefore_;
+      return d;
+    }
+
+   private:
+    Refiner& r_;
+    RefinementStats before_;
+    long long nonFiniteBefore_;
+  };
+
+  static void add(RefinementStats& into, const RefinementStats& d) {
+    into.rounds = std::max(into.rounds, d.rounds);
+    into.steinerPoints += d.steinerPoints;
+    into.boundarySplits += d.boundarySplits;
+    into.facesRefined += d.facesRefined;
+    into.facesAtCap += d.facesAtCap;
+    into.facesOverTolerance += d.facesOverTolerance;
+    into.evaluations += d.evaluations;
+    into.nonFiniteTriangles += d.nonFiniteTriangles;
+  }
+
   void setUp() {
     std::map<std::pair<int, int>, const SolvedFace*> solved;
     for (const SolvedFace& f : solution_.faces()) solved[{f.polygonId, f.faceId}] = &f;
     const auto& meshes = solution_.mesher().meshes();
-    polygons_.resize(meshes.size());
-    for (std::size_t m = 0; m < meshes.size(); ++m) {
-      PolygonState& polygon = polygons_[m];
+    polygons_.resize(ids_.size());
+    for (std::size_t index = 0; index < ids_.size(); ++index) {
+      const std::size_t m = static_cast<std::size_t>(ids_[index]);
+      PolygonState& polygon = polygons_[index];
       polygon.mesh = &meshes[m];
       polygon.faces = meshes[m].faces();
       polygon.states.resize(polygon.faces.size());
@@ -344,34 +402,34 @@ class Refiner {
     }
   }
 
-  std::vector<LitTriangle> output() {
+  std::vector<LitTriangle> outputPolygon(PolygonState& polygon) {
     std::vector<LitTriangle> out;
     int frameFaceId = 0;
-    for (PolygonState& polygon : polygons_) {
-      const bool flip = !polygon.mesh->chart().preservesOrientation();
-      for (FaceState& state : polygon.states) {
-        if (!state.solved || state.triangles.empty()) continue;
-        for (const MeshTriangle& t : state.triangles) {
-          LitTriangle lit;
-          lit.polygonId = polygon.mesh->polygonId();
-          lit.frameFaceId = frameFaceId;
-          std::array<const ExactPoint2*, 3> c{&t.a, &t.b, &t.c};
-          if (flip) std::swap(c[1], c[2]);
-          for (int k = 0; k < 3; ++k) {
-            lit.corners[k] = toVec3(polygon.mesh->chart().lift(*c[k]));
-            lit.irradiance[k] = value(polygon, state, *c[k]);
-          }
-          out.push_back(lit);
+    const bool flip = !polygon.mesh->chart().preservesOrientation();
+    for (FaceState& state : polygon.states) {
+      if (!state.solved || state.triangles.empty()) continue;
+      for (const MeshTriangle& t : state.triangles) {
+        LitTriangle lit;
+        lit.polygonId = polygon.mesh->polygonId();
+        lit.frameFaceId = frameFaceId;
+        std::array<const ExactPoint2*, 3> c{&t.a, &t.b, &t.c};
+        if (flip) std::swap(c[1], c[2]);
+        for (int k = 0; k < 3; ++k) {
+          lit.corners[k] = toVec3(polygon.mesh->chart().lift(*c[k]));
+          lit.irradiance[k] = value(polygon, state, *c[k]);
         }
-        ++frameFaceId;
+        out.push_back(lit);
       }
+      ++frameFaceId;
     }
     return out;
   }
 
   const ShadowSolution& solution_;
   RefinementOptions options_;
+  std::vector<int> ids_;
   std::vector<PolygonState> polygons_;
+  std::vector<RefinementStats> perPolygon_;
   RefinementStats stats_;
   double threshold_ = 0.0;
   long long nonFiniteTriangles_ = 0;
@@ -380,7 +438,82 @@ class Refiner {
 }  // namespace
 
 RefinedLighting refineLighting(const ShadowSolution& solution, const RefinementOptions& options) {
-  return Refiner(solution, options).run();
+  LightingCache cache;
+  return cache.update(solution, options, nullptr);
+}
+
+RefinedLighting LightingCache::update(const ShadowSolution& solution, const RefinementOptions& options,
+                                      const std::vector<int>* changed) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t count = solution.mesher().meshes().size();
+  const bool sameOptions = options.tolerance == options_.tolerance && options.sampleMargin == options_.sampleMargin &&
+                           options.maxRounds == options_.maxRounds &&
+                           options.maxExtraPointsPerFace == options_.maxExtraPointsPerFace &&
+                           options.splitFaceEdges == options_.splitFaceEdges;
+  std::vector<char> dirty(count, 1);
+  if (changed && sameOptions && polygons_.size() == count) {
+    std::fill(dirty.begin(), dirty.end(), 0);
+    for (int id : *changed) dirty[static_cast<std::size_t>(id)] = 1;
+  }
+  polygons_.resize(count);
+  options_ = options;
+  auto idsWhere = [&](bool wanted) {
+    std::vector<int> ids;
+    for (std::size_t p = 0; p < count; ++p)
+      if (static_cast<bool>(dirty[p]) == wanted) ids.push_back(static_cast<int>(p));
+    return ids;
+  };
+  // Light the changed polygons first: the tolerance is relative to the
+  // frame's maximum, and when that moves every polygon is redone.
+  auto refiner = std::make_unique<Refiner>(solution, options, idsWhere(true));
+  std::vector<double> maxima = refiner->setUpAndLight();
+  std::vector<int> ids = idsWhere(true);
+  double maximum = 0.0;
+  for (std::size_t p = 0; p < count; ++p)
+    if (!dirty[p]) maximum = std::max(maximum, polygons_[p].maximum);
+  for (double m : maxima) maximum = std::max(maximum, m);
+  if (maximum != maximum_ && !idsWhere(false).empty()) {
+    std::fill(dirty.begin(), dirty.end(), 1);
+    ids = idsWhere(true);
+    refiner = std::make_unique<Refiner>(solution, options, ids);
+    maxima = refiner->setUpAndLight();
+  }
+  refiner->refine(maximum);
+  std::vector<std::vector<LitTriangle>> lit = refiner->output();
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    PolygonLighting& polygon = polygons_[static_cast<std::size_t>(ids[i])];
+    polygon.triangles = std::move(lit[i]);
+    polygon.maximum = maxima[i];
+    polygon.stats = refiner->perPolygon()[i];
+  }
+  maximum_ = maximum;
+  lastRelit_ = static_cast<int>(ids.size());
+
+  RefinedLighting out;
+  out.stats.maximumIrradiance = maximum;
+  out.stats.absoluteTolerance = options.tolerance > 0.0 ? options.tolerance * maximum : 0.0;
+  int faceOffset = 0;
+  for (const PolygonLighting& polygon : polygons_) {
+    int faces = 0;
+    for (LitTriangle t : polygon.triangles) {
+      faces = std::max(faces, t.frameFaceId + 1);
+      t.frameFaceId += faceOffset;
+      out.triangles.push_back(t);
+    }
+    faceOffset += faces;
+    const RefinementStats& s = polygon.stats;
+    out.stats.rounds = std::max(out.stats.rounds, s.rounds);
+    out.stats.steinerPoints += s.steinerPoints;
+    out.stats.boundarySplits += s.boundarySplits;
+    out.stats.facesRefined += s.facesRefined;
+    out.stats.facesAtCap += s.facesAtCap;
+    out.stats.facesOverTolerance += s.facesOverTolerance;
+    out.stats.evaluations += s.evaluations;
+    out.stats.nonFiniteTriangles += s.nonFiniteTriangles;
+    out.stats.nonFiniteVertices += s.nonFiniteVertices;
+  }
+  out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
 }
 
 }  // namespace penumbra

@@ -15,6 +15,7 @@
 // T-junction); points are never put on a boundary edge of one face alone.
 
 #include <vector>
+#include <memory>
 
 #include "meshing/ShadowSolution.h"
 
@@ -66,5 +67,30 @@ struct RefinedLighting {
 
 /// The lit triangles of `solution`, refined to `options.tolerance`.
 RefinedLighting refineLighting(const ShadowSolution& solution, const RefinementOptions& options = {});
+
+/// Lit, refined triangles kept per polygon across the frames of an updated
+/// ShadowSolution: only the polygons whose faces or backprojections changed
+/// (UpdateReport::relitReceivers) are triangulated, lit and refined again,
+/// and all of them when the frame's maximum moves (the tolerance is relative
+/// to it) or the options change. The result equals refineLighting's.
+class LightingCache {
+ public:
+  /// `changed`: PolygonIds to redo; null: every polygon.
+  RefinedLighting update(const ShadowSolution& solution, const RefinementOptions& options,
+                         const std::vector<int>* changed);
+  /// How many polygons the last update lit again.
+  int lastRelit() const { return lastRelit_; }
+
+ private:
+  struct PolygonLighting {
+    std::vector<LitTriangle> triangles;  ///< face ids from 0 within the polygon
+    double maximum = 0.0;
+    RefinementStats stats;
+  };
+  std::vector<PolygonLighting> polygons_;
+  RefinementOptions options_;
+  double maximum_ = -1.0;
+  int lastRelit_ = 0;
+};
 
 }  // namespace penumbra

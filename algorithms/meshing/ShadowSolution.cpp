@@ -50,6 +50,18 @@ struct ShadowSolution::Impl {
     for (std::size_t i = 0; i < faces.size(); ++i) faceIndex[{faces[i].polygonId, faces[i].faceId}] = i;
   }
 
+  /// Whether a moved object's box (old or new pose) meets the shaft from the
+  /// face's box to any light (the convex hull of both).
+  bool shaftMeetsMovedObject(const Box3& faceBox, const UpdateReport& report) const {
+    const double margin = 1e-7 * scene.size;
+    for (int l = 0; l < static_cast<int>(scene.lights.size()); ++l) {
+      const MotionVolume shaft = buildMotionVolume(l, scene.lights[l].polygon, {faceBox}, 0.0, margin);
+      for (const Box3& moved : report.movedBoxes)
+        if (mayIntersect(shaft, moved, margin)) return true;
+    }
+    return false;
+  }
+
   /// After a mesh update: backprojections of the faces that are new or
   /// changed, or whose interior lies in a motion volume (their shaft may
   /// hold the moved object), rebuilt; every other face keeps its own.
@@ -62,6 +74,7 @@ struct ShadowSolution::Impl {
     std::vector<char> drop(faces.size(), 0);
     std::vector<SolvedFace> added;
     int reevaluated = 0;
+    std::set<int> relit(report.editedReceivers.begin(), report.editedReceivers.end());
     for (int r : receivers) {
       const ReceiverMesh& mesh = mesher.mesh(r);
       const std::vector<int> modifiedList = mesh.modifiedFaces();
@@ -78,10 +91,14 @@ struct ShadowSolution::Impl {
           for (const auto& loop : face.boundary)
             for (const ExactPoint2& q : loop) box.add(toVec3(mesh.chart().lift(q)));
           for (const MotionVolume& volume : report.motionVolumes) fresh = fresh || mayIntersect(volume, box, margin);
+          // Inside a volume: changed only if a moved object (old or new
+          // pose) enters the shaft between the face and a light.
+          if (fresh) fresh = shaftMeetsMovedObject(box, report);
         }
         if (!fresh) continue;
         if (it != faceIndex.end()) drop[it->second] = 1;
         added.push_back(solve(mesh, face));
+        relit.insert(r);
         ++reevaluated;
       }
       // Faces gone from the mesh (merged, split, or the whole mesh rebuilt).
@@ -97,6 +114,7 @@ struct ShadowSolution::Impl {
     faces = std::move(kept);
     reindex();
     mesher.clearModifiedFaces();
+    lastUpdate.relitReceivers.assign(relit.begin(), relit.end());
     lastUpdate.facesReevaluated = reevaluated;
     lastUpdate.facesTotal = static_cast<int>(faces.size());
     lastUpdate.secondsBackprojection = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -156,6 +174,7 @@ const UpdateReport& ShadowSolution::update(const FrameGeometry& next) {
       for (const MeshFace& face : mesh.faces()) s.faces.push_back(s.solve(mesh, face));
     s.reindex();
     s.mesher.clearModifiedFaces();
+    s.lastUpdate.relitReceivers = s.lastUpdate.editedReceivers;
     s.lastUpdate.facesReevaluated = static_cast<int>(s.faces.size());
     s.lastUpdate.facesTotal = static_cast<int>(s.faces.size());
   }

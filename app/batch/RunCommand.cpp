@@ -3,8 +3,10 @@
 // irradiance of each frame (contract §2): frame_KKKK.vtp, frame_KKKK_edges.vtp
 // and stats.json, staged and moved into place only when every frame is done.
 //
-// The incremental update is not written yet: every frame is computed from
-// scratch, and stats.json says so ("mode": "full") whatever was asked.
+// Frame A is computed from scratch; in incremental mode (the default) every
+// later frame comes from the paper's incremental update of the previous
+// one (ShadowSolution::update), in full mode from scratch. stats.json
+// reports per frame the update's steps, counts, motion volumes and memory.
 
 #include <sys/resource.h>
 
@@ -15,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -57,6 +60,42 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+/// What the incremental update of one frame did (UpdateReport), for stats.json.
+nlohmann::ordered_json updateJson(const UpdateReport& u) {
+  nlohmann::ordered_json j;
+  j["moved_objects"] = u.movedObjects;
+  j["motion_volume_kind"] = u.volumeKind;
+  double volume = 0.0;
+  for (const MotionVolume& v : u.motionVolumes) volume += v.volume;
+  j["motion_volumes"] = u.motionVolumes.size();
+  j["motion_volume_m3"] = volume;
+  j["modified_regions"] = u.modifiedRegions.size();
+  j["dynamic_surfaces_removed"] = u.dynamicSurfacesRemoved;
+  j["dynamic_surfaces_added"] = u.dynamicSurfacesAdded;
+  j["static_surfaces_considered"] = u.staticSurfacesConsidered;
+  j["static_surfaces_reswept"] = u.staticSurfacesResswept;
+  j["static_surfaces_changed"] = u.staticSurfacesChanged;
+  j["dynamic_edges_deleted"] = u.dynamicEdgesDeleted;
+  j["static_edges_deleted"] = u.staticEdgesDeleted;
+  j["segments_inserted"] = u.segmentsInserted;
+  j["receivers_touched"] = u.receiversTouched;
+  j["faces_modified"] = u.facesModified;
+  j["faces_reevaluated"] = u.facesReevaluated;
+  j["faces_total"] = u.facesTotal;
+  j["pieces_outside_volume"] = u.piecesOutsideVolume;
+  j["intersection_list_bytes"] = u.intersectionListBytes;
+  j["voxel_surface_list_bytes"] = u.voxelSurfaceListBytes;
+  j["step_seconds"] = {{"motion_volume", u.secondsMotionVolume},
+                       {"find_changed_space_and_ds", u.secondsFindChanged},
+                       {"static_visibility", u.secondsStaticVisibility},
+                       {"process_modified_edges", u.secondsProcessEdges},
+                       {"dynamic_surfaces", u.secondsDynamicSurfaces},
+                       {"cleanup_and_insert", u.secondsCleanupAndInsert},
+                       {"backprojection", u.secondsBackprojection},
+                       {"total", u.secondsTotal}};
+  return j;
+}
+
 }  // namespace
 
 int runRun(const RunOptions& options) {
@@ -80,8 +119,8 @@ int runRun(const RunOptions& options) {
     checkFrame(scene, first);
     checkFrame(scene, last);
   }
-  if (options.mode == "incremental")
-    warn("incremental update not available yet; frames computed from scratch");
+  if (options.mode != "incremental" && options.mode != "full")
+    throw InputError("--mode '" + options.mode + "': expected incremental or full");
 
   const MesherOptions mesherOptions{{options.grid, options.grid, options.grid}};
   RefinementOptions refinementOptions;
@@ -94,12 +133,22 @@ int runRun(const RunOptions& options) {
   stats["scene"] = scene.filePath;
   stats["requested_mode"] = options.mode;
   stats["frames"] = nlohmann::ordered_json::array();
+  std::unique_ptr<ShadowSolution> current;
+  LightingCache lighting;  // lit triangles per polygon, redone where a frame changed them
   for (int k = first; k <= last; ++k) {
-    const FrameGeometry frame = scene.frame(k);  // outlives the solution, which refers to it
+    const FrameGeometry frame = scene.frame(k);
     const auto start = std::chrono::steady_clock::now();
-    const ShadowSolution solution(scene, frame, mesherOptions);
-    const RefinedLighting lit = refineLighting(solution, refinementOptions);
+    const bool incremental = current && options.mode == "incremental";
+    if (incremental) current->update(frame);
+    else current = std::make_unique<ShadowSolution>(scene, frame, mesherOptions);
+    const ShadowSolution& solution = *current;
+    const double updateSeconds = secondsSince(start);
+    const UpdateReport& update = solution.lastUpdate();
+    const bool wentIncremental = incremental && update.incremental;
+    const RefinedLighting lit =
+        lighting.update(solution, refinementOptions, wentIncremental ? &update.relitReceivers : nullptr);
     const double seconds = secondsSince(start);
+    if (incremental && !update.incremental) warn("frame " + std::to_string(k) + ": " + update.reason);
 
     const DiscontinuityMesher& mesher = solution.mesher();
     const MesherStats& m = mesher.stats();
@@ -115,10 +164,15 @@ int runRun(const RunOptions& options) {
 
     nlohmann::ordered_json f;
     f["frame"] = k;
-    f["mode"] = "full";
+    f["mode"] = wentIncremental ? "incremental" : "full";
     f["seconds"] = seconds;
+    f["mesh_and_backprojection_seconds"] = updateSeconds;
+    f["lighting_output_seconds"] = seconds - updateSeconds;
+    f["polygons_relit"] = lighting.lastRelit();
     f["polygons"] = frame.polygons.size();
-    f["discontinuity_surfaces"] = mesher.surfaces().size();
+    std::size_t liveSurfaces = 0;
+    for (const DiscontinuitySurface& surface : mesher.surfaces()) liveSurfaces += surface.removed ? 0 : 1;
+    f["discontinuity_surfaces"] = liveSurfaces;
     f["mesh_vertices"] = vertices;
     f["mesh_faces"] = faces;
     f["mesh_edges"] = edges;
@@ -146,6 +200,7 @@ int runRun(const RunOptions& options) {
                        {"evaluations", r.evaluations},
                        {"non_finite_triangles", r.nonFiniteTriangles}};
     f["non_finite_vertices"] = r.nonFiniteVertices;
+    if (wentIncremental) f["update"] = updateJson(update);
     f["grid_resolution"] = mesherOptions.gridResolution;
     f["tolerance"] = options.tolerance;
     f["peak_rss_bytes"] = peakResidentBytes();
@@ -155,8 +210,9 @@ int runRun(const RunOptions& options) {
       warn("frame " + std::to_string(k) + ": " + std::to_string(r.nonFiniteVertices) +
            " triangle corners have a non-finite irradiance (the backprojection could not be rebuilt there)");
     char line[256];
-    std::snprintf(line, sizeof line, "run: frame %d: %.3f s, %zu surfaces, %lld faces, %zu triangles\n", k,
-                  seconds, mesher.surfaces().size(), faces, lit.triangles.size());
+    std::snprintf(line, sizeof line, "run: frame %d (%s): %.3f s, %zu surfaces, %lld faces, %zu triangles\n", k,
+                  wentIncremental ? "incremental" : "full",
+                  seconds, liveSurfaces, faces, lit.triangles.size());
     std::cerr << line << std::flush;
   }
   {

@@ -53,8 +53,8 @@ int main(int argc, char** argv) {
   runCommand->add_option("--out", run.out, "Output folder")->required();
   runCommand->add_option("--frames", run.frames, "Frames A:B, inclusive (default: all)");
   runCommand->add_option("--mode", run.mode,
-                         "Later frames by incremental update or from scratch (the incremental "
-                         "update is not available yet: every frame is computed from scratch)")
+                         "Later frames by the incremental update of the previous frame (paper §4; "
+                         "equal to a full recompute) or each from scratch")
       ->check(CLI::IsMember({"incremental", "full"}))
       ->capture_default_str();
   runCommand->add_option("--tolerance", run.tolerance,

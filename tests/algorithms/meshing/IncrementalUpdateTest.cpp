@@ -11,6 +11,7 @@
 #include "SceneBuilders.h"
 #include "irradiance/ReferenceIrradiance.h"
 #include "meshing/MotionVolumeBuilder.h"
+#include "meshing/Refinement.h"
 #include "meshing/ShadowSolution.h"
 
 namespace penumbra {
@@ -206,6 +207,36 @@ TEST(IncrementalUpdate, TwoLightsUpdateIndependently) {
   EXPECT_GT(volumesPerLight[0], 0);
   EXPECT_GT(volumesPerLight[1], 0);
   expectSameAsFullRecompute(scene, solution, "two lights");
+}
+
+// Lit triangles kept per polygon and redone only where a frame changed them
+// equal the refinement of the whole frame.
+TEST(LightingCache, RelightingChangedPolygonsOnlyEqualsRefiningEverything) {
+  const Scene scene = roomWithMovingBox(
+      {translation(1.0, 1.1, -0.75), translation(1.05, 1.12, -0.75), translation(0.3, 0.2, -0.1)});
+  ShadowSolution solution(scene, scene.frame(0));
+  LightingCache cache;
+  RefinementOptions options;
+  options.tolerance = 0.02;
+  cache.update(solution, options, nullptr);
+  for (int k = 1; k < scene.frameCount(); ++k) {
+    const UpdateReport& report = solution.update(scene.frame(k));
+    const RefinedLighting cached = cache.update(solution, options, &report.relitReceivers);
+    if (k == 1) EXPECT_LT(cache.lastRelit(), static_cast<int>(scene.frame(k).polygons.size()));
+    const RefinedLighting fresh = refineLighting(solution, options);
+    ASSERT_EQ(cached.triangles.size(), fresh.triangles.size()) << "frame " << k;
+    EXPECT_EQ(cached.stats.maximumIrradiance, fresh.stats.maximumIrradiance);
+    EXPECT_EQ(cached.stats.steinerPoints, fresh.stats.steinerPoints);
+    for (std::size_t i = 0; i < fresh.triangles.size(); ++i) {
+      const LitTriangle &a = cached.triangles[i], &b = fresh.triangles[i];
+      ASSERT_EQ(a.polygonId, b.polygonId);
+      ASSERT_EQ(a.frameFaceId, b.frameFaceId);
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_TRUE(a.corners[c] == b.corners[c]) << "frame " << k << " triangle " << i;
+        ASSERT_EQ(a.irradiance[c], b.irradiance[c]) << "frame " << k << " triangle " << i;
+      }
+    }
+  }
 }
 
 }  // namespace
