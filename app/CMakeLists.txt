@@ -1,3 +1,4 @@
 # penumbra applications: batch (the contract command); desktop/ will follow.
 add_subdirectory(batch)
 add_subdirectory(render)
+add_subdirectory(gui)

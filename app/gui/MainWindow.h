@@ -1,0 +1,75 @@
+#pragma once
+// The main window: the 3D view (QVTKOpenGLNativeWidget), a frame slider with
+// play and step, the views dock (each debug view a toggle), the inspector
+// dock (picked point, picked voxel, calculation grid and its table), a
+// status bar with the update timing, a progress bar and Cancel. Every
+// computation runs in a worker thread (QtConcurrent) through the filter
+// pipeline (ShadowPipeline); the window stays responsive meanwhile.
+//
+// The public slots are what a person does with the mouse and the menus;
+// ScriptRunner calls them for the tests.
+
+#include <QMainWindow>
+#include <QString>
+#include <memory>
+
+#include "SceneView.h"
+
+namespace penumbra::gui {
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  bool isBusy() const;
+  int frameCount() const;
+  int currentFrame() const;
+  QString sceneFile() const;
+  /// The status bar's message (the last update's timing, or an error).
+  QString statusText() const;
+  /// The inspector's text (picked point or voxel).
+  QString inspectorText() const;
+  /// The last computation's error ("" when it went well).
+  QString lastError() const;
+  /// The last calculation grid (ok false before one).
+  const CalculationGrid& calculationGrid() const;
+  SceneView& view();
+
+ public Q_SLOTS:
+  void openScene(const QString& path);
+  void setFrame(int frame);
+  void stepForward();
+  void stepBack();
+  void setPlaying(bool playing);
+  void cancelComputation();
+  void setLayerVisible(penumbra::gui::Layer layer, bool visible);
+  void setSurfaceFilterMode(int mode);
+  /// Picks (exact irradiance, backprojection inset) a point on a polygon.
+  bool pickPoint(double x, double y, double z, int polygonId);
+  /// Picks what lies under a pixel of the 3D view (Qt coordinates).
+  bool pickAtPixel(int x, int y);
+  bool pickVoxel(int voxel);
+  bool computeCalculationGrid(int polygonId, double spacing);
+  bool exportGridCsv(const QString& path);
+  bool exportMeshVtp(const QString& path);
+  bool saveViewScreenshot(const QString& path);
+  bool saveWindowScreenshot(const QString& path);
+  void resetCamera();
+
+ Q_SIGNALS:
+  /// A computation ended (well, with an error, or cancelled).
+  void computationFinished(bool ok);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace penumbra::gui

@@ -1,0 +1,97 @@
+#pragma once
+// The app's one VTK pipeline, and nothing else (no Qt here):
+//
+//   vtkPenumbraSceneSource -> vtkPenumbraSurfaceIndex -> vtkPenumbraMeshUpdate
+//        -> vtkPenumbraBackprojectionIrradiance, and vtkPenumbraMotionVolume
+//
+// compute() brings the pipeline to a file and a frame and returns copies of
+// every output the views draw (so the GUI thread can render them while the
+// next frame is computed in the worker). A frame change of the same file
+// goes through the filters' incremental path (ShadowSolution::update).
+//
+// Threading: compute() runs in one worker thread at a time; requestAbort()
+// may be called from any thread; the solution accessors are for the GUI
+// thread while no compute() runs (the caller guarantees it).
+
+#include <vtkSmartPointer.h>
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+
+class vtkImageData;
+class vtkPolyData;
+class vtkPenumbraShadowState;
+class vtkPenumbraSceneHandle;
+
+namespace penumbra::gui {
+
+/// Everything one computed frame shows, copied out of the pipeline.
+struct FrameResult {
+  bool ok = false;
+  bool cancelled = false;
+  std::string error;  ///< when !ok and !cancelled
+
+  std::string fileName;
+  int frame = 0;
+  int frameCount = 0;
+  int polygonCount = 0;
+  int lightCount = 0;
+
+  vtkSmartPointer<vtkPolyData> polygons;         ///< scene polygons (PolygonId, ObjectId, Dynamic)
+  vtkSmartPointer<vtkPolyData> lights;           ///< light polygons (LightId, Radiance)
+  vtkSmartPointer<vtkPolyData> litMesh;          ///< refined, exact Irradiance (+ Illuminance)
+  vtkSmartPointer<vtkPolyData> edges;            ///< mesh edges (EventType, LightId, PolygonId)
+  vtkSmartPointer<vtkPolyData> modifiedRegions;  ///< R2d of the last update
+  vtkSmartPointer<vtkPolyData> surfaces;         ///< surface pieces (SurfaceId, EventType, ...)
+  vtkSmartPointer<vtkPolyData> motionVolumes;    ///< LightId, Part, Volume
+  vtkSmartPointer<vtkImageData> grid;            ///< voxels (PolygonCount, SurfaceCount)
+
+  /// How the solution got to this frame.
+  bool fullBuild = false;    ///< built from scratch (first frame, another file)
+  bool incremental = false;  ///< ShadowSolution::update went the incremental way
+  bool changed = false;      ///< false: the solution was already at this frame
+  std::string reason;        ///< why not incremental
+  double solutionSeconds = 0.0;  ///< mesh + backprojections (the state's last change)
+  double pipelineSeconds = 0.0;  ///< wall time of the whole compute(), refinement included
+  int facesModified = 0;
+  int facesReevaluated = 0;
+  double maximumIrradiance = 0.0;
+  bool luminance = false;  ///< values are lux (Illuminance)
+};
+
+class ShadowPipeline {
+ public:
+  ShadowPipeline();
+  ~ShadowPipeline();
+  ShadowPipeline(const ShadowPipeline&) = delete;
+  ShadowPipeline& operator=(const ShadowPipeline&) = delete;
+
+  /// Progress of the whole compute in [0, 1] and the stage running.
+  using ProgressCallback = std::function<void(double progress, const char* stage)>;
+
+  /// Brings the pipeline to (fileName, frame) and copies its outputs.
+  /// Never throws: failures come back in FrameResult::error.
+  FrameResult compute(const std::string& fileName, int frame, double refinementTolerance, bool luminance,
+                      const ProgressCallback& progress);
+
+  /// Asks the running compute() to stop at the filters' next check (they
+  /// check between their steps; one long call into algorithms/ runs to its
+  /// end first). The result then says `cancelled`.
+  void requestAbort();
+  /// Forgets an abort request: call it before starting a compute() (not
+  /// from within, so that a cancel right after the start is not lost).
+  void clearAbort();
+
+  /// The state and the scene of the last successful compute() (nullptr
+  /// before). GUI thread only, while no compute() runs.
+  vtkPenumbraShadowState* state() const;
+  vtkPenumbraSceneHandle* sceneHandle() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace penumbra::gui
