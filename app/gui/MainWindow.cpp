@@ -202,7 +202,7 @@ struct MainWindow::Impl {
       slider->setRange(0, std::max(0, frameCount - 1));
       slider->setValue(frame);
     }
-    frameLabel->setText(QString("frame %1 / %2").arg(frame).arg(frameCount - 1));
+    frameLabel->setText(QString("frame %1 of %2").arg(frame).arg(frameCount));
     ui.lightSpin->setRange(0, std::max(0, result.lightCount - 1));
     gridPolygon->setRange(0, std::max(0, result.polygonCount - 1));
     window->setWindowTitle(QFileInfo(file).fileName() + " - Penumbra");
@@ -486,7 +486,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), impl_(std::make_u
   d.slider->setPageStep(1);
   d.slider->setMinimumWidth(160);
   frames->addWidget(d.slider);
-  d.frameLabel = new QLabel("frame 0 / 0");
+  d.frameLabel = new QLabel("no scene");
   d.frameLabel->setMinimumWidth(90);
   frames->addWidget(d.frameLabel);
   connect(d.slider, &QSlider::valueChanged, this, &MainWindow::setFrame);

@@ -492,7 +492,8 @@ struct SceneView::Impl {
       vtkPolyData* lines = isoluxStripper->GetOutput();
       vtkDataArray* scalars = lines->GetPointData()->GetScalars();
       const double* b = frame.litMesh->GetBounds();
-      const double minimum = 0.06 * std::hypot(b[1] - b[0], b[3] - b[2], b[5] - b[4]);
+      const double diagonal = std::hypot(b[1] - b[0], b[3] - b[2], b[5] - b[4]);
+      const double minimum = 0.12 * diagonal, apart = 0.06 * diagonal;
       vtkNew<vtkIdList> ids;
       lines->GetLines()->InitTraversal();
       while (lines->GetLines()->GetNextCell(ids)) {
@@ -505,7 +506,16 @@ struct SceneView::Impl {
         }
         if (length < minimum || ids->GetNumberOfIds() < 2) continue;
         const vtkIdType middle = ids->GetId(ids->GetNumberOfIds() / 2);
-        points->InsertNextPoint(lines->GetPoint(middle));
+        double at[3];
+        lines->GetPoint(middle, at);
+        bool crowded = false;  // labels too close to one already placed are left out
+        for (vtkIdType k = 0; k < points->GetNumberOfPoints() && !crowded; ++k) {
+          double q[3];
+          points->GetPoint(k, q);
+          crowded = std::hypot(q[0] - at[0], q[1] - at[1], q[2] - at[2]) < apart;
+        }
+        if (crowded) continue;
+        points->InsertNextPoint(at);
         values->InsertNextValue(scalars != nullptr ? scalars->GetTuple1(middle) : 0.0);
       }
     }
