@@ -1,7 +1,9 @@
 #include "events/PencilCasting.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <optional>
 
 #include "geometry/PlaneChart.h"
 
@@ -167,6 +169,62 @@ std::optional<std::pair<ExactFT, ExactFT>> chordOf(const PencilPlane& plane, con
   return std::make_pair(*lo, *hi);
 }
 
+/// The frontier over one interval of t (see PencilFrontier): from the light
+/// piece (or point) to the nearest non-generator hit beyond it, as triangles
+/// covering that region of the plane.
+template <class Hits, class IsGenerator>
+void addFrontierCell(const Pencil& pencil, const PencilPlane& plane, const std::vector<ConePiece>& pieces,
+                     const Hits& hits, const ExactFT& light, bool forward, const IsGenerator& isGenerator,
+                     const ExactFT& t0, const ExactFT& t1, PencilFrontier& frontier) {
+  const ConePiece* end = nullptr;
+  const ConePiece* lightPiece = nullptr;
+  std::optional<ExactFT> endS;
+  for (const auto& hit : hits) {
+    if (isGenerator(hit.s)) continue;
+    if (forward ? !(hit.s > light) : !(hit.s < light)) continue;
+    if (!endS || (forward ? hit.s < *endS : hit.s > *endS)) {
+      endS = hit.s;
+      end = &pieces[hit.piece];
+    }
+  }
+  for (const ConePiece& piece : pieces)
+    if (piece.source < 0 && !(piece.t0 > t0) && !(piece.t1 < t1)) lightPiece = &piece;
+  if (!end && pencil.reach <= 0.0) {
+    frontier.everywhere = true;
+    return;
+  }
+  auto pointAt = [&](const ExactFT& t, const ConePiece* piece, std::optional<ExactFT> s) {
+    const Point2 x = plane.parameterPoint(t);
+    return plane.pointOnLine(x, piece ? plane.positionOnLine(x, *piece) : *s);
+  };
+  // Where a line meets nothing: far along it, in the units of s (|X(t) − apex|).
+  std::optional<ExactFT> farS;
+  if (!end) {
+    double shortest = HUGE_VAL;
+    for (const ExactFT& t : {t0, t1}) {
+      const Point2 x = plane.parameterPoint(t);
+      shortest = std::min(shortest, std::sqrt(CGAL::to_double(CGAL::squared_distance(x, plane.apex()))));
+    }
+    const double span = 2.0 * pencil.reach / std::max(shortest, 1e-300) + 2.0;
+    farS = light + ExactFT(forward ? span : -span);
+  }
+  const std::optional<ExactFT> lightS = lightPiece ? std::nullopt : std::optional<ExactFT>(light);
+  const Point2 l0 = pointAt(t0, lightPiece, lightS), l1 = pointAt(t1, lightPiece, lightS);
+  const Point2 e0 = pointAt(t0, end, farS), e1 = pointAt(t1, end, farS);
+  const ExactFT endPosition = endS ? *endS : *farS;
+  const bool throughApex = (light < 0 && endPosition > 0) || (light > 0 && endPosition < 0);
+  auto add = [&](const Point2& a, const Point2& b, const Point2& c) { frontier.triangles.push_back({a, b, c}); };
+  if (throughApex) {
+    add(l0, l1, plane.apex());
+    add(plane.apex(), e0, e1);
+  } else {  // the four triangles of four points cover their convex hull
+    add(l0, l1, e1);
+    add(l0, e1, e0);
+    add(l0, l1, e0);
+    add(l1, e1, e0);
+  }
+}
+
 PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
                        std::vector<SurfaceIntersection> intersections,
                        const std::function<const ExactTriangle&(int, int)>& triangleOf) {
@@ -254,6 +312,8 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
       if (chord && s >= chord->first && s <= chord->second) return true;
       return std::find(generators.begin(), generators.end(), s) != generators.end();
     };
+    if (chord) result.frontier.everywhere = true;
+    else addFrontierCell(pencil, plane, pieces, hits, light, forward, isGenerator, ts[k], ts[k + 1], result.frontier);
     bool blocked = false;
     const Hit* first = nullptr;
     for (const Hit& hit : hits) {
@@ -323,6 +383,23 @@ std::vector<SurfaceIntersection> intersectInChart(const PencilPlane& plane,
 }
 
 }  // namespace
+
+bool cutsMeetFrontier(const PencilFrontier& frontier, const std::vector<SurfaceIntersection>& cuts) {
+  if (cuts.empty()) return false;
+  if (frontier.everywhere) return true;
+  for (const SurfaceIntersection& cut : cuts) {
+    const ExactSegment2 segment(cut.a, cut.b);
+    for (const auto& t : frontier.triangles) {
+      if (CGAL::collinear(t[0], t[1], t[2])) {
+        for (int i = 0; i < 3; ++i)
+          if (t[i] != t[(i + 1) % 3] && CGAL::do_intersect(segment, ExactSegment2(t[i], t[(i + 1) % 3]))) return true;
+        continue;
+      }
+      if (CGAL::do_intersect(segment, ExactKernel::Triangle_2(t[0], t[1], t[2]))) return true;
+    }
+  }
+  return false;
+}
 
 std::vector<SurfaceIntersection> intersectPencil(const Pencil& pencil,
                                                  const std::vector<const ExactTriangle*>& triangles) {

@@ -11,6 +11,7 @@
 // the first receiver beyond the last generator when the line reaches the light
 // unblocked. Every decision is an exact predicate on Epeck numbers.
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -45,12 +46,33 @@ struct Pencil {
   /// face's plane). Its chord replaces the generator point X(t): hits on the
   /// closed chord are the face's own neighbours touching the line.
   std::vector<ExactPoint3> inPlaneFace;
+  /// Beyond this distance (metres) from the generators nothing lies: where a
+  /// line meets nothing its frontier ends there. 0: such lines make the
+  /// frontier unknown (every cut may matter).
+  double reach = 0.0;
+};
+
+/// The part of the pencil's plane where a change can alter its visibility:
+/// along every line, from its light point to the first thing it meets
+/// beyond the light (a blocker before the generators, or the receiver after
+/// them), or to `reach` when it meets nothing. A triangle whose cut stays out
+/// of it, before and after a motion, changes nothing: the incremental
+/// update's test for re-sweeping a static surface (paper §4.2). Covered by
+/// triangles in the pencil's chart.
+struct PencilFrontier {
+  std::vector<std::array<ExactPoint2, 3>> triangles;
+  bool everywhere = false;  ///< not known (in-plane faces, or lines with no end and no reach)
 };
 
 struct PencilCastResult {
   std::vector<SurfaceIntersection> intersections;
   std::vector<ReceiverPiece> pieces;
+  PencilFrontier frontier;
 };
+
+/// Whether any of `cuts` (intersections in the pencil's chart, as
+/// intersectPencil gives them) enters the frontier (closed).
+bool cutsMeetFrontier(const PencilFrontier& frontier, const std::vector<SurfaceIntersection>& cuts);
 
 /// Casts the pencil against `blockers`. A receiver piece is reported only on a
 /// triangle whose front faces the line's light point.

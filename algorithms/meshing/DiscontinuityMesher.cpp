@@ -108,18 +108,20 @@ std::vector<const ExactTriangle*> DiscontinuityMesher::Impl::blockersIn(const st
   return blockers;
 }
 
-void DiscontinuityMesher::Impl::cast(DiscontinuitySurface surface, const Pencil& pencil,
+void DiscontinuityMesher::Impl::cast(DiscontinuitySurface surface, const Pencil& given,
                                      const std::vector<std::vector<Vec3>>& region) {
+  Pencil pencil = given;
+  pencil.reach = reach;
   const std::vector<int> voxels = voxelsOfRegion(region);
   PencilCastResult result = castPencil(pencil, blockersIn(voxels, surface.lightId));
   ++stats.surfacesCast;
   surface.intersections = std::move(result.intersections);
   surface.pieces = std::move(result.pieces);
-  registerSurface(std::move(surface), voxels, pencil);
+  registerSurface(std::move(surface), voxels, std::move(pencil), std::move(result.frontier));
 }
 
 int DiscontinuityMesher::Impl::registerSurface(DiscontinuitySurface surface, const std::vector<int>& voxels,
-                                               std::optional<Pencil> pencil) {
+                                               std::optional<Pencil> pencil, PencilFrontier frontier) {
   if (surface.pieces.empty() && !options.keepHiddenSurfaces) return -1;  // hidden everywhere: nothing to keep
   std::vector<int>& objects = surface.objects;
   objects.clear();
@@ -139,12 +141,14 @@ int DiscontinuityMesher::Impl::registerSurface(DiscontinuitySurface surface, con
     id = static_cast<int>(surfaces.size());
     surfaces.emplace_back();
     pencils.emplace_back();
+    frontiers.emplace_back();
   }
   surface.id = id;
   if (!voxels.empty()) grid.addSurface(voxels, id);
   queuePieces(surface);
   surfaces[id] = std::move(surface);
   pencils[id] = std::move(pencil);
+  frontiers[id] = std::move(frontier);
   return id;
 }
 
@@ -155,6 +159,7 @@ void DiscontinuityMesher::Impl::retireSurface(int id) {
   surface.id = id;
   surface.removed = true;
   pencils[id].reset();
+  frontiers[id] = PencilFrontier{};
   freeSurfaceIds.push_back(id);
 }
 

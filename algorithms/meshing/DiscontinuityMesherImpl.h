@@ -74,6 +74,8 @@ struct DiscontinuityMesher::Impl {
   std::vector<DiscontinuitySurface> surfaces;
   /// The pencil of every surface cast as one (what a re-sweep needs), by id.
   std::vector<std::optional<Pencil>> pencils;
+  /// Where each pencil's visibility can change (PencilFrontier), by id.
+  std::vector<PencilFrontier> frontiers;
   std::vector<int> freeSurfaceIds;  // removed slots, reused
   std::vector<ReceiverMesh> meshes;
   std::vector<std::vector<SourcedSegment>> pending;  // per receiver
@@ -97,7 +99,8 @@ struct DiscontinuityMesher::Impl {
   /// Gives the surface an id (a free slot first), its objects, files it in
   /// the grid's voxel lists and queues its pieces for insertion. Surfaces
   /// hidden everywhere are kept (for a later motion) when the options say so.
-  int registerSurface(DiscontinuitySurface surface, const std::vector<int>& voxels, std::optional<Pencil> pencil);
+  int registerSurface(DiscontinuitySurface surface, const std::vector<int>& voxels, std::optional<Pencil> pencil,
+                      PencilFrontier frontier = {});
   /// Marks the surface removed, drops it from the grid, frees its slot.
   /// Its edges are the caller's to remove from the meshes.
   void retireSurface(int id);

@@ -130,7 +130,9 @@ class IncrementalUpdate {
     findChangedSpaceAndDS();
     report_.secondsFindChanged = secondsBetween(mark);
     updateStaticVisibility();
+    auto horizonStart = std::chrono::steady_clock::now();
     updateHorizonEvents();
+    report_.secondsHorizonEvents = secondsSince(horizonStart);
     report_.secondsStaticVisibility = secondsBetween(mark);
     processModifiedEdges();
     report_.secondsProcessEdges = secondsBetween(mark);
@@ -300,13 +302,21 @@ class IncrementalUpdate {
                                                [&](const SurfaceIntersection& i) { return movedPolygon_[i.polygonId]; });
         std::vector<SurfaceIntersection> fresh = intersectPencil(*pencil, movedTriangles[surface.lightId]);
         if (!crossedBefore && fresh.empty()) continue;
-        ++report_.staticSurfacesResswept;
         std::vector<SurfaceIntersection>& list = surface.intersections;
+        std::vector<SurfaceIntersection> old;
+        for (const SurfaceIntersection& i : list)
+          if (movedPolygon_[i.polygonId]) old.push_back(i);
         list.erase(std::remove_if(list.begin(), list.end(),
                                   [&](const SurfaceIntersection& i) { return movedPolygon_[i.polygonId]; }),
                    list.end());
         list.insert(list.end(), fresh.begin(), fresh.end());
+        // The stored list is up to date; the visibility can change only if
+        // the object's cut, old or new, enters the lines' frontier.
+        const PencilFrontier& frontier = m_.frontiers[id];
+        if (!cutsMeetFrontier(frontier, old) && !cutsMeetFrontier(frontier, fresh)) continue;
+        ++report_.staticSurfacesResswept;
         PencilCastResult result = sweepPencil(*pencil, list, triangleOf);
+        m_.frontiers[id] = std::move(result.frontier);
         if (!samePieces(surface.pieces, result.pieces)) changedStatic_.emplace_back(id, std::move(result.pieces));
       } else if (surface.type == EventType::EeeLightEdge && surface.receiverPlane < 0 &&
                  surface.generators.lightEdge >= 0 && surface.generators.edges.size() == 2) {
@@ -334,6 +344,7 @@ class IncrementalUpdate {
         bool near = receiverMoved;
         for (int o : movedObjects_) near = near || region->overlaps(oldBoxes_[o]) || region->overlaps(newBoxes_[o]);
         if (!near) continue;
+        ++report_.horizonReceiversRecomputed;
         std::vector<DiscontinuitySurface> fresh = m_.horizonLines(static_cast<int>(l), receiver, voxels);
         std::vector<int> stored;
         if (!receiverMoved)

@@ -100,7 +100,8 @@ class Refiner {
   /// Refines every polygon to the tolerance relative to `maximum` (the
   /// frame's) and returns each polygon's triangles (face ids from 0 within
   /// the polygon) and counts.
-  void refine(double maximum) {
+  void refine(double frameMaximum) {
+    const double maximum = options_.referenceMaximum > 0.0 ? options_.referenceMaximum : frameMaximum;
     const double absolute = options_.tolerance > 0.0 ? options_.tolerance * maximum : 0.0;
     if (options_.tolerance > 0.0 && maximum > 0.0) {
       threshold_ = options_.sampleMargin * absolute;
@@ -442,56 +443,46 @@ RefinedLighting refineLighting(const ShadowSolution& solution, const RefinementO
   return cache.update(solution, options, nullptr);
 }
 
-RefinedLighting LightingCache::update(const ShadowSolution& solution, const RefinementOptions& options,
+RefinedLighting LightingCache::update(const ShadowSolution& solution, const RefinementOptions& given,
                                       const std::vector<int>* changed) {
   const auto start = std::chrono::steady_clock::now();
   const std::size_t count = solution.mesher().meshes().size();
-  const bool sameOptions = options.tolerance == options_.tolerance && options.sampleMargin == options_.sampleMargin &&
-                           options.maxRounds == options_.maxRounds &&
-                           options.maxExtraPointsPerFace == options_.maxExtraPointsPerFace &&
-                           options.splitFaceEdges == options_.splitFaceEdges;
+  const bool sameOptions = given.tolerance == options_.tolerance && given.sampleMargin == options_.sampleMargin &&
+                           given.maxRounds == options_.maxRounds &&
+                           given.maxExtraPointsPerFace == options_.maxExtraPointsPerFace &&
+                           given.splitFaceEdges == options_.splitFaceEdges &&
+                           given.referenceMaximum == options_.referenceMaximum;
   std::vector<char> dirty(count, 1);
-  if (changed && sameOptions && polygons_.size() == count) {
+  const bool incremental = changed && sameOptions && polygons_.size() == count;
+  if (incremental) {
     std::fill(dirty.begin(), dirty.end(), 0);
     for (int id : *changed) dirty[static_cast<std::size_t>(id)] = 1;
   }
   polygons_.resize(count);
-  options_ = options;
-  auto idsWhere = [&](bool wanted) {
-    std::vector<int> ids;
-    for (std::size_t p = 0; p < count; ++p)
-      if (static_cast<bool>(dirty[p]) == wanted) ids.push_back(static_cast<int>(p));
-    return ids;
-  };
-  // Light the changed polygons first: the tolerance is relative to the
-  // frame's maximum, and when that moves every polygon is redone.
-  auto refiner = std::make_unique<Refiner>(solution, options, idsWhere(true));
-  std::vector<double> maxima = refiner->setUpAndLight();
-  std::vector<int> ids = idsWhere(true);
+  options_ = given;
+  std::vector<int> ids;
+  for (std::size_t p = 0; p < count; ++p)
+    if (dirty[p]) ids.push_back(static_cast<int>(p));
+  Refiner refiner(solution, given, ids);
+  const std::vector<double> maxima = refiner.setUpAndLight();
   double maximum = 0.0;
   for (std::size_t p = 0; p < count; ++p)
     if (!dirty[p]) maximum = std::max(maximum, polygons_[p].maximum);
   for (double m : maxima) maximum = std::max(maximum, m);
-  if (maximum != maximum_ && !idsWhere(false).empty()) {
-    std::fill(dirty.begin(), dirty.end(), 1);
-    ids = idsWhere(true);
-    refiner = std::make_unique<Refiner>(solution, options, ids);
-    maxima = refiner->setUpAndLight();
-  }
-  refiner->refine(maximum);
-  std::vector<std::vector<LitTriangle>> lit = refiner->output();
+  if (!incremental) reference_ = given.referenceMaximum > 0.0 ? given.referenceMaximum : maximum;
+  refiner.refine(reference_);
+  std::vector<std::vector<LitTriangle>> lit = refiner.output();
   for (std::size_t i = 0; i < ids.size(); ++i) {
     PolygonLighting& polygon = polygons_[static_cast<std::size_t>(ids[i])];
     polygon.triangles = std::move(lit[i]);
     polygon.maximum = maxima[i];
-    polygon.stats = refiner->perPolygon()[i];
+    polygon.stats = refiner.perPolygon()[i];
   }
-  maximum_ = maximum;
   lastRelit_ = static_cast<int>(ids.size());
 
   RefinedLighting out;
   out.stats.maximumIrradiance = maximum;
-  out.stats.absoluteTolerance = options.tolerance > 0.0 ? options.tolerance * maximum : 0.0;
+  out.stats.absoluteTolerance = given.tolerance > 0.0 ? given.tolerance * reference_ : 0.0;
   int faceOffset = 0;
   for (const PolygonLighting& polygon : polygons_) {
     int faces = 0;

@@ -37,6 +37,10 @@ struct RefinementOptions {
   /// midpoint fails. Off: Steiner points strictly inside faces only, and
   /// boundary edges keep whatever error they have.
   bool splitFaceEdges = true;
+  /// When > 0, the tolerance is relative to this irradiance (W·m⁻²) instead
+  /// of the frame's maximum. A LightingCache fixes it at its first frame, so
+  /// that a frame keeps the refinement of every polygon it did not change.
+  double referenceMaximum = 0.0;
 };
 
 struct RefinementStats {
@@ -70,9 +74,10 @@ RefinedLighting refineLighting(const ShadowSolution& solution, const RefinementO
 
 /// Lit, refined triangles kept per polygon across the frames of an updated
 /// ShadowSolution: only the polygons whose faces or backprojections changed
-/// (UpdateReport::relitReceivers) are triangulated, lit and refined again,
-/// and all of them when the frame's maximum moves (the tolerance is relative
-/// to it) or the options change. The result equals refineLighting's.
+/// (UpdateReport::relitReceivers) are triangulated, lit and refined again
+/// (all of them when the options change). The tolerance is relative to the
+/// first frame's maximum (options.referenceMaximum, unless given), so the
+/// result equals refineLighting with that reference.
 class LightingCache {
  public:
   /// `changed`: PolygonIds to redo; null: every polygon.
@@ -80,6 +85,8 @@ class LightingCache {
                          const std::vector<int>* changed);
   /// How many polygons the last update lit again.
   int lastRelit() const { return lastRelit_; }
+  /// The irradiance the tolerance is relative to (0 before the first update).
+  double referenceMaximum() const { return reference_; }
 
  private:
   struct PolygonLighting {
@@ -89,7 +96,7 @@ class LightingCache {
   };
   std::vector<PolygonLighting> polygons_;
   RefinementOptions options_;
-  double maximum_ = -1.0;
+  double reference_ = 0.0;
   int lastRelit_ = 0;
 };
 

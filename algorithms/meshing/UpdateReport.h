@@ -97,6 +97,8 @@ struct UpdateReport {
   double secondsFindChanged = 0.0;         ///< findChangedSpaceAndDS
   double secondsProcessEdges = 0.0;        ///< processModifiedEdges
   double secondsStaticVisibility = 0.0;    ///< re-intersect + re-sweep static surfaces
+  double secondsHorizonEvents = 0.0;       ///< horizon lines recomputed near the object (within the above)
+  int horizonReceiversRecomputed = 0;
   double secondsDynamicSurfaces = 0.0;     ///< cast the moved objects' surfaces (incl. checkForEEE)
   double secondsCleanupAndInsert = 0.0;    ///< edge removal and re-insertion
   double secondsBackprojection = 0.0;      ///< modified faces only

@@ -83,11 +83,13 @@ nlohmann::ordered_json updateJson(const UpdateReport& u) {
   j["faces_reevaluated"] = u.facesReevaluated;
   j["faces_total"] = u.facesTotal;
   j["pieces_outside_volume"] = u.piecesOutsideVolume;
+  j["horizon_receivers_recomputed"] = u.horizonReceiversRecomputed;
   j["intersection_list_bytes"] = u.intersectionListBytes;
   j["voxel_surface_list_bytes"] = u.voxelSurfaceListBytes;
   j["step_seconds"] = {{"motion_volume", u.secondsMotionVolume},
                        {"find_changed_space_and_ds", u.secondsFindChanged},
                        {"static_visibility", u.secondsStaticVisibility},
+                       {"horizon_events_within_static_visibility", u.secondsHorizonEvents},
                        {"process_modified_edges", u.secondsProcessEdges},
                        {"dynamic_surfaces", u.secondsDynamicSurfaces},
                        {"cleanup_and_insert", u.secondsCleanupAndInsert},

@@ -209,6 +209,30 @@ TEST(IncrementalUpdate, TwoLightsUpdateIndependently) {
   expectSameAsFullRecompute(scene, solution, "two lights");
 }
 
+TEST(IncrementalUpdate, TwoObjectsMovingInOneFrameEqualFullRecompute) {
+  SceneBuilder b;
+  b.light(test::horizontalRect(-0.4, -0.3, 0.4, 0.3, 2.0, false), 50.0);
+  b.object({test::horizontalRect(-2, -2, 2, 2, 0.0, true)});
+  b.object(test::boxFaces({-0.6, -0.2, 0.6}, {-0.3, 0.1, 0.8}));
+  b.object(test::boxFaces({0.2, -0.1, 0.3}, {0.5, 0.3, 0.5}));
+  Scene scene = b.build();
+  for (int o : {1, 2}) scene.objects[o].dynamic = true;
+  scene.objects[1].poses = {translation(0, 0, 0), translation(0.1, 0.05, 0), translation(0.45, 0.0, -0.2)};
+  RigidScaleTransform turned;
+  turned.rotationDegrees = 25.0;
+  turned.translate = {-0.1, 0.0, 0.1};
+  scene.objects[2].poses = {translation(0, 0, 0), turned, translation(-0.2, -0.1, 0.2)};
+  scene.size = scene.computeSize();
+  ShadowSolution solution(scene, scene.frame(0));
+  for (int k = 1; k < scene.frameCount(); ++k) {
+    const std::string what = "frame " + std::to_string(k);
+    const UpdateReport& report = solution.update(scene.frame(k));
+    expectReportSound(report, what);
+    EXPECT_EQ(report.movedObjects, (std::vector<int>{1, 2})) << what;
+    expectSameAsFullRecompute(scene, solution, what);
+  }
+}
+
 // Lit triangles kept per polygon and redone only where a frame changed them
 // equal the refinement of the whole frame.
 TEST(LightingCache, RelightingChangedPolygonsOnlyEqualsRefiningEverything) {
@@ -223,7 +247,9 @@ TEST(LightingCache, RelightingChangedPolygonsOnlyEqualsRefiningEverything) {
     const UpdateReport& report = solution.update(scene.frame(k));
     const RefinedLighting cached = cache.update(solution, options, &report.relitReceivers);
     if (k == 1) EXPECT_LT(cache.lastRelit(), static_cast<int>(scene.frame(k).polygons.size()));
-    const RefinedLighting fresh = refineLighting(solution, options);
+    RefinementOptions sameReference = options;
+    sameReference.referenceMaximum = cache.referenceMaximum();
+    const RefinedLighting fresh = refineLighting(solution, sameReference);
     ASSERT_EQ(cached.triangles.size(), fresh.triangles.size()) << "frame " << k;
     EXPECT_EQ(cached.stats.maximumIrradiance, fresh.stats.maximumIrradiance);
     EXPECT_EQ(cached.stats.steinerPoints, fresh.stats.steinerPoints);
