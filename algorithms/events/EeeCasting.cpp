@@ -59,6 +59,9 @@ class EeeSampler {
   EeeSampler(const EeeFamily& family, const ExactAffine& lightPlane, const std::vector<const ExactTriangle*>& blockers)
       : family_(family), lightPlane_(lightPlane), blockers_(blockers) {}
 
+  /// Some sampled line went past the generators unblocked and landed on no lit front.
+  bool unreceived() const { return unreceived_; }
+
   Sample at(double t) const {
     Sample sample = at(ExactFT(t));
     sample.td = t;
@@ -96,9 +99,15 @@ class EeeSampler {
         sample.hit = *point;
       }
     }
-    if (!first) return sample;
+    if (!first) {
+      unreceived_ = true;
+      return sample;
+    }
     // Only the receiver's front side gathers light.
-    if (CGAL::orientation(first->a, first->b, first->c, line->origin) != CGAL::POSITIVE) return sample;
+    if (CGAL::orientation(first->a, first->b, first->c, line->origin) != CGAL::POSITIVE) {
+      unreceived_ = true;
+      return sample;
+    }
     sample.visible = true;
     sample.polygonId = first->polygonId;
     sample.triangle = first->index;
@@ -123,6 +132,7 @@ class EeeSampler {
   const EeeFamily& family_;
   const ExactAffine& lightPlane_;
   const std::vector<const ExactTriangle*>& blockers_;
+  mutable bool unreceived_ = false;
 };
 
 bool sameReceiver(const Sample& a, const Sample& b) {
@@ -231,7 +241,8 @@ bool eeeLineValid(const EeeLine& line) {
 
 std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& lightPlane,
                                    const std::vector<std::pair<ExactFT, ExactFT>>& intervals,
-                                   const std::vector<const ExactTriangle*>& blockers, const EeeCastOptions& options) {
+                                   const std::vector<const ExactTriangle*>& blockers, const EeeCastOptions& options,
+                                   bool* unreceivedLines) {
   std::vector<ReceiverPiece> pieces;
   const EeeSampler sampler(family, lightPlane, blockers);
   EeeRefiner refiner(sampler, options, pieces);
@@ -246,6 +257,7 @@ std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& l
     samples.push_back(sampler.at(t1));
     for (std::size_t i = 0; i + 1 < samples.size(); ++i) refiner.refine(samples[i], samples[i + 1], 0);
   }
+  if (unreceivedLines) *unreceivedLines = sampler.unreceived();
   return pieces;
 }
 

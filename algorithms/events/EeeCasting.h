@@ -50,6 +50,9 @@ struct EeeCastOptions {
 std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& lightPlane,
                                    const std::vector<std::pair<ExactFT, ExactFT>>& intervals,
                                    const std::vector<const ExactTriangle*>& blockers,
-                                   const EeeCastOptions& options);
+                                   const EeeCastOptions& options, bool* unreceivedLines = nullptr);
+// unreceivedLines, when given, is set when some sampled line reaches past
+// the generators unblocked without landing on a lit front (a back face, or
+// nothing): those lines' ends are not among the pieces.
 
 }  // namespace penumbra

@@ -550,7 +550,7 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
   EeeCastOptions eeeOptions;
   eeeOptions.chordTolerance = 1e-6 * scene.size;
   ++stats.surfacesCast;
-  result.pieces = castEee(family, light.chart.plane(), intervals, blockers, eeeOptions);
+  result.pieces = castEee(family, light.chart.plane(), intervals, blockers, eeeOptions, &result.unreceivedLines);
   return result;
 }
 
@@ -565,7 +565,9 @@ void DiscontinuityMesher::Impl::castEeeSurfaces(int lightId, const std::set<EeeK
     surface.generators.lightEdge = key[1];
     surface.generators.edges = {key[2], key[3]};
     surface.pieces = std::move(cast->pieces);
-    registerSurface(std::move(surface), cast->voxels, std::nullopt);
+    PencilFrontier frontier;
+    frontier.everywhere = cast->unreceivedLines;
+    registerSurface(std::move(surface), cast->voxels, std::nullopt, std::move(frontier));
   }
 }
 

@@ -74,7 +74,9 @@ struct DiscontinuityMesher::Impl {
   std::vector<DiscontinuitySurface> surfaces;
   /// The pencil of every surface cast as one (what a re-sweep needs), by id.
   std::vector<std::optional<Pencil>> pencils;
-  /// Where each pencil's visibility can change (PencilFrontier), by id.
+  /// Where each pencil's visibility can change (PencilFrontier), by id; for
+  /// an EEE surface with a light edge only `everywhere`, set when some of its
+  /// lines end on no lit front (their ends are then unknown).
   std::vector<PencilFrontier> frontiers;
   std::vector<int> freeSurfaceIds;  // removed slots, reused
   std::vector<ReceiverMesh> meshes;
@@ -165,6 +167,7 @@ struct DiscontinuityMesher::Impl {
   struct EeeCast {
     std::vector<ReceiverPiece> pieces;
     std::vector<int> voxels;
+    bool unreceivedLines = false;  ///< see castEee
   };
   std::optional<EeeCast> castEeeFamily(const EeeKey& key);
   void castEeeSurfaces(int lightId, const std::set<EeeKey>& eee);

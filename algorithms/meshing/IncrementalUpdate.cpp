@@ -27,6 +27,8 @@
 // moved object (CastScope), so the result equals a full recompute.
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <tuple>
@@ -320,14 +322,38 @@ class IncrementalUpdate {
         if (!samePieces(surface.pieces, result.pieces)) changedStatic_.emplace_back(id, std::move(result.pieces));
       } else if (surface.type == EventType::EeeLightEdge && surface.receiverPlane < 0 &&
                  surface.generators.lightEdge >= 0 && surface.generators.edges.size() == 2) {
+        // Its lines run from the light edge past both edges (blockers lie
+        // between) to their receivers (the pieces): unless some line ends on
+        // no lit front, that hull bounds where a moved object matters.
+        if (!m_.frontiers[id].everywhere && !eeeRegionMeetsMovedObject(surface)) continue;
         ++report_.staticSurfacesResswept;
         const EeeKey key = Impl::eeeKey(surface.lightId, surface.generators.lightEdge, surface.generators.edges[0],
                                         surface.generators.edges[1]);
         auto cast = m_.castEeeFamily(key);
+        m_.frontiers[id].everywhere = cast && cast->unreceivedLines;
         std::vector<ReceiverPiece> pieces = cast ? std::move(cast->pieces) : std::vector<ReceiverPiece>{};
         if (!samePieces(surface.pieces, pieces)) changedStatic_.emplace_back(id, std::move(pieces));
       }
     }
+  }
+
+  bool eeeRegionMeetsMovedObject(const DiscontinuitySurface& surface) const {
+    const LightFrame& light = m_.lights[surface.lightId];
+    const int n = static_cast<int>(light.vertices.size());
+    std::vector<Vec3> points{light.vertices[surface.generators.lightEdge],
+                             light.vertices[(surface.generators.lightEdge + 1) % n]};
+    for (int e : surface.generators.edges) {
+      points.push_back(m_.topology.vertices()[m_.topology.edges()[e].v0].position);
+      points.push_back(m_.topology.vertices()[m_.topology.edges()[e].v1].position);
+    }
+    for (const ReceiverPiece& piece : surface.pieces) {
+      points.push_back(toVec3(piece.a));
+      points.push_back(toVec3(piece.b));
+    }
+    const MotionVolume region = convexHullVolume(points);
+    for (const Box3& box : report_.movedBoxes)
+      if (mayIntersect(region, box, 1e-7 * m_.scene.size)) return true;
+    return false;
   }
 
   /// Horizon lines lie in a receiver's own plane; for the receivers whose

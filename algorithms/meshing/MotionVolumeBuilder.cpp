@@ -40,8 +40,29 @@ MotionVolume buildMotionVolume(int lightId, const std::vector<Vec3>& lightPolygo
       }
     }
   }
-  MotionVolume volume;
+  std::vector<Vec3> corners;
+  for (const HullPoint& p : points) corners.push_back(toVec(p));
+  MotionVolume volume = convexHullVolume(corners);
   volume.lightId = lightId;
+  return volume;
+}
+
+MotionVolume convexHullVolume(const std::vector<Vec3>& given) {
+  std::vector<HullPoint> points;
+  for (const Vec3& p : given) points.emplace_back(p.x, p.y, p.z);
+  MotionVolume volume;
+  // Without a solid hull (too few or coplanar points) keep no half-spaces:
+  // the volume then holds everything, which is the conservative answer.
+  bool solid = false;
+  for (std::size_t i = 3; i < points.size() && !solid; ++i)
+    solid = !CGAL::coplanar(points[0], points[1], points[2], points[i]) && !CGAL::collinear(points[0], points[1], points[2]);
+  if (!solid) {
+    for (std::size_t i = 2; i < points.size() && !solid; ++i)
+      for (std::size_t j = i + 1; j < points.size() && !solid; ++j)
+        solid = !CGAL::collinear(points[0], points[1], points[i]) &&
+                !CGAL::coplanar(points[0], points[1], points[i], points[j]);
+  }
+  if (!solid) return volume;
   HullMesh hull;
   CGAL::convex_hull_3(points.begin(), points.end(), hull);
   Vec3 inside{0, 0, 0};

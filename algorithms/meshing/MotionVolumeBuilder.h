@@ -20,6 +20,11 @@ namespace penumbra {
 MotionVolume buildMotionVolume(int lightId, const std::vector<Vec3>& lightPolygon, const std::vector<Box3>& boxes,
                                double reach, double margin);
 
+/// The convex hull of points as a volume (lightId -1): e.g. the region an
+/// EEE surface's lines can be changed in. Points without a solid hull give
+/// a volume without half-spaces, which holds everything.
+MotionVolume convexHullVolume(const std::vector<Vec3>& points);
+
 /// Whether an axis-aligned box may meet the volume (false only when the box
 /// lies wholly outside one of its half-spaces).
 bool mayIntersect(const MotionVolume& volume, const Box3& box, double margin);
