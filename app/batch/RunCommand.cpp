@@ -5,7 +5,8 @@
 //
 // Frame A is computed from scratch; in incremental mode (the default) every
 // later frame comes from the paper's incremental update of the previous
-// one (ShadowSolution::update), in full mode from scratch. stats.json
+// one (ShadowSolution::update), in full mode from scratch. The work goes
+// through the filters' pipeline (filters/module), as in the app. stats.json
 // reports per frame the update's steps, counts, motion volumes and memory.
 
 #include <sys/resource.h>
@@ -22,6 +23,16 @@
 #include <nlohmann/json.hpp>
 
 #include "AtomicOutput.h"
+#include "PenumbraVTKErrorCapture.h"
+#include "vtkAlgorithm.h"
+#include "vtkExecutive.h"
+#include "vtkNew.h"
+#include "vtkPenumbraBackprojectionIrradiance.h"
+#include "vtkPenumbraMeshUpdate.h"
+#include "vtkPenumbraSceneSource.h"
+#include "vtkPenumbraShadowState.h"
+#include "vtkPenumbraSurfaceIndex.h"
+#include "vtkPolyData.h"
 #include "BatchCommands.h"
 #include "BatchCommon.h"
 #include "PenumbraMeshIO.h"
@@ -124,7 +135,6 @@ int runRun(const RunOptions& options) {
   if (options.mode != "incremental" && options.mode != "full")
     throw InputError("--mode '" + options.mode + "': expected incremental or full");
 
-  const MesherOptions mesherOptions{{options.grid, options.grid, options.grid}};
   RefinementOptions refinementOptions;
   refinementOptions.tolerance = options.tolerance;
 
@@ -135,23 +145,43 @@ int runRun(const RunOptions& options) {
   stats["scene"] = scene.filePath;
   stats["requested_mode"] = options.mode;
   stats["frames"] = nlohmann::ordered_json::array();
-  std::unique_ptr<ShadowSolution> current;
-  LightingCache lighting;  // lit triangles per polygon, redone where a frame changed them
+  // The same demand-driven pipeline as the app and the filters' users:
+  // source → surface index (grid, surfaces; holds the shadow state) → mesh
+  // update (incremental between frames) → backprojection irradiance.
+  vtkNew<vtkPenumbraSceneSource> source;
+  source->SetFileName(options.scene.c_str());
+  vtkNew<vtkPenumbraSurfaceIndex> index;
+  index->SetInputConnection(source->GetOutputPort(0));
+  index->SetGridResolution(options.grid, options.grid, options.grid);
+  vtkNew<vtkPenumbraMeshUpdate> meshUpdate;
+  meshUpdate->SetInputConnection(index->GetOutputPort(0));
+  meshUpdate->GenerateMeshOff();  // the irradiance filter lights the mesh
+  vtkNew<vtkPenumbraBackprojectionIrradiance> irradiance;
+  irradiance->SetInputConnection(meshUpdate->GetOutputPort(0));
+  irradiance->SetRefinementTolerance(options.tolerance);
+  detail::VTKErrorCapture capture;
+  for (vtkObject* filter : std::initializer_list<vtkObject*>{source, index, meshUpdate, irradiance}) {
+    capture.watch(filter);
+    capture.watch(vtkAlgorithm::SafeDownCast(filter)->GetExecutive());
+  }
+  vtkPenumbraShadowState* state = index->GetShadowState();
   for (int k = first; k <= last; ++k) {
-    const FrameGeometry frame = scene.frame(k);
     const auto start = std::chrono::steady_clock::now();
-    const bool incremental = current && options.mode == "incremental";
-    if (incremental) current->update(frame);
-    else current = std::make_unique<ShadowSolution>(scene, frame, mesherOptions);
-    const ShadowSolution& solution = *current;
-    const double updateSeconds = secondsSince(start);
-    const UpdateReport& update = solution.lastUpdate();
-    const bool wentIncremental = incremental && update.incremental;
-    const RefinedLighting lit =
-        lighting.update(solution, refinementOptions, wentIncremental ? &update.relitReceivers : nullptr);
+    source->SetFrame(k);
+    if (options.mode == "full") state->Reset();  // every frame from scratch
+    irradiance->Update();
+    if (capture.hasError()) throw InputError(capture.reason());
+    if (!state->HasSolution() || state->GetFrame() != k)
+      throw InputError(options.scene + ": frame " + std::to_string(k) + ": the pipeline produced no solution");
     const double seconds = secondsSince(start);
-    if (incremental && !update.incremental) warn("frame " + std::to_string(k) + ": " + update.reason);
-
+    const ShadowSolution& solution = *state->GetSolution();
+    const UpdateReport& update = state->GetLastReport();
+    const bool wentIncremental = k > first && update.incremental;
+    if (options.mode == "incremental" && k > first && !wentIncremental)
+      warn("frame " + std::to_string(k) + ": " + update.reason);
+    const RefinedLighting& lit = state->Lighting(refinementOptions);  // what the irradiance filter computed
+    const double updateSeconds = update.secondsTotal;
+    const FrameGeometry& frame = solution.frame();
     const DiscontinuityMesher& mesher = solution.mesher();
     const MesherStats& m = mesher.stats();
     long long vertices = 0, edges = 0, faces = 0;
@@ -160,9 +190,8 @@ int runRun(const RunOptions& options) {
       edges += static_cast<long long>(mesh.edgeCount());
       faces += static_cast<long long>(mesh.faceCount());
     }
-    const std::vector<MeshEdgeRecord> edgeRecords = meshEdgeRecords(mesher.meshes());
-    writeLitMeshVTP(out.file(frameName(k, ".vtp")).string(), lit.triangles);
-    writeMeshEdgesVTP(out.file(frameName(k, "_edges.vtp")).string(), edgeRecords);
+    writePolyDataVTP(out.file(frameName(k, ".vtp")).string(), irradiance->GetOutput());
+    writePolyDataVTP(out.file(frameName(k, "_edges.vtp")).string(), meshUpdate->GetEdgesOutput());
 
     nlohmann::ordered_json f;
     f["frame"] = k;
@@ -170,11 +199,16 @@ int runRun(const RunOptions& options) {
     f["seconds"] = seconds;
     f["mesh_and_backprojection_seconds"] = updateSeconds;
     f["lighting_output_seconds"] = seconds - updateSeconds;
-    f["polygons_relit"] = lighting.lastRelit();
+    f["polygons_relit"] = state->GetLastLightingRelit(options.tolerance);
     f["polygons"] = frame.polygons.size();
-    std::size_t liveSurfaces = 0;
-    for (const DiscontinuitySurface& surface : mesher.surfaces()) liveSurfaces += surface.removed ? 0 : 1;
+    // Surfaces with a visible piece; hidden ones are kept for later motion.
+    std::size_t liveSurfaces = 0, hiddenSurfaces = 0;
+    for (const DiscontinuitySurface& surface : mesher.surfaces()) {
+      if (surface.removed) continue;
+      (surface.pieces.empty() ? hiddenSurfaces : liveSurfaces) += 1;
+    }
     f["discontinuity_surfaces"] = liveSurfaces;
+    f["hidden_surfaces_kept"] = hiddenSurfaces;
     f["mesh_vertices"] = vertices;
     f["mesh_faces"] = faces;
     f["mesh_edges"] = edges;
@@ -185,9 +219,10 @@ int runRun(const RunOptions& options) {
     f["surfaces_by_type"] = std::move(byType);
     f["surfaces_cast"] = m.surfacesCast;
     f["contact_edges"] = m.contactEdges;
-    f["phase_seconds"] = {{"enumerate_and_cast", m.secondsEnumerateAndCast},
-                          {"insert", m.secondsInsert},
-                          {"backprojection", solution.secondsBackprojection()},
+    f["phase_seconds"] = {{"enumerate_and_cast", wentIncremental ? 0.0 : m.secondsEnumerateAndCast},
+                          {"insert", wentIncremental ? 0.0 : m.secondsInsert},
+                          {"backprojection", wentIncremental ? update.secondsBackprojection
+                                                             : solution.secondsBackprojection()},
                           {"refinement", lit.stats.seconds}};
     const RefinementStats& r = lit.stats;
     f["refinement"] = {{"tolerance", options.tolerance},
@@ -203,7 +238,7 @@ int runRun(const RunOptions& options) {
                        {"non_finite_triangles", r.nonFiniteTriangles}};
     f["non_finite_vertices"] = r.nonFiniteVertices;
     if (wentIncremental) f["update"] = updateJson(update);
-    f["grid_resolution"] = mesherOptions.gridResolution;
+    f["grid_resolution"] = {options.grid, options.grid, options.grid};
     f["tolerance"] = options.tolerance;
     f["peak_rss_bytes"] = peakResidentBytes();
     stats["frames"].push_back(std::move(f));

@@ -70,7 +70,7 @@ int vtkPenumbraBackprojectionIrradiance::RequestData(
   penumbra::RefinedLighting lit;
   try
   {
-    lit = penumbra::refineLighting(*state->GetSolution(), options);
+    lit = state->Lighting(options);
   }
   catch (const std::exception& e)
   {

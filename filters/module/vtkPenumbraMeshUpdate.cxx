@@ -11,8 +11,11 @@
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
+#include "meshing/Refinement.h"
+
 #include <exception>
 
+#include "meshing/Refinement.h"
 #include "meshing/ShadowSolution.h"
 #include "meshing/UpdateReport.h"
 
@@ -106,7 +109,14 @@ int vtkPenumbraMeshUpdate::RequestData(
     return 1;
   }
 
-  outputs[0]->ShallowCopy(penumbra::litMeshPolyData(solution.litTriangles()));
+  // The constrained triangulation of every face, lit at its corners; kept
+  // by the state across frames, so an update lights only what it changed.
+  penumbra::RefinementOptions unrefined;
+  unrefined.tolerance = 0.0;
+  if (this->GenerateMesh)
+  {
+    outputs[0]->ShallowCopy(penumbra::litMeshPolyData(state->Lighting(unrefined).triangles));
+  }
   this->UpdateProgress(0.8);
   if (this->GetAbortExecute())
   {
@@ -129,6 +139,7 @@ int vtkPenumbraMeshUpdate::RequestData(
 void vtkPenumbraMeshUpdate::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "GenerateMesh: " << this->GenerateMesh << "\n";
   os << indent << "Frame: " << this->Frame << "\n";
   os << indent << "LastUpdateIncremental: " << this->LastUpdateIncremental << "\n";
   os << indent << "LastUpdateReason: " << this->LastUpdateReason << "\n";

@@ -54,6 +54,18 @@ public:
 
   ///@{
   /**
+   * Whether output 0 holds the lit triangulated mesh (default on). Off, it
+   * carries only the scene and the shadow state, for a downstream
+   * vtkPenumbraBackprojectionIrradiance that lights the mesh itself (what
+   * penumbra-batch does: the unrefined lighting is then not computed).
+   */
+  vtkSetMacro(GenerateMesh, bool);
+  vtkGetMacro(GenerateMesh, bool);
+  vtkBooleanMacro(GenerateMesh, bool);
+  ///@}
+
+  ///@{
+  /**
    * The last change of the mesh (as of the last execution): whether it went
    * the incremental way, why not when it did not, its wall time (seconds),
    * and the faces it modified and re-evaluated (0 for a full build).
@@ -92,6 +104,7 @@ protected:
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
+  bool GenerateMesh = true;
   bool LastUpdateIncremental;
   std::string LastUpdateReason;
   double LastUpdateSeconds;

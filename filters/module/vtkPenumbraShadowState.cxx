@@ -10,7 +10,9 @@
 #include <array>
 #include <chrono>
 #include <limits>
+#include <map>
 
+#include "meshing/Refinement.h"
 #include "meshing/ShadowSolution.h"
 #include "meshing/UpdateReport.h"
 #include "scene/Scene.h"
@@ -24,6 +26,17 @@ struct vtkPenumbraShadowState::Internals
   std::unique_ptr<penumbra::ShadowSolution> Solution;
   std::array<int, 3> SolutionGrid{ 0, 0, 0 };
   penumbra::UpdateReport LastReport;
+  // Lit triangles per refinement tolerance, each following the solution:
+  // after an incremental update only the polygons it changed are lit again.
+  struct Lighting
+  {
+    penumbra::LightingCache Cache;
+    penumbra::RefinedLighting Result;
+    long long Generation = -1; // of the solution the result belongs to
+  };
+  std::map<double, Lighting> LightingByTolerance;
+  long long Generation = 0;      // counts changes of the solution
+  bool LastChangeIncremental = false;
 };
 
 vtkPenumbraShadowState::vtkPenumbraShadowState()
@@ -123,6 +136,8 @@ vtkPenumbraShadowState::AdvanceKind vtkPenumbraShadowState::Advance(
       throw;
     }
     ++this->NumberOfUpdates;
+    ++in.Generation;
+    in.LastChangeIncremental = in.LastReport.incremental;
     this->LastAdvance = UPDATED;
     this->Modified();
     return UPDATED;
@@ -152,9 +167,37 @@ vtkPenumbraShadowState::AdvanceKind vtkPenumbraShadowState::Advance(
   in.LastReport.secondsTotal =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ++this->NumberOfFullBuilds;
+  ++in.Generation;
+  in.LastChangeIncremental = false;
   this->LastAdvance = FULL;
   this->Modified();
   return FULL;
+}
+
+const penumbra::RefinedLighting& vtkPenumbraShadowState::Lighting(const penumbra::RefinementOptions& options)
+{
+  Internals& in = *this->Internal;
+  if (!in.Solution)
+  {
+    throw std::logic_error("vtkPenumbraShadowState::Lighting: no solution");
+  }
+  Internals::Lighting& lighting = in.LightingByTolerance[options.tolerance];
+  if (lighting.Generation == in.Generation)
+  {
+    return lighting.Result;
+  }
+  // Incremental only when the cache saw the solution just before this change.
+  const bool follows = lighting.Generation == in.Generation - 1 && in.LastChangeIncremental;
+  lighting.Result = lighting.Cache.update(
+    *in.Solution, options, follows ? &in.Solution->lastUpdate().relitReceivers : nullptr);
+  lighting.Generation = in.Generation;
+  return lighting.Result;
+}
+
+int vtkPenumbraShadowState::GetLastLightingRelit(double tolerance) const
+{
+  const auto it = this->Internal->LightingByTolerance.find(tolerance);
+  return it == this->Internal->LightingByTolerance.end() ? 0 : it->second.Cache.lastRelit();
 }
 
 void vtkPenumbraShadowState::Reset()

@@ -43,6 +43,8 @@
 #include <string> // For the last update's reason
 namespace penumbra
 {
+struct RefinedLighting;
+struct RefinementOptions;
 class ShadowSolution;
 struct Scene;
 struct UpdateReport;
@@ -160,6 +162,20 @@ public:
    * of ShadowSolution::lastUpdate().
    */
   const penumbra::UpdateReport& GetLastReport() const;
+
+  /**
+   * The held solution's faces triangulated, lit and refined to
+   * options.tolerance (C++ only), kept per tolerance: after an incremental
+   * update only the polygons it changed are lit again (LightingCache; the
+   * tolerance is relative to the first lit frame's maximum). Throws
+   * std::logic_error without a solution.
+   */
+  const penumbra::RefinedLighting& Lighting(const penumbra::RefinementOptions& options);
+
+  /**
+   * How many polygons the last Lighting() at this tolerance lit again.
+   */
+  int GetLastLightingRelit(double tolerance) const;
 #endif
 
 protected:

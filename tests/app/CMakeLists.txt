@@ -56,14 +56,15 @@ penumbra_batch_test(NAME usage.run-bad-mode EXPECT_EXIT 2 ONE_ERROR_LINE ONLY_FI
 # run: the tiny scene's two frames; the refusals create nothing.
 set(PENUMBRA_TINY_SCENE ${PENUMBRA_TEST_DATA_DIR}/scenes/tiny-box.scene.json)
 penumbra_batch_test(NAME run.full
-  STDERR_REGEX "run: frame 0: .*run: frame 1: "
+  STDERR_REGEX "run: frame 0 \\(full\\): .*run: frame 1 \\(full\\): "
   ONLY_FILES out out/frame_0000.vtp out/frame_0000_edges.vtp out/frame_0001.vtp out/frame_0001_edges.vtp
              out/stats.json
   ARGS run ${PENUMBRA_TINY_SCENE} --out out --mode full)
-penumbra_batch_test(NAME run.incremental-warns
-  STDERR_REGEX "^warning: incremental update not available yet. frames computed from scratch\nrun: frame 0: "
-  ONLY_FILES out out/frame_0000.vtp out/frame_0000_edges.vtp out/stats.json
-  ARGS run ${PENUMBRA_TINY_SCENE} --out out --frames 0:0 --tolerance 0)
+penumbra_batch_test(NAME run.incremental
+  STDERR_REGEX "^run: frame 0 \\(full\\): .*run: frame 1 \\(incremental\\): "
+  ONLY_FILES out out/frame_0000.vtp out/frame_0000_edges.vtp out/frame_0001.vtp out/frame_0001_edges.vtp
+             out/stats.json
+  ARGS run ${PENUMBRA_TINY_SCENE} --out out --tolerance 0)
 penumbra_batch_test(NAME run.frames-reversed EXPECT_EXIT nonzero ONE_ERROR_LINE ONLY_FILES
   STDERR_REGEX "--frames '1:0': expected A:B"
   ARGS run ${PENUMBRA_TINY_SCENE} --out out --frames 1:0)

@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -82,8 +85,8 @@ TEST_F(RunTinyScene, WritesEveryFileAndNothingElse) {
   EXPECT_EQ(names, (std::set<std::string>{"frame_0000.vtp", "frame_0000_edges.vtp", "frame_0001.vtp",
                                           "frame_0001_edges.vtp", "stats.json"}));
   EXPECT_EQ(run("0.01").result.out, "");
-  EXPECT_EQ(run("0.01").result.err.find("warning: incremental"), std::string::npos) << "--mode full asked";
-  EXPECT_NE(run("0.01").result.err.find("run: frame 1: "), std::string::npos) << run("0.01").result.err;
+  EXPECT_EQ(run("0.01").result.err.find("warning"), std::string::npos) << run("0.01").result.err;
+  EXPECT_NE(run("0.01").result.err.find("run: frame 1 (full): "), std::string::npos) << run("0.01").result.err;
 }
 
 TEST_F(RunTinyScene, StatsHaveTheContractMembers) {
@@ -309,19 +312,33 @@ TEST_F(RunTinyScene, SmallerToleranceGivesMoreTriangles) {
   }
 }
 
-TEST(RunCommand, IncrementalModeWarnsAndSaysFull) {
-  const fs::path dir = workFolder("run-incremental");
-  const BatchResult r = runBatch({"run", kTinyScene, "--out", "out", "--frames", "1:1", "--tolerance", "0"}, dir);
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("warning: incremental update not available yet; frames computed from scratch\n"),
-            std::string::npos)
-      << r.err;
-  const nlohmann::json stats = readStats(dir / "out");
-  ASSERT_EQ(stats["frames"].size(), 1u);
-  EXPECT_EQ(stats["frames"][0]["frame"], 1);
-  EXPECT_EQ(stats["frames"][0]["mode"], "full");
-  EXPECT_TRUE(fs::exists(dir / "out" / "frame_0001.vtp"));
-  EXPECT_FALSE(fs::exists(dir / "out" / "frame_0000.vtp"));
+// The default mode: frame A from scratch, later frames by the incremental
+// update, which writes the same mesh and values as --mode full.
+TEST(RunCommand, IncrementalModeEqualsFullMode) {
+  const fs::path dirA = workFolder("run-incremental"), dirB = workFolder("run-full");
+  const BatchResult a = runBatch({"run", kTinyScene, "--out", "out", "--tolerance", "0"}, dirA);
+  const BatchResult b = runBatch({"run", kTinyScene, "--out", "out", "--tolerance", "0", "--mode", "full"}, dirB);
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_EQ(a.err.find("warning"), std::string::npos) << a.err;
+  const nlohmann::json sa = readStats(dirA / "out"), sb = readStats(dirB / "out");
+  ASSERT_EQ(sa["frames"].size(), 2u);
+  EXPECT_EQ(sa["frames"][0]["mode"], "full");
+  EXPECT_EQ(sa["frames"][1]["mode"], "incremental");
+  EXPECT_EQ(sb["frames"][1]["mode"], "full");
+  const nlohmann::json& update = sa["frames"][1]["update"];
+  EXPECT_EQ(update["pieces_outside_volume"], 0);
+  EXPECT_GT(update["faces_reevaluated"].get<int>(), 0);
+  EXPECT_GT(update["step_seconds"]["total"].get<double>(), 0.0);
+  for (const char* key : {"mesh_vertices", "mesh_faces", "mesh_edges", "triangles", "discontinuity_surfaces"})
+    EXPECT_EQ(sa["frames"][1][key], sb["frames"][1][key]) << key;
+  // The written frames agree byte for byte (same triangles, same values).
+  for (const char* name : {"frame_0001.vtp", "frame_0001_edges.vtp"}) {
+    std::ifstream fa(dirA / "out" / name, std::ios::binary), fb(dirB / "out" / name, std::ios::binary);
+    const std::string ca((std::istreambuf_iterator<char>(fa)), {}), cb((std::istreambuf_iterator<char>(fb)), {});
+    EXPECT_FALSE(ca.empty());
+    EXPECT_EQ(ca == cb, true) << name << " differs between incremental and full mode";
+  }
 }
 
 TEST(RunCommand, RefusalsWriteNothing) {
