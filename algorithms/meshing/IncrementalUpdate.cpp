@@ -327,9 +327,12 @@ class IncrementalUpdate {
         // no lit front, that hull bounds where a moved object matters.
         if (!m_.frontiers[id].everywhere && !eeeRegionMeetsMovedObject(surface)) continue;
         ++report_.staticSurfacesResswept;
+        ++report_.staticEeeRecast;
+        const auto eeeStart = std::chrono::steady_clock::now();
         const EeeKey key = Impl::eeeKey(surface.lightId, surface.generators.lightEdge, surface.generators.edges[0],
                                         surface.generators.edges[1]);
         auto cast = m_.castEeeFamily(key);
+        report_.secondsStaticEee += secondsSince(eeeStart);
         m_.frontiers[id].everywhere = cast && cast->unreceivedLines;
         std::vector<ReceiverPiece> pieces = cast ? std::move(cast->pieces) : std::vector<ReceiverPiece>{};
         if (!samePieces(surface.pieces, pieces)) changedStatic_.emplace_back(id, std::move(pieces));

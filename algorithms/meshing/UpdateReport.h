@@ -64,6 +64,7 @@ struct UpdateReport {
   int dynamicSurfacesAdded = 0;     ///< surfaces of the new pose with a generator on a moved object
   int staticSurfacesConsidered = 0; ///< DS_s: static surfaces listed in the volume's voxels
   int staticSurfacesResswept = 0;   ///< their lists met the moving object: visibility re-swept
+  int staticEeeRecast = 0;          ///< of which EEE families re-cast (no planar list)
   int staticSurfacesChanged = 0;    ///< whose visible pieces changed
   int dynamicEdgesDeleted = 0;      ///< dynEdgeDelList
   int staticEdgesDeleted = 0;       ///< statEdgeDelList
@@ -98,6 +99,7 @@ struct UpdateReport {
   double secondsProcessEdges = 0.0;        ///< processModifiedEdges
   double secondsStaticVisibility = 0.0;    ///< re-intersect + re-sweep static surfaces
   double secondsHorizonEvents = 0.0;       ///< horizon lines recomputed near the object (within the above)
+  double secondsStaticEee = 0.0;           ///< EEE families re-cast (within the above)
   int horizonReceiversRecomputed = 0;
   double secondsDynamicSurfaces = 0.0;     ///< cast the moved objects' surfaces (incl. checkForEEE)
   double secondsCleanupAndInsert = 0.0;    ///< edge removal and re-insertion

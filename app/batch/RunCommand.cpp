@@ -85,6 +85,7 @@ nlohmann::ordered_json updateJson(const UpdateReport& u) {
   j["dynamic_surfaces_added"] = u.dynamicSurfacesAdded;
   j["static_surfaces_considered"] = u.staticSurfacesConsidered;
   j["static_surfaces_reswept"] = u.staticSurfacesResswept;
+  j["static_eee_recast"] = u.staticEeeRecast;
   j["static_surfaces_changed"] = u.staticSurfacesChanged;
   j["dynamic_edges_deleted"] = u.dynamicEdgesDeleted;
   j["static_edges_deleted"] = u.staticEdgesDeleted;
@@ -101,6 +102,7 @@ nlohmann::ordered_json updateJson(const UpdateReport& u) {
                        {"find_changed_space_and_ds", u.secondsFindChanged},
                        {"static_visibility", u.secondsStaticVisibility},
                        {"horizon_events_within_static_visibility", u.secondsHorizonEvents},
+                       {"eee_recast_within_static_visibility", u.secondsStaticEee},
                        {"process_modified_edges", u.secondsProcessEdges},
                        {"dynamic_surfaces", u.secondsDynamicSurfaces},
                        {"cleanup_and_insert", u.secondsCleanupAndInsert},
