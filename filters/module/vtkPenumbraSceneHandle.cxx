@@ -39,10 +39,11 @@ void vtkPenumbraSceneHandle::AttachToData(vtkDataObject* data, vtkPenumbraSceneH
 }
 
 void vtkPenumbraSceneHandle::Set(std::shared_ptr<const penumbra::Scene> scene,
-  std::shared_ptr<const penumbra::FrameGeometry> frame)
+  std::shared_ptr<const penumbra::FrameGeometry> frame, int poseFrame)
 {
   this->Scene = std::move(scene);
   this->FrameGeometry = std::move(frame);
+  this->PoseFrame = poseFrame >= 0 || !this->FrameGeometry ? poseFrame : this->FrameGeometry->frame;
   this->Modified();
 }
 
@@ -59,6 +60,11 @@ const char* vtkPenumbraSceneHandle::GetFileName() const
 int vtkPenumbraSceneHandle::GetFrame() const
 {
   return this->FrameGeometry ? this->FrameGeometry->frame : -1;
+}
+
+int vtkPenumbraSceneHandle::GetPoseFrame() const
+{
+  return this->FrameGeometry ? this->PoseFrame : -1;
 }
 
 int vtkPenumbraSceneHandle::GetNumberOfFrames() const
@@ -91,6 +97,7 @@ void vtkPenumbraSceneHandle::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->HasScene() ? this->GetFileName() : "(none)") << "\n";
   os << indent << "Frame: " << this->GetFrame() << " of " << this->GetNumberOfFrames() << "\n";
+  os << indent << "PoseFrame: " << this->GetPoseFrame() << "\n";
   os << indent << "Polygons: " << this->GetNumberOfPolygons() << "\n";
   os << indent << "Lights: " << this->GetNumberOfLights() << "\n";
 }

@@ -74,9 +74,18 @@ public:
   const char* GetFileName() const;
 
   /**
-   * The frame the handle's geometry is for; -1 without a scene.
+   * The frame the handle's geometry is for; -1 without a scene. For a
+   * geometry with objects moved off their poses
+   * (vtkPenumbraSceneSource::SetObjectOffset) a label >=
+   * GetNumberOfFrames(), one per distinct geometry.
    */
   int GetFrame() const;
+
+  /**
+   * The frame of the file whose poses the geometry starts from: GetFrame()
+   * unless objects were moved off their poses; -1 without a scene.
+   */
+  int GetPoseFrame() const;
 
   ///@{
   /**
@@ -101,10 +110,11 @@ public:
 
 #ifndef __VTK_WRAP__
   /**
-   * Sets the scene and the frame geometry (C++ only).
+   * Sets the scene and the frame geometry (C++ only); `poseFrame` < 0 means
+   * frame->frame.
    */
   void Set(std::shared_ptr<const penumbra::Scene> scene,
-    std::shared_ptr<const penumbra::FrameGeometry> frame);
+    std::shared_ptr<const penumbra::FrameGeometry> frame, int poseFrame = -1);
   const std::shared_ptr<const penumbra::Scene>& GetScene() const { return this->Scene; }
   const std::shared_ptr<const penumbra::FrameGeometry>& GetFrameGeometry() const
   {
@@ -123,6 +133,7 @@ private:
 #ifndef __VTK_WRAP__
   std::shared_ptr<const penumbra::Scene> Scene;
   std::shared_ptr<const penumbra::FrameGeometry> FrameGeometry;
+  int PoseFrame = -1;
 #endif
 };
 
