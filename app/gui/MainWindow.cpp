@@ -116,6 +116,10 @@ struct MainWindow::Impl {
   PickResult pick;
   int voxel = -1;
   std::map<int, SurfaceInfo> surfaceInfo;
+  /// Dynamic objects moved off their poses (the Move keys and commands);
+  /// each change is computed through the incremental update.
+  ObjectOffsets offsets;
+  std::vector<std::pair<int, std::string>> dynamicObjects;  ///< of the shown scene
 
   explicit Impl(MainWindow* w) : window(w) {}
 
@@ -138,10 +142,11 @@ struct MainWindow::Impl {
     const std::string fileName = path.toStdString();
     const double tolerance = ui.toleranceSpin->value();
     const bool luminance = ui.luxCheck->isChecked();
+    const ObjectOffsets moved = offsets;  // as they are now: a later nudge comes as the next compute
     QPointer<MainWindow> target(window);
     pipeline.clearAbort();
-    watcher.setFuture(QtConcurrent::run([this, fileName, k, tolerance, luminance, target]() {
-      return pipeline.compute(fileName, k, tolerance, luminance, [target](double value, const char* stage) {
+    watcher.setFuture(QtConcurrent::run([this, fileName, k, moved, tolerance, luminance, target]() {
+      return pipeline.compute(fileName, k, moved, tolerance, luminance, [target](double value, const char* stage) {
         const QString name = QString::fromUtf8(stage);
         QMetaObject::invokeMethod(
             target.data(),
@@ -187,6 +192,8 @@ struct MainWindow::Impl {
     file = QString::fromStdString(result.fileName);
     frame = result.frame;
     frameCount = result.frameCount;
+    if (newFile) view->setSelectedObject(-1);
+    if (newFile || result.dynamicObjects != dynamicObjects) fillMoveCombo(result.dynamicObjects);
     addClassification(pipeline.state(), result.litMesh);
     vtkSmartPointer<vtkPolyData> fans = surfaceFans(pipeline.state(), pipeline.sceneHandle(), result.surfaces);
     readSurfaceInfo(result.surfaces);
@@ -223,26 +230,63 @@ struct MainWindow::Impl {
     view->render();
   }
 
+  /// The shown scene's name of object `index` ("object N" when unknown).
+  QString objectName(int index) const {
+    for (const auto& [i, name] : dynamicObjects)
+      if (i == index) return QString::fromStdString(name);
+    return QString("object %1").arg(index);
+  }
+
+  /// "Frame K" and, for objects moved off their poses, how.
+  QString frameText(const FrameResult& r) const {
+    QString text = QString("Frame %1").arg(r.frame);
+    for (const auto& [object, o] : r.offsets)
+      text += QString(", %1 moved by (%2, %3, %4) m, turned %5°, scaled ×%6")
+                  .arg(objectName(object))
+                  .arg(o.translate[0], 0, 'f', 2)
+                  .arg(o.translate[1], 0, 'f', 2)
+                  .arg(o.translate[2], 0, 'f', 2)
+                  .arg(o.rotateZDegrees, 0, 'g', 4)
+                  .arg(o.scale, 0, 'f', 3);
+    return text;
+  }
+
+  void fillMoveCombo(const std::vector<std::pair<int, std::string>>& objects) {
+    const int selected = view->selectedObject();
+    dynamicObjects = objects;
+    QSignalBlocker block(ui.moveObjectCombo);
+    ui.moveObjectCombo->clear();
+    ui.moveObjectCombo->addItem("(no object selected)", -1);
+    int keep = 0;
+    for (const auto& [index, name] : objects) {
+      ui.moveObjectCombo->addItem(QString("%1 (object %2)").arg(QString::fromStdString(name)).arg(index), index);
+      if (index == selected) keep = ui.moveObjectCombo->count() - 1;
+    }
+    ui.moveObjectCombo->setCurrentIndex(keep);
+    ui.moveGroup->setEnabled(!objects.empty());
+    view->setSelectedObject(keep > 0 ? selected : -1);
+  }
+
   QString timingText(const FrameResult& r) const {
     if (r.fullBuild)
-      return QString("Frame %1 computed from scratch in %2 (mesh and backprojections %3)")
-          .arg(r.frame)
+      return QString("%1 computed from scratch in %2 (mesh and backprojections %3)")
+          .arg(frameText(r))
           .arg(seconds(r.pipelineSeconds))
           .arg(seconds(r.solutionSeconds));
     const QString estimate = fullSeconds >= 0
                                  ? QString("full recompute ~%1 (frame %2 from scratch)").arg(seconds(fullSeconds)).arg(fullFrame)
                                  : QString("full recompute time unknown");
     if (!r.changed)
-      return QString("Frame %1: nothing to update (display %2) | %3").arg(r.frame).arg(seconds(r.pipelineSeconds)).arg(estimate);
+      return QString("%1: nothing to update (display %2) | %3").arg(frameText(r)).arg(seconds(r.pipelineSeconds)).arg(estimate);
     if (r.incremental)
-      return QString("Frame %1: incremental update %2 | %3 | %4 faces modified, %5 re-evaluated")
-          .arg(r.frame)
+      return QString("%1: incremental update %2 | %3 | %4 faces modified, %5 re-evaluated")
+          .arg(frameText(r))
           .arg(seconds(r.solutionSeconds))
           .arg(estimate)
           .arg(r.facesModified)
           .arg(r.facesReevaluated);
-    return QString("Frame %1: update %2, not incremental (%3) | %4")
-        .arg(r.frame)
+    return QString("%1: update %2, not incremental (%3) | %4")
+        .arg(frameText(r))
         .arg(seconds(r.solutionSeconds))
         .arg(QString::fromStdString(r.reason))
         .arg(estimate);
@@ -472,6 +516,33 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), impl_(std::make_u
   fileMenu->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
   QMenu* viewMenu = menuBar()->addMenu("&View");
   viewMenu->addAction("Reset camera", this, &MainWindow::resetCamera, QKeySequence("R"));
+  // The Move keys act on the object chosen in the Views dock (the first
+  // dynamic object when none is): 2 cm, 5 degrees, 5 % a press.
+  QMenu* moveMenu = menuBar()->addMenu("&Move");
+  struct MoveKey {
+    const char* text;
+    QList<QKeySequence> keys;
+    double dx, dy, dz, degrees, scale;
+  };
+  const MoveKey moveKeys[] = {
+      {"Move +x (2 cm)", {QKeySequence("Shift+Right")}, 0.02, 0, 0, 0, 1},
+      {"Move -x", {QKeySequence("Shift+Left")}, -0.02, 0, 0, 0, 1},
+      {"Move +y", {QKeySequence("Shift+Up")}, 0, 0.02, 0, 0, 1},
+      {"Move -y", {QKeySequence("Shift+Down")}, 0, -0.02, 0, 0, 1},
+      {"Move up (+z)", {QKeySequence("PgUp")}, 0, 0, 0.02, 0, 1},
+      {"Move down (-z)", {QKeySequence("PgDown")}, 0, 0, -0.02, 0, 1},
+      {"Turn +5° about z", {QKeySequence("]")}, 0, 0, 0, 5, 1},
+      {"Turn -5° about z", {QKeySequence("[")}, 0, 0, 0, -5, 1},
+      {"Scale up 5 %", {QKeySequence("+"), QKeySequence("=")}, 0, 0, 0, 0, 1.05},
+      {"Scale down 5 %", {QKeySequence("-")}, 0, 0, 0, 0, 1 / 1.05}};
+  for (const MoveKey& key : moveKeys) {
+    QAction* action = moveMenu->addAction(key.text);
+    action->setShortcuts(key.keys);
+    const MoveKey k = key;
+    connect(action, &QAction::triggered, this, [this, k]() { nudgeSelectedObject(k.dx, k.dy, k.dz, k.degrees, k.scale); });
+  }
+  moveMenu->addSeparator();
+  moveMenu->addAction("Reset pose", this, &MainWindow::resetObjectPose, QKeySequence("Home"));
 
   // --- Frames.
   QToolBar* frames = addToolBar("Frames");
@@ -536,6 +607,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), impl_(std::make_u
       classes += colourSwatch(classificationColours()[static_cast<std::size_t>(i)]) + "&nbsp;" + names[i] + "&nbsp;&nbsp;";
     d.ui.classLegendLabel->setText("<small>" + classes + "</small>");
   }
+  connect(d.ui.moveObjectCombo, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int item) {
+    impl_->view->setSelectedObject(impl_->ui.moveObjectCombo->itemData(item).toInt());
+    impl_->view->render();
+  });
+  connect(d.ui.resetPoseButton, &QPushButton::clicked, this, &MainWindow::resetObjectPose);
+  d.ui.moveObjectCombo->addItem("(no scene)", -1);
+  d.ui.moveGroup->setEnabled(false);
   connect(d.ui.greyCheck, &QCheckBox::toggled, this, [this](bool grey) {
     impl_->view->setGrey(grey);
     impl_->view->render();
@@ -634,6 +712,7 @@ SceneView& MainWindow::view() { return *impl_->view; }
 
 void MainWindow::openScene(const QString& path) {
   impl_->frameCameraNext = true;
+  impl_->offsets.clear();  // they name the objects of the scene shown
   impl_->startCompute(path, 0);
 }
 
@@ -648,6 +727,70 @@ void MainWindow::stepForward() {
 
 void MainWindow::stepBack() {
   if (impl_->frameCount > 0) setFrame(std::max(impl_->frame - 1, 0));
+}
+
+int MainWindow::selectedObject() const { return impl_->view->selectedObject(); }
+
+bool MainWindow::selectObject(int objectIndex) {
+  Impl& d = *impl_;
+  const int item = d.ui.moveObjectCombo->findData(objectIndex);
+  if (item < 0) {
+    d.statusLabel->setText(QString("Move: object %1 is not a dynamic object of the scene").arg(objectIndex));
+    return false;
+  }
+  d.ui.moveObjectCombo->setCurrentIndex(item);
+  return true;
+}
+
+bool MainWindow::selectObjectByName(const QString& name) {
+  for (const auto& [index, objectName] : impl_->dynamicObjects)
+    if (QString::fromStdString(objectName) == name) return selectObject(index);
+  bool number = false;
+  const int index = name.toInt(&number);
+  if (number) return selectObject(index);
+  if (name == "none") return selectObject(-1);
+  impl_->statusLabel->setText("Move: no dynamic object '" + name + "'");
+  return false;
+}
+
+bool MainWindow::nudgeObject(int objectIndex, double dx, double dy, double dz, double degrees, double scaleFactor) {
+  Impl& d = *impl_;
+  if (d.file.isEmpty() || objectIndex < 0 || !selectObject(objectIndex)) return false;
+  if (!(scaleFactor > 0.0)) {
+    d.statusLabel->setText("Move: the scale factor must be positive");
+    return false;
+  }
+  ObjectOffset& o = d.offsets[objectIndex];
+  // Rounded (to a nanometre, a nano-degree): steps that cancel give back the
+  // file's pose exactly.
+  auto round9 = [](double v) { return std::round(v * 1e9) / 1e9; };
+  o.translate = {round9(o.translate[0] + dx), round9(o.translate[1] + dy), round9(o.translate[2] + dz)};
+  o.rotateZDegrees = round9(std::fmod(o.rotateZDegrees + degrees, 360.0));
+  o.scale = round9(o.scale * scaleFactor);
+  if (o.isIdentity()) d.offsets.erase(objectIndex);
+  d.startCompute(d.file, d.frame);
+  return true;
+}
+
+bool MainWindow::nudgeSelectedObject(double dx, double dy, double dz, double degrees, double scaleFactor) {
+  Impl& d = *impl_;
+  int object = d.view->selectedObject();
+  if (object < 0) {
+    if (d.dynamicObjects.empty()) {
+      d.statusLabel->setText("Move: the scene has no dynamic object");
+      return false;
+    }
+    object = d.dynamicObjects.front().first;
+  }
+  return nudgeObject(object, dx, dy, dz, degrees, scaleFactor);
+}
+
+void MainWindow::resetObjectPose() {
+  Impl& d = *impl_;
+  const int object = d.view->selectedObject();
+  const std::size_t removed = object >= 0 ? d.offsets.erase(object) : d.offsets.size();
+  if (object < 0) d.offsets.clear();
+  if (removed > 0 && !d.file.isEmpty()) d.startCompute(d.file, d.frame);
 }
 
 void MainWindow::setPlaying(bool playing) {

@@ -37,6 +37,8 @@ class MainWindow : public QMainWindow {
   /// The last calculation grid (ok false before one).
   const CalculationGrid& calculationGrid() const;
   SceneView& view();
+  /// The dynamic object the Move keys act on; -1 when none is chosen.
+  int selectedObject() const;
 
  public Q_SLOTS:
   void openScene(const QString& path);
@@ -44,6 +46,20 @@ class MainWindow : public QMainWindow {
   void stepForward();
   void stepBack();
   void setPlaying(bool playing);
+  /// Chooses the dynamic object the Move keys act on (outlined); -1: none.
+  bool selectObject(int objectIndex);
+  /// By name, by index, or "none".
+  bool selectObjectByName(const QString& name);
+  /// Moves dynamic object `objectIndex` off its pose, on top of its earlier
+  /// moves: by (dx, dy, dz) metres, turned by `degrees` about z and scaled
+  /// by `scaleFactor` about its centre; the shadows follow through the
+  /// incremental update (in the worker thread). The offsets stay across
+  /// frame changes until Reset pose or another scene.
+  bool nudgeObject(int objectIndex, double dx, double dy, double dz, double degrees = 0.0, double scaleFactor = 1.0);
+  /// nudgeObject() on the chosen object (the first dynamic one when none is).
+  bool nudgeSelectedObject(double dx, double dy, double dz, double degrees = 0.0, double scaleFactor = 1.0);
+  /// The chosen object back at its file pose (every object when none is chosen).
+  void resetObjectPose();
   void cancelComputation();
   void setLayerVisible(penumbra::gui::Layer layer, bool visible);
   void setSurfaceFilterMode(int mode);

@@ -211,6 +211,10 @@ struct SceneView::Impl {
   vtkNew<vtkActor> voxelActor;
   vtkNew<vtkScalarBarActor> voxelBar;
   vtkNew<vtkActor> selectedVoxelActor;
+  int selectedObject = -1;  ///< the object being moved, outlined; -1 none
+  vtkNew<vtkThreshold> objectThreshold;
+  vtkNew<vtkDataSetMapper> objectMapper;
+  vtkNew<vtkActor> objectActor;
   vtkNew<vtkPolyDataMapper> volumeMapper;
   vtkNew<vtkActor> volumeActor;
   vtkNew<vtkPolyDataMapper> regionMapper;
@@ -344,6 +348,16 @@ struct SceneView::Impl {
     selectedVoxelActor->GetProperty()->SetLineWidth(3.0f);
     unlit(selectedVoxelActor);
 
+    objectThreshold->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "ObjectId");
+    objectThreshold->SetThresholdFunction(vtkThreshold::THRESHOLD_BETWEEN);
+    objectMapper->SetInputConnection(objectThreshold->GetOutputPort());
+    objectMapper->ScalarVisibilityOff();
+    objectActor->SetMapper(objectMapper);
+    objectActor->GetProperty()->SetRepresentationToWireframe();
+    objectActor->GetProperty()->SetColor(0.2, 1.0, 0.4);
+    objectActor->GetProperty()->SetLineWidth(3.0f);
+    unlit(objectActor);
+
     volumeMapper->SetScalarModeToUseCellFieldData();
     volumeMapper->SelectColorArray("Part");
     volumeMapper->SetLookupTable(categoricalTable({{1.0, 0.55, 0.1}, {0.3, 0.6, 1.0}, {1.0, 0.3, 0.3}}));
@@ -411,6 +425,7 @@ struct SceneView::Impl {
     renderer->AddActor(lightActor);
     renderer->AddActor(lightOutlineActor);
     renderer->AddActor(selectedVoxelActor);
+    renderer->AddActor(objectActor);
     renderer->AddActor(pickMarker);
     renderer->AddActor2D(scalarBar);
     renderer->AddActor2D(voxelBar);
@@ -435,6 +450,7 @@ struct SceneView::Impl {
     scalarBar->SetVisibility(haveFrame && !on(Layer::Classification));
     voxelBar->SetVisibility(haveFrame && on(Layer::Voxels));
     selectedVoxelActor->SetVisibility(haveFrame && selectedVoxelActor->GetMapper() != nullptr);
+    objectActor->SetVisibility(haveFrame && selectedObject >= 0);
     caption->SetVisibility(haveFrame);
     labelActor->SetVisibility(haveFrame && on(Layer::Isolux));
   }
@@ -605,6 +621,7 @@ void SceneView::show(const FrameResult& result, vtkPolyData* fans, bool frameCam
     v.voxelMapper->SetLookupTable(table);
     v.voxelBar->SetLookupTable(table);
   }
+  v.objectThreshold->SetInputData(result.polygons);
   v.workPlanes = upFacing(result);
   v.updateColours();
   v.updateLevels();
@@ -613,11 +630,27 @@ void SceneView::show(const FrameResult& result, vtkPolyData* fans, bool frameCam
     std::ostringstream text;
     const std::string name = result.fileName.substr(result.fileName.find_last_of('/') + 1);
     text << name << "  |  frame " << result.frame << " of " << result.frameCount;
+    if (!result.offsets.empty()) {
+      text << "  |  moved:";
+      for (const auto& [object, offset] : result.offsets)
+        for (const auto& [index, objectName] : result.dynamicObjects)
+          if (index == object) text << " " << objectName;
+    }
     v.caption->SetInput(text.str().c_str());
   }
   v.updateVisibility();
   if (frameCamera) resetCamera();
 }
+
+void SceneView::setSelectedObject(int objectId) {
+  Impl& v = *impl_;
+  v.selectedObject = objectId;
+  v.objectThreshold->SetLowerThreshold(objectId - 0.5);
+  v.objectThreshold->SetUpperThreshold(objectId + 0.5);
+  v.updateVisibility();
+}
+
+int SceneView::selectedObject() const { return impl_->selectedObject; }
 
 void SceneView::setLayerVisible(Layer layer, bool visible) {
   if (layer == Layer::Count) return;

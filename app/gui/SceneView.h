@@ -84,6 +84,9 @@ class SceneView {
   void showPick(const PickResult& pick);
   void clearPick();
   void setSelectedVoxel(int voxel);
+  /// Outlines the polygons of object `objectId` (the one being moved); -1: none.
+  void setSelectedObject(int objectId);
+  int selectedObject() const;
   void showCalculationGrid(const CalculationGrid& grid);
 
   /// The camera from above a corner (azimuth 225, elevation 55 degrees).

@@ -1,5 +1,6 @@
 #include "ScriptRunner.h"
 
+#include <QAction>
 #include <QCheckBox>
 #include <QCoreApplication>
 #include <QDir>
@@ -8,6 +9,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
+#include <QKeySequence>
 #include <QRegularExpression>
 #include <QSpinBox>
 #include <QTextStream>
@@ -131,6 +133,43 @@ bool ScriptRunner::execute(const QStringList& w, QString& error) {
     return afterCompute();
   }
   if (command == "wait") return afterCompute();
+  if (command == "select") {
+    if (!need(1)) return false;
+    if (!window_.selectObjectByName(w[1])) {
+      error = window_.statusText();
+      return false;
+    }
+    return true;
+  }
+  if (command == "nudge") {
+    if (!need(4)) return false;
+    if (!window_.selectObjectByName(w[1]) || window_.selectedObject() < 0) {
+      error = "no dynamic object '" + w[1] + "'";
+      return false;
+    }
+    if (!window_.nudgeObject(window_.selectedObject(), w[2].toDouble(), w[3].toDouble(), w[4].toDouble(),
+                             w.size() > 5 ? w[5].toDouble() : 0.0, w.size() > 6 ? w[6].toDouble() : 1.0)) {
+      error = window_.statusText();
+      return false;
+    }
+    return afterCompute();
+  }
+  if (command == "key") {
+    // The window's action with that shortcut, as if the key were pressed.
+    if (!need(1)) return false;
+    const QKeySequence sequence(w[1]);
+    for (QAction* action : window_.findChildren<QAction*>())
+      if (action->isEnabled() && action->shortcuts().contains(sequence)) {
+        action->trigger();
+        return afterCompute();
+      }
+    error = "no action on the key '" + w[1] + "'";
+    return false;
+  }
+  if (command == "reset-pose") {
+    window_.resetObjectPose();
+    return afterCompute();
+  }
   if (command == "cancel-next") {
     cancelNext_ = true;
     return true;
@@ -298,7 +337,8 @@ int ScriptRunner::run() {
     if (!execute(words, error)) {
       ++failures;
       std::fprintf(stderr, "script:%d: %s: %s\n", number, qPrintable(line), qPrintable(error));
-      if (words[0] == "open" || words[0] == "frame" || words[0] == "step") break;  // the rest depends on it
+      if (words[0] == "open" || words[0] == "frame" || words[0] == "step" || words[0] == "nudge" || words[0] == "key")
+        break;  // the rest depends on it
     }
   }
   std::fprintf(stderr, "script: %s: %s\n", qPrintable(QFileInfo(options_.script).fileName()),

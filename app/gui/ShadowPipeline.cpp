@@ -19,6 +19,8 @@
 #include "vtkPenumbraShadowState.h"
 #include "vtkPenumbraSurfaceIndex.h"
 
+#include "scene/Scene.h"
+
 namespace penumbra::gui {
 
 namespace {
@@ -118,8 +120,8 @@ vtkPenumbraSceneHandle* ShadowPipeline::sceneHandle() const {
   return impl_->haveResult ? vtkPenumbraSceneHandle::GetFromData(impl_->source->GetPolygonsOutput()) : nullptr;
 }
 
-FrameResult ShadowPipeline::compute(const std::string& fileName, int frame, double refinementTolerance,
-                                    bool luminance, const ProgressCallback& progress) {
+FrameResult ShadowPipeline::compute(const std::string& fileName, int frame, const ObjectOffsets& offsets,
+                                    double refinementTolerance, bool luminance, const ProgressCallback& progress) {
   Impl& p = *impl_;
   FrameResult result;
   result.fileName = fileName;
@@ -144,6 +146,22 @@ FrameResult ShadowPipeline::compute(const std::string& fileName, int frame, doub
       return result;
     }
     p.source->SetFrame(frame);
+    // Offsets: only the changed ones touch the source (no change, no
+    // re-execution); a refused one fails the compute.
+    for (int object = 0; object < p.source->GetNumberOfObjects(); ++object) {
+      double current[5];
+      if (offsets.count(object) == 0 && p.source->GetObjectOffset(object, current))
+        p.source->SetObjectOffset(object, 0, 0, 0, 0, 1);
+    }
+    for (const auto& [object, o] : offsets) {
+      if (!p.source->SetObjectOffset(object, o.translate[0], o.translate[1], o.translate[2], o.rotateZDegrees,
+                                     o.scale)) {
+        result.error = p.errors.empty() ? "cannot move object " + std::to_string(object) : p.errors;
+        p.progress = nullptr;
+        return result;
+      }
+    }
+    result.offsets = offsets;
     p.irradiance->SetRefinementTolerance(refinementTolerance);
     p.irradiance->SetLightsInLuminance(luminance);
 
@@ -168,6 +186,11 @@ FrameResult ShadowPipeline::compute(const std::string& fileName, int frame, doub
     }
     result.polygonCount = scene->GetNumberOfPolygons();
     result.lightCount = scene->GetNumberOfLights();
+    if (scene->GetScene() != nullptr) {
+      const auto& objects = scene->GetScene()->objects;
+      for (std::size_t i = 0; i < objects.size(); ++i)
+        if (objects[i].dynamic) result.dynamicObjects.emplace_back(static_cast<int>(i), objects[i].name);
+    }
     result.polygons = copyOf(p.source->GetPolygonsOutput());
     result.lights = copyOf(p.source->GetLightsOutput());
     result.litMesh = copyOf(p.irradiance->GetOutput());

@@ -15,10 +15,14 @@
 
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <atomic>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 class vtkImageData;
 class vtkPolyData;
@@ -26,6 +30,19 @@ class vtkPenumbraShadowState;
 class vtkPenumbraSceneHandle;
 
 namespace penumbra::gui {
+
+/// A dynamic object moved off its pose (vtkPenumbraSceneSource::SetObjectOffset):
+/// translate x, y, z (m), rotation about z (degrees), uniform scale.
+struct ObjectOffset {
+  std::array<double, 3> translate{0.0, 0.0, 0.0};
+  double rotateZDegrees = 0.0;
+  double scale = 1.0;
+  bool isIdentity() const {
+    return translate == std::array<double, 3>{0.0, 0.0, 0.0} && rotateZDegrees == 0.0 && scale == 1.0;
+  }
+};
+/// Object index -> its offset.
+using ObjectOffsets = std::map<int, ObjectOffset>;
 
 /// Everything one computed frame shows, copied out of the pipeline.
 struct FrameResult {
@@ -38,6 +55,10 @@ struct FrameResult {
   int frameCount = 0;
   int polygonCount = 0;
   int lightCount = 0;
+  /// The scene's dynamic objects: index (ObjectId) and name.
+  std::vector<std::pair<int, std::string>> dynamicObjects;
+  /// The offsets this frame was computed with (empty: the file's poses).
+  ObjectOffsets offsets;
 
   vtkSmartPointer<vtkPolyData> polygons;         ///< scene polygons (PolygonId, ObjectId, Dynamic)
   vtkSmartPointer<vtkPolyData> lights;           ///< light polygons (LightId, Radiance)
@@ -71,10 +92,12 @@ class ShadowPipeline {
   /// Progress of the whole compute in [0, 1] and the stage running.
   using ProgressCallback = std::function<void(double progress, const char* stage)>;
 
-  /// Brings the pipeline to (fileName, frame) and copies its outputs.
+  /// Brings the pipeline to (fileName, frame), the dynamic objects moved by
+  /// `offsets` on top of their poses, and copies its outputs. An offset
+  /// change of the same file goes through the incremental path too.
   /// Never throws: failures come back in FrameResult::error.
-  FrameResult compute(const std::string& fileName, int frame, double refinementTolerance, bool luminance,
-                      const ProgressCallback& progress);
+  FrameResult compute(const std::string& fileName, int frame, const ObjectOffsets& offsets,
+                      double refinementTolerance, bool luminance, const ProgressCallback& progress);
 
   /// Asks the running compute() to stop at the filters' next check (they
   /// check between their steps; one long call into algorithms/ runs to its

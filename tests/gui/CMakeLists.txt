@@ -30,6 +30,7 @@ endfunction()
 penumbra_gui_test(views views.script)
 penumbra_gui_test(lighting lighting.script)
 penumbra_gui_test(errors errors.script)
+penumbra_gui_test(move move.script)
 
 add_test(NAME gui.help COMMAND $<TARGET_FILE:penumbra> --help)
 set_tests_properties(gui.help PROPERTIES
