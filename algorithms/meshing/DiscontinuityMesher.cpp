@@ -142,6 +142,7 @@ int DiscontinuityMesher::Impl::registerSurface(DiscontinuitySurface surface, con
     surfaces.emplace_back();
     pencils.emplace_back();
     frontiers.emplace_back();
+    eeeRunHulls.emplace_back();
   }
   surface.id = id;
   if (!voxels.empty()) grid.addSurface(voxels, id);
@@ -149,6 +150,7 @@ int DiscontinuityMesher::Impl::registerSurface(DiscontinuitySurface surface, con
   surfaces[id] = std::move(surface);
   pencils[id] = std::move(pencil);
   frontiers[id] = std::move(frontier);
+  eeeRunHulls[id].reset();
   return id;
 }
 
@@ -160,6 +162,7 @@ void DiscontinuityMesher::Impl::retireSurface(int id) {
   surface.removed = true;
   pencils[id].reset();
   frontiers[id] = PencilFrontier{};
+  eeeRunHulls[id].reset();
   freeSurfaceIds.push_back(id);
 }
 
@@ -499,7 +502,8 @@ std::vector<ExactFT> DiscontinuityMesher::Impl::eeeBreaks(const ExactPoint3& l0,
   return ts;
 }
 
-std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::castEeeFamily(const EeeKey& key) {
+std::pair<EeeFamily, std::vector<std::pair<ExactFT, ExactFT>>> DiscontinuityMesher::Impl::eeeIntervals(
+    const EeeKey& key) const {
   const int lightId = key[0], k = key[1], e1 = key[2], e2 = key[3];
   const LightFrame& light = lights[lightId];
   const int n = static_cast<int>(light.exactVertices.size());
@@ -522,6 +526,16 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
     if (!intervals.empty() && intervals.back().second == ts[i]) intervals.back().second = ts[i + 1];
     else intervals.emplace_back(ts[i], ts[i + 1]);
   }
+  return {std::move(family), std::move(intervals)};
+}
+
+std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::castEeeFamily(const EeeKey& key) {
+  const int lightId = key[0], k = key[1], e1 = key[2], e2 = key[3];
+  const LightFrame& light = lights[lightId];
+  const int n = static_cast<int>(light.exactVertices.size());
+  const ExactPoint3& l0 = light.exactVertices[k];
+  const ExactPoint3& l1 = light.exactVertices[(k + 1) % n];
+  auto [family, intervals] = eeeIntervals(key);
   if (intervals.empty()) return std::nullopt;
   // Blockers: the box of the light edge, both edges and the lines' far ends.
   Box3 region;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "events/DiscontinuitySurface.h"
+#include "events/EeeCasting.h"
 #include "events/PencilCasting.h"
 #include "geometry/PlaneChart.h"
 #include "grid/UniformGrid.h"
@@ -78,6 +79,9 @@ struct DiscontinuityMesher::Impl {
   /// an EEE surface with a light edge only `everywhere`, set when some of its
   /// lines end on no lit front (their ends are then unknown).
   std::vector<PencilFrontier> frontiers;
+  /// For a static EEE family with a light edge: the hulls of its lines over
+  /// short runs of the light edge (IncrementalUpdate), made when first needed.
+  std::vector<std::optional<std::vector<MotionVolume>>> eeeRunHulls;
   std::vector<int> freeSurfaceIds;  // removed slots, reused
   std::vector<ReceiverMesh> meshes;
   std::vector<std::vector<SourcedSegment>> pending;  // per receiver
@@ -170,6 +174,9 @@ struct DiscontinuityMesher::Impl {
     bool unreceivedLines = false;  ///< see castEee
   };
   std::optional<EeeCast> castEeeFamily(const EeeKey& key);
+  /// The family of a key and the parts of the light edge where both edges
+  /// are outline edges seen along its lines (what castEeeFamily casts).
+  std::pair<EeeFamily, std::vector<std::pair<ExactFT, ExactFT>>> eeeIntervals(const EeeKey& key) const;
   void castEeeSurfaces(int lightId, const std::set<EeeKey>& eee);
 
   /// A convex polygon whose vertices are exactly coplanar: the only faces

@@ -340,23 +340,68 @@ class IncrementalUpdate {
     }
   }
 
-  bool eeeRegionMeetsMovedObject(const DiscontinuitySurface& surface) const {
-    const LightFrame& light = m_.lights[surface.lightId];
-    const int n = static_cast<int>(light.vertices.size());
-    std::vector<Vec3> points{light.vertices[surface.generators.lightEdge],
-                             light.vertices[(surface.generators.lightEdge + 1) % n]};
+  std::vector<MotionVolume> eeeRunHulls(const DiscontinuitySurface& surface) const {
+    const EeeKey key = Impl::eeeKey(surface.lightId, surface.generators.lightEdge, surface.generators.edges[0],
+                                    surface.generators.edges[1]);
+    const auto [family, intervals] = m_.eeeIntervals(key);
+    const ExactAffine& lightPlane = m_.lights[surface.lightId].chart.plane();
+    auto crossings = [&](const ExactFT& t, std::vector<Vec3>& out) {
+      const auto line = eeeLineAt(family, lightPlane, t);
+      if (!line) return false;
+      out.push_back(toVec3(line->origin));
+      out.push_back(toVec3(lerp(family.a1, family.b1, line->u1)));
+      out.push_back(toVec3(lerp(family.a2, family.b2, line->u2)));
+      return true;
+    };
+    std::vector<MotionVolume> hulls;
+    const int runs = 8;
+    for (const auto& [t0, t1] : intervals)
+      for (int i = 0; i < runs; ++i) {
+        const ExactFT ta = t0 + (t1 - t0) * i / runs, tb = t0 + (t1 - t0) * (i + 1) / runs;
+        std::vector<Vec3> points;
+        if (!crossings(ta, points) || !crossings(tb, points)) {
+          // A degenerate end (the line is undefined there): the run's lines
+          // lie in the hull of the run of the light edge and both edges.
+          points = {toVec3(lerp(family.lightFrom, family.lightTo, ta)), toVec3(lerp(family.lightFrom, family.lightTo, tb)),
+                    toVec3(family.a1), toVec3(family.b1), toVec3(family.a2), toVec3(family.b2)};
+        }
+        hulls.push_back(convexHullVolume(points));
+      }
+    return hulls;
+  }
+
+  /// Where an EEE family's lines can be changed by the moved object: from
+  /// the light edge to the generators, inside the hulls of the lines'
+  /// crossings over short runs of t (on a run the crossings with the light
+  /// edge and both edges move monotonically, so each line's segment lies in
+  /// the hull of the run's end crossings); beyond the generators, inside the
+  /// hull of the edges and the pieces (each line ends on its piece, within
+  /// the chord tolerance). A line with no piece is blocked before the
+  /// generators, or ends on no lit front (then the test is not made).
+  bool eeeRegionMeetsMovedObject(const DiscontinuitySurface& surface) {
+    const double margin = 4e-6 * m_.scene.size;  // beyond the EEE chord tolerance (1e-6 of the size)
+    auto meetsVolume = [&](const MotionVolume& region) {
+      for (const Box3& box : report_.movedBoxes)
+        if (mayIntersect(region, box, margin)) return true;
+      return false;
+    };
+    auto meets = [&](const std::vector<Vec3>& points) { return meetsVolume(convexHullVolume(points)); };
+    // The runs' hulls depend on the generators alone (static here): made
+    // once per surface, on the first update that needs them.
+    std::optional<std::vector<MotionVolume>>& runs = m_.eeeRunHulls[surface.id];
+    if (!runs) runs = eeeRunHulls(surface);
+    for (const MotionVolume& hull : *runs)
+      if (meetsVolume(hull)) return true;
+    std::vector<Vec3> beyond;
     for (int e : surface.generators.edges) {
-      points.push_back(m_.topology.vertices()[m_.topology.edges()[e].v0].position);
-      points.push_back(m_.topology.vertices()[m_.topology.edges()[e].v1].position);
+      beyond.push_back(m_.topology.vertices()[m_.topology.edges()[e].v0].position);
+      beyond.push_back(m_.topology.vertices()[m_.topology.edges()[e].v1].position);
     }
     for (const ReceiverPiece& piece : surface.pieces) {
-      points.push_back(toVec3(piece.a));
-      points.push_back(toVec3(piece.b));
+      beyond.push_back(toVec3(piece.a));
+      beyond.push_back(toVec3(piece.b));
     }
-    const MotionVolume region = convexHullVolume(points);
-    for (const Box3& box : report_.movedBoxes)
-      if (mayIntersect(region, box, 1e-7 * m_.scene.size)) return true;
-    return false;
+    return !surface.pieces.empty() && meets(beyond);
   }
 
   /// Horizon lines lie in a receiver's own plane; for the receivers whose

@@ -48,21 +48,28 @@ MotionVolume buildMotionVolume(int lightId, const std::vector<Vec3>& lightPolygo
 }
 
 MotionVolume convexHullVolume(const std::vector<Vec3>& given) {
-  std::vector<HullPoint> points;
-  for (const Vec3& p : given) points.emplace_back(p.x, p.y, p.z);
   MotionVolume volume;
-  // Without a solid hull (too few or coplanar points) keep no half-spaces:
-  // the volume then holds everything, which is the conservative answer.
-  bool solid = false;
-  for (std::size_t i = 3; i < points.size() && !solid; ++i)
-    solid = !CGAL::coplanar(points[0], points[1], points[2], points[i]) && !CGAL::collinear(points[0], points[1], points[2]);
-  if (!solid) {
-    for (std::size_t i = 2; i < points.size() && !solid; ++i)
-      for (std::size_t j = i + 1; j < points.size() && !solid; ++j)
-        solid = !CGAL::collinear(points[0], points[1], points[i]) &&
-                !CGAL::coplanar(points[0], points[1], points[i], points[j]);
+  std::vector<HullPoint> points;
+  for (const Vec3& p : given) {
+    if (!isFinite(p)) return volume;  // nothing sound to enclose: hold everything
+    points.emplace_back(p.x, p.y, p.z);
   }
-  if (!solid) return volume;
+  if (points.empty()) return volume;
+  // Every point is thickened by a hair along the axes, so that the hull is
+  // a solid at least that thick: flat or nearly flat sets would otherwise
+  // give facets whose planes doubles cannot compute (a wrong plane rejects
+  // nothing, but admits far too much).
+  double extent = 0.0;
+  for (const HullPoint& p : points) extent = std::max(extent, std::sqrt(CGAL::squared_distance(p, points[0])));
+  const double hair = 1e-6 * std::max(extent, 1e-9);
+  const std::size_t n = points.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const HullPoint p = points[i];
+    for (int axis = 0; axis < 3; ++axis)
+      for (double sign : {-1.0, 1.0})
+        points.emplace_back(p.x() + (axis == 0 ? sign * hair : 0.0), p.y() + (axis == 1 ? sign * hair : 0.0),
+                            p.z() + (axis == 2 ? sign * hair : 0.0));
+  }
   HullMesh hull;
   CGAL::convex_hull_3(points.begin(), points.end(), hull);
   Vec3 inside{0, 0, 0};

@@ -21,8 +21,10 @@ MotionVolume buildMotionVolume(int lightId, const std::vector<Vec3>& lightPolygo
                                double reach, double margin);
 
 /// The convex hull of points as a volume (lightId -1): e.g. the region an
-/// EEE surface's lines can be changed in. Points without a solid hull give
-/// a volume without half-spaces, which holds everything.
+/// EEE surface's lines can be changed in. Each point is widened by 1e-6 of
+/// the set's extent along the axes (so flat sets give a thin solid with
+/// well-computed planes); no points, or a non-finite one, give a volume
+/// without half-spaces, which holds everything.
 MotionVolume convexHullVolume(const std::vector<Vec3>& points);
 
 /// Whether an axis-aligned box may meet the volume (false only when the box
