@@ -180,10 +180,11 @@ void addFrontierCell(const Pencil& pencil, const PencilPlane& plane, const std::
   const ConePiece* lightPiece = nullptr;
   std::optional<ExactFT> endS;
   for (const auto& hit : hits) {
-    if (isGenerator(hit.s)) continue;
-    if (forward ? !(hit.s > light) : !(hit.s < light)) continue;
-    if (!endS || (forward ? hit.s < *endS : hit.s > *endS)) {
-      endS = hit.s;
+    const ExactFT& s = hit.s;
+    if (isGenerator(s)) continue;
+    if (forward ? !(s > light) : !(s < light)) continue;
+    if (!endS || (forward ? (s < *endS) : (s > *endS))) {
+      endS = s;
       end = &pieces[hit.piece];
     }
   }

@@ -8,6 +8,7 @@
 #include "geometry/PolygonTriangulation.h"
 #include "meshing/DiscontinuityMesherImpl.h"
 #include "scene/PolygonPlane.h"
+#include "scene/SceneError.h"
 
 namespace penumbra {
 
@@ -913,23 +914,39 @@ void DiscontinuityMesher::Impl::addContactEdges() {
   }
 }
 
+void DiscontinuityMesher::Impl::checkpoint(double fraction) const {
+  if (!building || !options.progress) return;
+  if (!options.progress(std::min(1.0, std::max(0.0, fraction))))
+    throw OperationCancelled("discontinuity mesh: cancelled");
+}
+
 void DiscontinuityMesher::Impl::castAllFamilies() {
-  for (int l = 0; l < static_cast<int>(lights.size()); ++l) {
+  // Progress of a full build: casting is about 80 % of it, insertion the rest.
+  const int count = static_cast<int>(lights.size());
+  for (int l = 0; l < count; ++l) {
+    auto at = [&](int step) { checkpoint(0.8 * (l + step / 8.0) / count); };
     std::set<EeeKey> eee;
+    at(0);
     castLightVertexSurfaces(l);
+    at(1);
     castLightEdgeSurfaces(l);
+    at(2);
     castFacePlaneSurfaces(l);
     castNonEmitterSurfaces(l, eee);
+    at(3);
     collectVeeCandidates(l, eee);
     castEeeSurfaces(l, eee);
+    at(6);
     if (scope.everything()) addHorizonEvents(l);  // an update diffs them per receiver
     addLightPlaneTraces(l);
+    at(7);
   }
   addContactEdges();
 }
 
 void DiscontinuityMesher::Impl::insertPending() {
   for (std::size_t r = 0; r < meshes.size(); ++r) {
+    if (r % 16 == 0) checkpoint(0.8 + 0.2 * static_cast<double>(r) / static_cast<double>(meshes.size()));
     if (!pending[r].empty()) meshes[r].insertSegments(pending[r]);
     pending[r].clear();
   }
@@ -948,12 +965,15 @@ void DiscontinuityMesher::Impl::countSurfaces() {
 void DiscontinuityMesher::Impl::build() {
   const auto start = std::chrono::steady_clock::now();
   scope = CastScope{};
+  building = true;
   castAllFamilies();
   stats.secondsEnumerateAndCast = secondsSince(start);
   const auto insertStart = std::chrono::steady_clock::now();
   insertPending();
   countSurfaces();
   stats.secondsInsert = secondsSince(insertStart);
+  checkpoint(1.0);
+  building = false;
 }
 
 DiscontinuityMesher::DiscontinuityMesher(const Scene& scene, const FrameGeometry& frame, MesherOptions options)

@@ -15,6 +15,7 @@
 // EEE visibility ends are bisected to the chord tolerance, not exact.
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -35,6 +36,11 @@ struct MesherOptions {
   /// grid's voxel lists (a motion can uncover them). Needed by update();
   /// off saves their memory for a single static frame.
   bool keepHiddenSurfaces = true;
+  /// Called now and then during a full build (and a ShadowSolution's
+  /// backprojections) with the fraction done, 0 to 1. Returning false asks
+  /// to stop: the computation then throws OperationCancelled
+  /// (scene/SceneError.h). Empty: no reports.
+  std::function<bool(double)> progress;
 };
 
 struct MesherStats {

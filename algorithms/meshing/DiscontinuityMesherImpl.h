@@ -89,6 +89,7 @@ struct DiscontinuityMesher::Impl {
   double reach = 0.0;
   std::vector<bool> polygonConvex;  // per PolygonId
   CastScope scope;
+  bool building = false;  // inside build(): progress reports and cancellation apply
 
   Impl(const Scene& s, const FrameGeometry& f, MesherOptions o);
 
@@ -214,6 +215,10 @@ struct DiscontinuityMesher::Impl {
 
   /// D0: an occluder edge lying on a receiver, with a face rising to its front.
   void addContactEdges();
+
+  /// Reports progress (options.progress) at `fraction` of a full build;
+  /// throws OperationCancelled when asked to stop. No-op in an update.
+  void checkpoint(double fraction) const;
 
   /// Every family of every light (and the contacts), within `scope`.
   void castAllFamilies();

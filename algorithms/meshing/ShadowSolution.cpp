@@ -7,9 +7,23 @@
 #include <optional>
 
 #include "irradiance/AspectEvaluation.h"
+#include "scene/SceneError.h"
 #include "meshing/MotionVolumeBuilder.h"
 
 namespace penumbra {
+
+namespace {
+
+/// The mesher's options with its progress mapped to the first half.
+MesherOptions meshOnly(MesherOptions options) {
+  if (options.progress) {
+    auto outer = options.progress;
+    options.progress = [outer](double f) { return outer(0.5 * f); };
+  }
+  return options;
+}
+
+}  // namespace
 
 struct ShadowSolution::Impl {
   const Scene& scene;
@@ -23,12 +37,22 @@ struct ShadowSolution::Impl {
   UpdateReport lastUpdate;
 
   Impl(const Scene& s, const FrameGeometry& f, MesherOptions o)
-      : scene(s), frame(f), options(o), mesher(s, frame, o),
+      : scene(s), frame(f), options(o), mesher(s, frame, meshOnly(o)),
         reference(std::make_unique<ReferenceIrradiance>(s, frame)) {
     mesher.build();
     const auto start = std::chrono::steady_clock::now();
+    // Progress: the mesh is the first half of the work, the backprojections the second.
+    std::size_t total = 0, done = 0;
+    for (const ReceiverMesh& mesh : mesher.meshes()) total += mesh.faceCount();
     for (const ReceiverMesh& mesh : mesher.meshes())
-      for (const MeshFace& face : mesh.faces()) faces.push_back(solve(mesh, face));
+      for (const MeshFace& face : mesh.faces()) {
+        if (options.progress && done % 32 == 0 &&
+            !options.progress(0.5 + 0.5 * static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(1, total))))
+          throw OperationCancelled("backprojections: cancelled");
+        faces.push_back(solve(mesh, face));
+        ++done;
+      }
+    if (options.progress && !options.progress(1.0)) throw OperationCancelled("backprojections: cancelled");
     reindex();
     mesher.clearModifiedFaces();
     secondsBackprojection = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -31,4 +31,11 @@ class UnsupportedError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A long computation stopped because its progress callback asked it to
+/// (MesherOptions::progress): nothing it was building is usable.
+class OperationCancelled : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace penumbra

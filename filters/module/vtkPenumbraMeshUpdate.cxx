@@ -9,6 +9,8 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+
+#include "scene/SceneError.h"
 #include "vtkPolyData.h"
 
 #include "meshing/Refinement.h"
@@ -89,7 +91,15 @@ int vtkPenumbraMeshUpdate::RequestData(
   }
   try
   {
-    state->Advance(*scene); // nothing to do when vtkPenumbraSurfaceIndex already did it
+    // Progress from inside the long full build, which stops when aborted.
+    state->Advance(*scene, [this](double done) {
+      this->UpdateProgress(0.05 + 0.4 * done);
+      return !this->GetAbortExecute();
+    }); // nothing to do when vtkPenumbraSurfaceIndex already did it
+  }
+  catch (const penumbra::OperationCancelled&)
+  {
+    return 1; // aborted (AbortExecute): empty outputs; the state starts afresh next time
   }
   catch (const std::exception& e)
   {

@@ -10,6 +10,7 @@
 #include <array>
 #include <chrono>
 #include <limits>
+#include <functional>
 #include <map>
 
 #include "meshing/Refinement.h"
@@ -36,6 +37,7 @@ struct vtkPenumbraShadowState::Internals
   };
   std::map<double, Lighting> LightingByTolerance;
   long long Generation = 0;      // counts changes of the solution
+  std::function<bool(double)> Progress; // the running Advance()'s callback, if any
   bool LastChangeIncremental = false;
 };
 
@@ -110,7 +112,7 @@ double vtkPenumbraShadowState::Irradiance(double x, double y, double z, int poly
 }
 
 vtkPenumbraShadowState::AdvanceKind vtkPenumbraShadowState::Advance(
-  const vtkPenumbraSceneHandle& handle)
+  const vtkPenumbraSceneHandle& handle, std::function<bool(double)> progress)
 {
   Internals& in = *this->Internal;
   const std::array<int, 3> grid{ this->GridResolution[0], this->GridResolution[1],
@@ -150,6 +152,15 @@ vtkPenumbraShadowState::AdvanceKind vtkPenumbraShadowState::Advance(
   const auto start = std::chrono::steady_clock::now();
   penumbra::MesherOptions options;
   options.gridResolution = grid;
+  // The solution keeps its options: route them through the state, which
+  // forgets the caller's callback when this call ends.
+  in.Progress = std::move(progress);
+  options.progress = [&in](double done) { return !in.Progress || in.Progress(done); };
+  struct Forget
+  {
+    Internals& in;
+    ~Forget() { in.Progress = nullptr; }
+  } forget{ in };
   in.Scene = handle.GetScene();
   try
   {

@@ -39,6 +39,7 @@
 #include "vtkObject.h"
 
 #ifndef __VTK_WRAP__
+#include <functional> // For the progress callback
 #include <memory> // For std::unique_ptr
 #include <string> // For the last update's reason
 namespace penumbra
@@ -142,9 +143,11 @@ public:
   /**
    * Brings the solution to the scene and frame of `scene` (see the class
    * description). Throws what the algorithms throw; the state is then
-   * empty.
+   * empty. `progress`, when given, hears the fraction done of a full
+   * build (MesherOptions::progress) and stops it by returning false
+   * (penumbra::OperationCancelled is then thrown).
    */
-  AdvanceKind Advance(const vtkPenumbraSceneHandle& scene);
+  AdvanceKind Advance(const vtkPenumbraSceneHandle& scene, std::function<bool(double)> progress = {});
 
   /**
    * Drops the solution (the next Advance() builds from scratch).

@@ -9,6 +9,8 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+
+#include "scene/SceneError.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -93,7 +95,15 @@ int vtkPenumbraSurfaceIndex::RequestData(
   }
   try
   {
-    this->ShadowState->Advance(*scene);
+    // Progress from inside the long full build, which stops when aborted.
+    this->ShadowState->Advance(*scene, [this](double done) {
+      this->UpdateProgress(0.05 + 0.8 * done);
+      return !this->GetAbortExecute();
+    });
+  }
+  catch (const penumbra::OperationCancelled&)
+  {
+    return 1; // aborted (AbortExecute): empty outputs; the state starts afresh next time
   }
   catch (const std::exception& e)
   {

@@ -167,5 +167,39 @@ TEST(TestPenumbraPipeline, AbortStopsCleanlyAndARerunCompletes) {
   EXPECT_EQ(p.index->GetShadowState()->GetNumberOfFullBuilds(), 1);
 }
 
+// AbortExecute reaches into the long full build itself (through
+// MesherOptions::progress): it stops there, not at the next step.
+TEST(TestPenumbraPipeline, AbortDuringTheFullBuildStopsIt) {
+  Pipeline p(test::tinyBoxScene());
+  ErrorCatcher errors;
+  for (vtkAlgorithm* a : std::initializer_list<vtkAlgorithm*>{p.source, p.index, p.update, p.irradiance})
+    errors.watch(a);
+  std::vector<double> progress;
+  vtkNew<vtkCallbackCommand> record;
+  record->SetClientData(&progress);
+  record->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
+    static_cast<std::vector<double>*>(self)->push_back(*static_cast<double*>(data));
+  });
+  const unsigned long tag = p.index->AddObserver(vtkCommand::ProgressEvent, record);
+  {
+    AbortAt abort(p.index, 0.3);  // inside the build (it reports 0.05 to 0.85)
+    p.irradiance->Update();
+  }
+  p.index->RemoveObserver(tag);
+  EXPECT_TRUE(errors.errors.empty()) << errors.errors.front();
+  EXPECT_FALSE(p.index->GetShadowState()->HasSolution());
+  EXPECT_EQ(p.index->GetShadowState()->GetNumberOfFullBuilds(), 0);
+  EXPECT_EQ(p.irradiance->GetOutput()->GetNumberOfCells(), 0);
+  const int inside = static_cast<int>(
+      std::count_if(progress.begin(), progress.end(), [](double v) { return v > 0.05 && v < 0.85; }));
+  EXPECT_GT(inside, 0) << "progress reported from inside the build";
+  EXPECT_LT(*std::max_element(progress.begin(), progress.end()), 0.85) << "stopped inside the build";
+  // A rerun completes.
+  p.index->Modified();
+  p.irradiance->Update();
+  EXPECT_TRUE(p.index->GetShadowState()->HasSolution());
+  EXPECT_GT(p.irradiance->GetOutput()->GetNumberOfCells(), 0);
+}
+
 }  // namespace
 }  // namespace penumbra
