@@ -1,5 +1,7 @@
 #include "meshing/Refinement.h"
 
+#include "scene/SceneError.h"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -86,6 +88,7 @@ class Refiner {
     setUp();
     std::vector<double> maxima;
     for (PolygonState& polygon : polygons_) {
+      report(0.5 * static_cast<double>(&polygon - polygons_.data()) / static_cast<double>(polygons_.size()));
       double maximum = 0.0;
       PolygonCounts counts(*this);
       for (FaceState& state : polygon.states)
@@ -106,6 +109,7 @@ class Refiner {
     if (options_.tolerance > 0.0 && maximum > 0.0) {
       threshold_ = options_.sampleMargin * absolute;
       for (std::size_t i = 0; i < polygons_.size(); ++i) {
+        report(0.5 + 0.5 * static_cast<double>(i) / static_cast<double>(polygons_.size()));
         PolygonCounts counts(*this);
         refinePolygon(polygons_[i]);
         add(perPolygon_[i], counts.taken());
@@ -128,6 +132,10 @@ class Refiner {
   const std::vector<RefinementStats>& perPolygon() const { return perPolygon_; }
 
  private:
+  void report(double done) const {
+    if (options_.progress && !options_.progress(done)) throw OperationCancelled("refinement: cancelled");
+  }
+
   /// The additive counts a piece of work adds to stats_.
   class PolygonCounts {
    public:

@@ -15,6 +15,7 @@
 // T-junction); points are never put on a boundary edge of one face alone.
 
 #include <vector>
+#include <functional>
 #include <memory>
 
 #include "meshing/ShadowSolution.h"
@@ -41,6 +42,9 @@ struct RefinementOptions {
   /// of the frame's maximum. A LightingCache fixes it at its first frame, so
   /// that a frame keeps the refinement of every polygon it did not change.
   double referenceMaximum = 0.0;
+  /// Called per polygon with the fraction done (0 to 1); returning false
+  /// stops the work with OperationCancelled (scene/SceneError.h).
+  std::function<bool(double)> progress;
 };
 
 struct RefinementStats {

@@ -10,6 +10,8 @@
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+
+#include "scene/SceneError.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 
@@ -67,10 +69,18 @@ int vtkPenumbraBackprojectionIrradiance::RequestData(
   }
   penumbra::RefinementOptions options;
   options.tolerance = this->RefinementTolerance;
+  options.progress = [this](double done) {
+    this->UpdateProgress(0.05 + 0.75 * done);
+    return !this->GetAbortExecute();
+  };
   penumbra::RefinedLighting lit;
   try
   {
     lit = state->Lighting(options);
+  }
+  catch (const penumbra::OperationCancelled&)
+  {
+    return 1; // aborted: an empty output
   }
   catch (const std::exception& e)
   {

@@ -199,8 +199,16 @@ const penumbra::RefinedLighting& vtkPenumbraShadowState::Lighting(const penumbra
   }
   // Incremental only when the cache saw the solution just before this change.
   const bool follows = lighting.Generation == in.Generation - 1 && in.LastChangeIncremental;
-  lighting.Result = lighting.Cache.update(
-    *in.Solution, options, follows ? &in.Solution->lastUpdate().relitReceivers : nullptr);
+  try
+  {
+    lighting.Result = lighting.Cache.update(
+      *in.Solution, options, follows ? &in.Solution->lastUpdate().relitReceivers : nullptr);
+  }
+  catch (...)
+  {
+    in.LightingByTolerance.erase(options.tolerance); // half done (cancelled): start afresh next time
+    throw;
+  }
   lighting.Generation = in.Generation;
   return lighting.Result;
 }
