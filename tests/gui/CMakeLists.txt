@@ -31,6 +31,11 @@ penumbra_gui_test(views views.script)
 penumbra_gui_test(lighting lighting.script)
 penumbra_gui_test(errors errors.script)
 penumbra_gui_test(move move.script)
+# The default scene (data/office-145): its full build takes most of a minute.
+penumbra_gui_test(default-scene default-scene.script)
+if(XVFB_RUN)
+  set_tests_properties(gui.default-scene PROPERTIES TIMEOUT 600)
+endif()
 
 add_test(NAME gui.help COMMAND $<TARGET_FILE:penumbra> --help)
 set_tests_properties(gui.help PROPERTIES
