@@ -38,9 +38,11 @@ Layer layerFromName(const std::string& name);
 
 /// Which surfaces the Surfaces layer shows.
 struct SurfaceFilter {
-  enum Mode { All, OneLight, Voxel } mode = All;
+  enum Mode { All, OneLight, Voxel, OneObject } mode = All;
   int lightId = 0;
-  std::vector<int> surfaceIds;  ///< Voxel: those listed in the picked voxel
+  /// Voxel: those listed in the picked voxel; OneObject: those with a
+  /// generator on the chosen object.
+  std::vector<int> surfaceIds;
 };
 
 /// The RGB colour (0..1) and label of each contract EventType 0..6.

@@ -191,8 +191,11 @@ bool ScriptRunner::execute(const QStringList& w, QString& error) {
     else if (w[1] == "light" && need(2)) {
       if (auto* spin = window_.findChild<QSpinBox*>("lightSpin")) spin->setValue(w[2].toInt());
       window_.setSurfaceFilterMode(1);
+    } else if (w[1] == "object" && need(2)) {
+      if (auto* spin = window_.findChild<QSpinBox*>("objectSpin")) spin->setValue(w[2].toInt());
+      window_.setSurfaceFilterMode(3);
     } else {
-      error = "surfaces all|light N|voxel";
+      error = "surfaces all|light N|voxel|object N";
       return false;
     }
     return true;

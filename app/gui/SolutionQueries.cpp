@@ -161,6 +161,16 @@ std::vector<int> surfacesInVoxel(vtkPenumbraShadowState* state, int voxel) {
   return ids;
 }
 
+std::vector<int> surfacesOfObject(vtkPenumbraShadowState* state, int object) {
+  const ShadowSolution* solution = state != nullptr ? state->GetSolution() : nullptr;
+  if (solution == nullptr) return {};
+  std::vector<int> ids;
+  for (const DiscontinuitySurface& surface : solution->mesher().surfaces())
+    if (!surface.removed && std::binary_search(surface.objects.begin(), surface.objects.end(), object))
+      ids.push_back(surface.id);
+  return ids;
+}
+
 vtkSmartPointer<vtkPolyData> surfaceFans(vtkPenumbraShadowState* state, vtkPenumbraSceneHandle* scene,
                                          vtkPolyData* surfaces) {
   auto fans = vtkSmartPointer<vtkPolyData>::New();

@@ -57,6 +57,10 @@ void addClassification(vtkPenumbraShadowState* state, vtkPolyData* litMesh);
 /// cell id), ascending.
 std::vector<int> surfacesInVoxel(vtkPenumbraShadowState* state, int voxel);
 
+/// Ids of the live surfaces with a generator on scene object `object`
+/// (its vertices or edges, or it as the receiver of a receiver-plane event).
+std::vector<int> surfacesOfObject(vtkPenumbraShadowState* state, int object);
+
 /// The discontinuity surfaces drawn as fans: for each visible piece of
 /// `surfaces` (vtkPenumbraSurfaceIndex output 0) the triangle from the
 /// surface's apex (its light vertex, else its first occluder vertex) to the
