@@ -3,6 +3,7 @@ add_executable(penumbra-batch
   main.cpp
   AtomicOutput.cpp
   BatchCommon.cpp
+  BatchPipeline.cpp
   ProbeCommand.cpp
   RunCommand.cpp
   SensorGridCommand.cpp)

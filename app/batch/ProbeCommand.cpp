@@ -1,13 +1,16 @@
 // penumbra-batch probe SCENE --frame K --points POINTS.csv [--out RESULT.csv]
 // [--method mesh|reference]: exact irradiance at given sensor points
 // (contract §2). `mesh` builds the frame's discontinuity mesh with every
-// face's backprojection (ShadowSolution) once and evaluates each point from
-// its face; `reference` clips every occluder at every point.
+// face's backprojection once, through the batch's filter pipeline, and
+// evaluates each point from its face; `reference` clips every occluder at
+// every point.
 
 #include <iostream>
 #include <vector>
 
 #include "AtomicOutput.h"
+#include "BatchPipeline.h"
+#include "vtkPenumbraShadowState.h"
 #include "BatchCommands.h"
 #include "BatchCommon.h"
 #include "irradiance/ReferenceIrradiance.h"
@@ -32,7 +35,9 @@ int runProbe(const ProbeOptions& options) {
   std::vector<double> irradiance;
   irradiance.reserve(points.size());
   if (options.method == "mesh") {
-    const ShadowSolution solution(scene, frame);
+    BatchPipeline pipeline(options.scene, 15, 0.0);
+    pipeline.solve(options.frame, true);
+    const ShadowSolution& solution = *pipeline.state()->GetSolution();
     for (const ProbePoint& p : points) irradiance.push_back(solution.irradiance(p.position, p.polygonId));
   } else {
     const ReferenceIrradiance reference(scene, frame);

@@ -23,16 +23,8 @@
 #include <nlohmann/json.hpp>
 
 #include "AtomicOutput.h"
-#include "PenumbraVTKErrorCapture.h"
-#include "vtkAlgorithm.h"
-#include "vtkExecutive.h"
-#include "vtkNew.h"
-#include "vtkPenumbraBackprojectionIrradiance.h"
-#include "vtkPenumbraMeshUpdate.h"
-#include "vtkPenumbraSceneSource.h"
+#include "BatchPipeline.h"
 #include "vtkPenumbraShadowState.h"
-#include "vtkPenumbraSurfaceIndex.h"
-#include "vtkPolyData.h"
 #include "BatchCommands.h"
 #include "BatchCommon.h"
 #include "PenumbraMeshIO.h"
@@ -147,34 +139,11 @@ int runRun(const RunOptions& options) {
   stats["scene"] = scene.filePath;
   stats["requested_mode"] = options.mode;
   stats["frames"] = nlohmann::ordered_json::array();
-  // The same demand-driven pipeline as the app and the filters' users:
-  // source → surface index (grid, surfaces; holds the shadow state) → mesh
-  // update (incremental between frames) → backprojection irradiance.
-  vtkNew<vtkPenumbraSceneSource> source;
-  source->SetFileName(options.scene.c_str());
-  vtkNew<vtkPenumbraSurfaceIndex> index;
-  index->SetInputConnection(source->GetOutputPort(0));
-  index->SetGridResolution(options.grid, options.grid, options.grid);
-  vtkNew<vtkPenumbraMeshUpdate> meshUpdate;
-  meshUpdate->SetInputConnection(index->GetOutputPort(0));
-  meshUpdate->GenerateMeshOff();  // the irradiance filter lights the mesh
-  vtkNew<vtkPenumbraBackprojectionIrradiance> irradiance;
-  irradiance->SetInputConnection(meshUpdate->GetOutputPort(0));
-  irradiance->SetRefinementTolerance(options.tolerance);
-  detail::VTKErrorCapture capture;
-  for (vtkObject* filter : std::initializer_list<vtkObject*>{source, index, meshUpdate, irradiance}) {
-    capture.watch(filter);
-    capture.watch(vtkAlgorithm::SafeDownCast(filter)->GetExecutive());
-  }
-  vtkPenumbraShadowState* state = index->GetShadowState();
+  BatchPipeline pipeline(options.scene, options.grid, options.tolerance);
+  vtkPenumbraShadowState* state = pipeline.state();
   for (int k = first; k <= last; ++k) {
     const auto start = std::chrono::steady_clock::now();
-    source->SetFrame(k);
-    if (options.mode == "full") state->Reset();  // every frame from scratch
-    irradiance->Update();
-    if (capture.hasError()) throw InputError(capture.reason());
-    if (!state->HasSolution() || state->GetFrame() != k)
-      throw InputError(options.scene + ": frame " + std::to_string(k) + ": the pipeline produced no solution");
+    pipeline.light(k, options.mode == "full");
     const double seconds = secondsSince(start);
     const ShadowSolution& solution = *state->GetSolution();
     const UpdateReport& update = state->GetLastReport();
@@ -192,8 +161,8 @@ int runRun(const RunOptions& options) {
       edges += static_cast<long long>(mesh.edgeCount());
       faces += static_cast<long long>(mesh.faceCount());
     }
-    writePolyDataVTP(out.file(frameName(k, ".vtp")).string(), irradiance->GetOutput());
-    writePolyDataVTP(out.file(frameName(k, "_edges.vtp")).string(), meshUpdate->GetEdgesOutput());
+    writePolyDataVTP(out.file(frameName(k, ".vtp")).string(), pipeline.litMesh());
+    writePolyDataVTP(out.file(frameName(k, "_edges.vtp")).string(), pipeline.edges());
 
     nlohmann::ordered_json f;
     f["frame"] = k;

@@ -1,0 +1,38 @@
+#pragma once
+// The filter pipeline penumbra-batch runs (the same as the app's and the
+// filters' users'): scene source → surface index (grid and surfaces; holds
+// the shadow state) → mesh update (incremental between frames) →
+// backprojection irradiance. VTK's errors become one-line InputErrors.
+
+#include <memory>
+#include <string>
+
+class vtkPenumbraBackprojectionIrradiance;
+class vtkPenumbraMeshUpdate;
+class vtkPenumbraShadowState;
+class vtkPolyData;
+
+namespace penumbra::batch {
+
+class BatchPipeline {
+ public:
+  BatchPipeline(const std::string& scenePath, int gridResolution, double tolerance);
+  ~BatchPipeline();
+
+  /// The mesh and backprojections of frame k (from scratch when asked, else
+  /// incrementally from the frame before); throws InputError on failure.
+  void solve(int k, bool fromScratch);
+  /// solve(), then the lit refined mesh of that frame.
+  void light(int k, bool fromScratch);
+
+  vtkPenumbraShadowState* state() const;
+  /// After light(): the contract's frame_KKKK.vtp and frame_KKKK_edges.vtp contents.
+  vtkPolyData* litMesh() const;
+  vtkPolyData* edges() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace penumbra::batch
