@@ -15,20 +15,13 @@
 #include <chrono>
 
 #include "meshing/ShadowSolution.h"
-#include "scene/SceneError.h"
-#include "scene/SceneLoader.h"
+#include "BenchmarkScenes.h"
 
 namespace {
 
 using namespace penumbra;
 
-Scene loadInline(const std::string& name) {
-  return loadScene(std::string(PENUMBRA_SOURCE_DATA_DIR) + "/" + name,
-                   [](const std::string& path, std::vector<std::string>&) -> std::vector<std::vector<Vec3>> {
-                     throw SceneError(path + ": the benchmark scenes are inline");
-                   })
-      .scene;
-}
+using bench::loadInline;
 
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
