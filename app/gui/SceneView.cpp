@@ -55,19 +55,7 @@ namespace {
 using Colour = std::array<double, 3>;
 const Colour kBackground{0.16, 0.17, 0.20};
 const Colour kLight{1.00, 0.86, 0.10};
-const Colour kBoundary{0.55, 0.55, 0.58};
 
-// penumbra-render's event colours (app/render/MeshPicture.cpp), so that the
-// pictures of both read the same.
-const std::array<EventStyle, 7> kEvents{{
-    {"polygon boundary", kBoundary},
-    {"EV, vertex on a light", {0.00, 0.85, 1.00}},
-    {"EV, edge on a light", {0.25, 1.00, 0.30}},
-    {"EV, non-emitter", {1.00, 1.00, 1.00}},
-    {"EEE, with a light edge", {0.45, 0.55, 1.00}},
-    {"EEE, three occluder edges", {1.00, 0.45, 0.95}},
-    {"contact (D0)", {0.60, 1.00, 0.85}},
-}};
 
 const std::array<Colour, 3> kClasses{{{0.10, 0.12, 0.45}, {0.95, 0.55, 0.15}, {1.00, 0.97, 0.75}}};
 
@@ -88,7 +76,7 @@ vtkSmartPointer<vtkLookupTable> categoricalTable(const std::vector<Colour>& colo
 
 vtkSmartPointer<vtkLookupTable> eventTable() {
   std::vector<Colour> colours;
-  for (const EventStyle& e : kEvents) colours.push_back(e.colour);
+  for (const EventStyle& e : eventStyles()) colours.push_back(e.colour);
   return categoricalTable(colours);
 }
 
@@ -173,7 +161,6 @@ Layer layerFromName(const std::string& name) {
   return Layer::Count;
 }
 
-const std::array<EventStyle, 7>& eventStyles() { return kEvents; }
 const std::array<std::array<double, 3>, 3>& classificationColours() { return kClasses; }
 
 struct SceneView::Impl {

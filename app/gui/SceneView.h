@@ -5,6 +5,7 @@
 // picked point's backprojection (the visible part of the light). VTK only,
 // no Qt: it draws into a vtkRenderWindow it is given.
 
+#include "events/EventStyle.h"
 #include <array>
 #include <memory>
 #include <string>
@@ -45,12 +46,6 @@ struct SurfaceFilter {
   std::vector<int> surfaceIds;
 };
 
-/// The RGB colour (0..1) and label of each contract EventType 0..6.
-struct EventStyle {
-  const char* label;
-  std::array<double, 3> colour;
-};
-const std::array<EventStyle, 7>& eventStyles();
 
 /// Classification colours: umbra, penumbra, lit.
 const std::array<std::array<double, 3>, 3>& classificationColours();

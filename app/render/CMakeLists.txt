@@ -36,5 +36,7 @@ target_link_libraries(penumbra-render PRIVATE
   CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_compile_options(penumbra-render PRIVATE ${PENUMBRA_WARNINGS})
+# Header-only pieces of the algorithms (the event styles shared with the app).
+target_include_directories(penumbra-render PRIVATE ${PROJECT_SOURCE_DIR}/algorithms)
 vtk_module_autoinit(TARGETS penumbra-render MODULES
   VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2)

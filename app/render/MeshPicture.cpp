@@ -1,3 +1,4 @@
+#include "events/EventStyle.h"
 #include "MeshPicture.h"
 
 #include <vtkActor.h>
@@ -54,25 +55,10 @@ using Colour = std::array<double, 3>;
 const Colour kBackground{0.16, 0.17, 0.20};
 const Colour kText{0.95, 0.95, 0.95};
 const Colour kPlainSurface{0.40, 0.41, 0.44};  // --show edges: dark, for the bright edges
-const Colour kBoundary{0.55, 0.55, 0.58};       // EventType 0
 const Colour kLight{1.00, 0.86, 0.10};
 const Colour kNoValue{0.62, 0.62, 0.62};        // a corner without a finite irradiance
 
-struct EventStyle {
-  const char* label;
-  Colour colour;
-};
-// EventType 0..6 (shared/scene-format.md §2). The colours stay clear of the
-// irradiance ramp (black, purple, red, orange, yellow).
-const std::array<EventStyle, 7> kEvents{{
-    {"polygon boundary", kBoundary},
-    {"EV, vertex on a light", {0.00, 0.85, 1.00}},
-    {"EV, edge on a light", {0.25, 1.00, 0.30}},
-    {"EV, non-emitter", {1.00, 1.00, 1.00}},
-    {"EEE, with a light edge", {0.45, 0.55, 1.00}},
-    {"EEE, three occluder edges", {1.00, 0.45, 0.95}},
-    {"contact (D0)", {0.60, 1.00, 0.85}},
-}};
+const std::array<EventStyle, 7>& kEvents = eventStyles();  // EventType 0..6, shared with the app
 
 // An "inferno"-like ramp, dark to bright: samples of matplotlib's inferno.
 const std::array<Colour, 11> kRamp{{{0.001, 0.000, 0.014},
@@ -447,7 +433,7 @@ PictureSummary renderPicture(const RenderOptions& options) {
   }
   sceneRenderer->AddActor(surfaceActor);
   if (boundaries != nullptr && boundaries->GetNumberOfLines() > 0)
-    sceneRenderer->AddActor(lineActor(boundaries, kBoundary, std::max(1.0, scale), false));
+    sceneRenderer->AddActor(lineActor(boundaries, kEvents[0].colour, std::max(1.0, scale), false));
   if (events != nullptr && events->GetNumberOfLines() > 0)
     sceneRenderer->AddActor(lineActor(events, kEvents[1].colour, std::max(1.0, 2.0 * scale), true));
   if (!lights.empty())
