@@ -246,6 +246,16 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
     ts.push_back(piece.t0);
     ts.push_back(piece.t1);
   }
+  // Where a line through an in-plane face passes one of its vertices, the
+  // chord's ends move to other edges of the face: what lies beyond the
+  // chord's exit can change there without any piece ending.
+  for (const Point2& q : face) {
+    const ExactFT oFrom = cross2(plane.apex(), plane.parameterPoint(0), q);
+    const ExactFT oTo = cross2(plane.apex(), plane.parameterPoint(1), q);
+    if (oFrom == oTo) continue;
+    const ExactFT t = oFrom / (oFrom - oTo);
+    if (CGAL::sign(t) == CGAL::POSITIVE && t < 1) ts.push_back(t);
+  }
   std::sort(ts.begin(), ts.end());
   ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
 

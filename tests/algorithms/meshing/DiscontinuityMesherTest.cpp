@@ -204,3 +204,29 @@ TEST(DiscontinuityMesher, HorizonEventsMakeTheMeshComplete) {
 
 }  // namespace
 }  // namespace penumbra
+
+namespace penumbra {
+namespace {
+
+// A thin box resting on the floor, beside the light's footprint: near its
+// base corners the outline seen from the floor switches between a vertical
+// edge and a top edge where a side face is seen edge-on. The face-plane
+// pencils must split at the face's vertices, or that edge goes missing.
+TEST(DiscontinuityMesher, BoxRestingOnTheFloorMeshIsComplete) {
+  test::SceneBuilder b;
+  b.light(test::horizontalRect(1.7, 1.9, 2.3, 2.5, 2.79, false), 100.0);
+  b.object({test::horizontalRect(1.2, 2.0, 2.8, 2.8, 0.75, true)});
+  b.object(test::boxFaces({2.25, 2.45, 0.75}, {2.55, 2.65, 0.77}));
+  const Scene scene = b.build();
+  const FrameGeometry frame = scene.frame(0);
+  DiscontinuityMesher mesher(scene, frame);
+  mesher.build();
+  EXPECT_TRUE(mesher.mesh(0).isValid());
+  const ReferenceIrradiance reference(scene, frame);
+  const auto report = test::checkCompleteness(mesher.mesh(0), reference, 1, 6, 3);
+  EXPECT_GT(report.faces, 20);
+  EXPECT_EQ(report.inconsistentFaces, 0) << (report.examples.empty() ? "" : report.examples.front());
+}
+
+}  // namespace
+}  // namespace penumbra
