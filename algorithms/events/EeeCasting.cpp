@@ -56,8 +56,9 @@ struct Sample {
 
 class EeeSampler {
  public:
-  EeeSampler(const EeeFamily& family, const ExactAffine& lightPlane, const std::vector<const ExactTriangle*>& blockers)
-      : family_(family), lightPlane_(lightPlane), blockers_(blockers) {}
+  EeeSampler(const EeeFamily& family, const ExactAffine& lightPlane, const std::vector<const ExactTriangle*>& blockers,
+             const EeeLineFilter& isEvent)
+      : family_(family), lightPlane_(lightPlane), blockers_(blockers), isEvent_(isEvent) {}
 
   /// Some sampled line went past the generators unblocked and landed on no lit front.
   bool unreceived() const { return unreceived_; }
@@ -74,7 +75,9 @@ class EeeSampler {
     sample.td = CGAL::to_double(t);
     const auto line = eeeLineAt(family_, lightPlane_, t);
     if (!line || !eeeLineValid(*line)) return sample;
-    const ExactFT last = line->s1 > line->s2 ? line->s1 : line->s2;
+    if (isEvent_ && !isEvent_(*line)) return sample;
+    ExactFT last = line->s1 > line->s2 ? line->s1 : line->s2;
+    if (line->throughE0 && line->s0 > last) last = line->s0;
     const Ray3 ray(line->origin, line->direction);
     const ExactFT dd = line->direction * line->direction;
     std::optional<ExactFT> firstS;
@@ -90,7 +93,8 @@ class EeeSampler {
       const ExactPoint3* point = meeting ? boost::get<ExactPoint3>(&*meeting) : nullptr;
       if (!point) continue;  // the ray runs inside the triangle's plane: it only grazes it
       const ExactFT s = (*point - line->origin) * line->direction / dd;
-      if (s == line->s1 || s == line->s2) continue;  // the generators' faces touch the line there
+      if (s == line->s1 || s == line->s2 || (line->throughE0 && s == line->s0))
+        continue;  // the generators' faces touch the line there
       if (CGAL::sign(s) != CGAL::POSITIVE) continue;
       if (s < last) return sample;  // blocked between the light and the generators
       if (!firstS || s < *firstS) {
@@ -132,6 +136,7 @@ class EeeSampler {
   const EeeFamily& family_;
   const ExactAffine& lightPlane_;
   const std::vector<const ExactTriangle*>& blockers_;
+  const EeeLineFilter& isEvent_;
   mutable bool unreceived_ = false;
 };
 
@@ -216,15 +221,33 @@ class EeeRefiner {
 
 std::optional<EeeLine> eeeLineAt(const EeeFamily& family, const ExactAffine& lightPlane, const ExactFT& t) {
   EeeLine line;
-  line.origin = lerp(family.lightFrom, family.lightTo, t);
-  const Vector3 n1 = CGAL::cross_product(family.a1 - line.origin, family.b1 - line.origin);
-  const Vector3 n2 = CGAL::cross_product(family.a2 - line.origin, family.b2 - line.origin);
+  const ExactPoint3 at = lerp(family.lightFrom, family.lightTo, t);
+  const Vector3 n1 = CGAL::cross_product(family.a1 - at, family.b1 - at);
+  const Vector3 n2 = CGAL::cross_product(family.a2 - at, family.b2 - at);
   Vector3 d = CGAL::cross_product(n1, n2);
   if (d == CGAL::NULL_VECTOR) return std::nullopt;
   const ExactFT rise = lightPlane.a * d.x() + lightPlane.b * d.y() + lightPlane.c * d.z();
   if (CGAL::sign(rise) == CGAL::ZERO) return std::nullopt;
   if (CGAL::sign(rise) == CGAL::NEGATIVE) d = -d;
   line.direction = d;
+  line.origin = at;
+  if (!family.lightPolygon.empty()) {
+    // Back along the line to the light's plane; E0 lies s0 beyond.
+    line.throughE0 = true;
+    line.s0 = lightPlane(at) / CGAL::abs(rise);
+    line.origin = at - d * line.s0;
+    const Vector3 normal(lightPlane.a, lightPlane.b, lightPlane.c);
+    const std::size_t n = family.lightPolygon.size();
+    bool left = false, right = false;
+    for (std::size_t k = 0; k < n; ++k) {
+      const ExactPoint3& p = family.lightPolygon[k];
+      const ExactPoint3& q = family.lightPolygon[(k + 1) % n];
+      const CGAL::Sign side = CGAL::sign(CGAL::cross_product(q - p, line.origin - p) * normal);
+      left = left || side == CGAL::POSITIVE;
+      right = right || side == CGAL::NEGATIVE;
+    }
+    line.onLight = !(left && right);
+  }
   const auto m1 = meetInPlane(line.origin, d, family.a1, family.b1);
   const auto m2 = meetInPlane(line.origin, d, family.a2, family.b2);
   if (!m1 || !m2) return std::nullopt;
@@ -236,15 +259,16 @@ std::optional<EeeLine> eeeLineAt(const EeeFamily& family, const ExactAffine& lig
 bool eeeLineValid(const EeeLine& line) {
   auto inUnit = [](const ExactFT& u) { return CGAL::sign(u) != CGAL::NEGATIVE && u <= 1; };
   return inUnit(line.u1) && inUnit(line.u2) && CGAL::sign(line.s1) == CGAL::POSITIVE &&
-         CGAL::sign(line.s2) == CGAL::POSITIVE;
+         CGAL::sign(line.s2) == CGAL::POSITIVE && line.onLight &&
+         (!line.throughE0 || CGAL::sign(line.s0) == CGAL::POSITIVE);
 }
 
 std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& lightPlane,
                                    const std::vector<std::pair<ExactFT, ExactFT>>& intervals,
                                    const std::vector<const ExactTriangle*>& blockers, const EeeCastOptions& options,
-                                   bool* unreceivedLines) {
+                                   bool* unreceivedLines, const EeeLineFilter& isEvent) {
   std::vector<ReceiverPiece> pieces;
-  const EeeSampler sampler(family, lightPlane, blockers);
+  const EeeSampler sampler(family, lightPlane, blockers, isEvent);
   EeeRefiner refiner(sampler, options, pieces);
   for (const auto& [t0, t1] : intervals) {
     const int n = std::max(1, options.initialSamples);

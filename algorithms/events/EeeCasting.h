@@ -1,13 +1,16 @@
 #pragma once
-// Casting an EEE surface with one edge on the light (paper §2.2, §4.3): the
-// lines meeting a light edge L and two occluder edges E1, E2 form a ruled
-// quadric; for a point ℓ(t) of L the line is plane(ℓ, E1) ∩ plane(ℓ, E2).
+// Casting an EEE surface (paper §2.2, §4.3): the lines meeting three edges
+// form a ruled quadric; for a point ℓ(t) of the parameter edge L the line is
+// plane(ℓ, E1) ∩ plane(ℓ, E2). With L on the light (type 4) the lines start
+// at ℓ(t); with L a third occluder edge (type 5) they start where they cross
+// the light's plane, and count only where that point lies on the light.
 // It meets a receiver in a conic, inserted as a polyline whose vertices lie
 // exactly on the conic (exact line at a rational t, exact intersection).
 // Visibility along each line is decided exactly at the sampled t; where it
 // changes between samples (at an irrational t in general, an EEEE line), the
 // polyline stops at the last sample on its side, within the chord tolerance.
 
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -18,25 +21,31 @@
 namespace penumbra {
 
 struct EeeFamily {
-  ExactPoint3 lightFrom, lightTo;  ///< the light edge (or the part of it in use)
+  ExactPoint3 lightFrom, lightTo;  ///< the parameter edge: a light edge (or the part in use), or occluder edge E0
   ExactPoint3 a1, b1;              ///< occluder edge E1
   ExactPoint3 a2, b2;              ///< occluder edge E2
+  /// Type 5 (three occluder edges): the light polygon (exact, convex) the
+  /// lines must cross. Empty: the parameter edge lies on the light (type 4).
+  std::vector<ExactPoint3> lightPolygon;
 };
 
 /// The critical line at ℓ(t), oriented away from the light (into its
 /// emitting side), and where it crosses E1 and E2.
 struct EeeLine {
-  ExactPoint3 origin;  ///< ℓ(t) on the light edge
+  ExactPoint3 origin;  ///< on the light's plane: ℓ(t) on the light edge, or where the line crosses it (type 5)
   ExactKernel::Vector_3 direction;
   ExactFT s1, s2;      ///< origin + s·direction meets E1, E2
   ExactFT u1, u2;      ///< the crossing's parameter along E1, E2 (in [0, 1] when it meets them)
+  ExactFT s0 = 0;      ///< type 5: origin + s0·direction = ℓ(t) on E0
+  bool onLight = true; ///< type 5: the origin lies on the (closed) light polygon
+  bool throughE0 = false;  ///< type 5: E0 is a generator (s0 counts)
 };
 
 /// The line at t, or nothing where it is undefined (the two planes
 /// coincide, or the line lies in the light's plane).
 std::optional<EeeLine> eeeLineAt(const EeeFamily& family, const ExactAffine& lightPlane, const ExactFT& t);
 
-/// Whether the line at t meets both segments, beyond the light.
+/// Whether the line at t meets both segments (and E0 and the light, type 5), beyond the light.
 bool eeeLineValid(const EeeLine& line);
 
 struct EeeCastOptions {
@@ -47,10 +56,15 @@ struct EeeCastOptions {
 
 /// Casts the family over the given t-intervals (where both edges are outline
 /// edges seen along the line and the line meets both segments).
+/// Which sampled lines are events (e.g. every generator an outline edge seen
+/// along the line, where that can change at irrational t); empty: all.
+using EeeLineFilter = std::function<bool(const EeeLine&)>;
+
 std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& lightPlane,
                                    const std::vector<std::pair<ExactFT, ExactFT>>& intervals,
                                    const std::vector<const ExactTriangle*>& blockers,
-                                   const EeeCastOptions& options, bool* unreceivedLines = nullptr);
+                                   const EeeCastOptions& options, bool* unreceivedLines = nullptr,
+                                   const EeeLineFilter& isEvent = {});
 // unreceivedLines, when given, is set when some sampled line reaches past
 // the generators unblocked without landing on a lit front (a back face, or
 // nothing): those lines' ends are not among the pieces.

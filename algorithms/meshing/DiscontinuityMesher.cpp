@@ -391,6 +391,18 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
     lineExists = s0 != s1;  // the chord passes from one half of the complement to the other
   }
   if (!lineExists) return;
+  {  // the pair's EEV lines bound type 5 families, outline edges or not here
+    EevPair pair{w, e, a, b, chord, {}};
+    for (const Vec3& v : light.vertices) {
+      pair.region.add(v);
+      for (const Vec3& p : {vertex.position, toVec3(a), toVec3(b)}) {
+        pair.region.add(p);
+        pair.region.add(farAlong(v, p, reach));
+      }
+    }
+    collectEevTriples(lightId, w, e, a, b, plane, chord, pair.region, false);
+    eevPairs[lightId].push_back(std::move(pair));
+  }
   if (!planeTangentAtEdge(topology, frame, e, vertex.position)) return;
   // W must be an outline corner seen along the line: split E where that can change.
   for (const auto& [from, to] : outlineRuns(w, a, b)) {
@@ -574,6 +586,7 @@ void DiscontinuityMesher::Impl::castEeeSurfaces(int lightId, const std::set<EeeK
     if (key[0] != lightId) continue;
     auto cast = castEeeFamily(key);
     if (!cast) continue;
+    collectEeeeTriples(key, cast->voxels, false);
     DiscontinuitySurface surface;
     surface.type = EventType::EeeLightEdge;
     surface.lightId = lightId;
@@ -923,6 +936,7 @@ void DiscontinuityMesher::Impl::checkpoint(double fraction) const {
 void DiscontinuityMesher::Impl::castAllFamilies() {
   // Progress of a full build: casting is about 80 % of it, insertion the rest.
   const int count = static_cast<int>(lights.size());
+  eevPairs.assign(lights.size(), {});
   for (int l = 0; l < count; ++l) {
     auto at = [&](int step) { checkpoint(0.8 * (l + step / 8.0) / count); };
     std::set<EeeKey> eee;
@@ -936,6 +950,7 @@ void DiscontinuityMesher::Impl::castAllFamilies() {
     at(3);
     collectVeeCandidates(l, eee);
     castEeeSurfaces(l, eee);
+    castEeeTripleSurfaces(l);
     at(6);
     if (scope.everything()) addHorizonEvents(l);  // an update diffs them per receiver
     addLightPlaneTraces(l);

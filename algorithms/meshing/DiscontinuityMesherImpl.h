@@ -58,6 +58,19 @@ struct CastScope {
 /// (light, light edge, E1, E2) with E1 < E2: an EEE family to cast.
 using EeeKey = std::array<int, 4>;
 
+/// (light, E0, E1, E2) with E0 < E1 < E2: an EEE family of three occluder edges.
+using EeeTripleKey = std::array<int, 4>;
+
+/// A non-emitter pair (W, E) with lines through the light: where its EEV
+/// lines (W, E and a third edge F) can lie, kept so that an update can look
+/// for a moved F among static pairs.
+struct EevPair {
+  int vertex = -1, edge = -1;
+  ExactPoint3 a, b;                ///< E's part in front of the light
+  std::vector<ExactPoint3> chord;  ///< the light's section by plane(W, E)
+  Box3 region;
+};
+
 /// Where an occluder edge pierces a receiver's plane (horizon events).
 struct HorizonPierce {
   ExactPoint2 q;
@@ -89,6 +102,10 @@ struct DiscontinuityMesher::Impl {
   double reach = 0.0;
   std::vector<bool> polygonConvex;  // per PolygonId
   CastScope scope;
+  /// Type 5 candidates found while casting one light's non-emitter pairs.
+  std::set<EeeTripleKey> eeeTriples;
+  /// Per light: every non-emitter pair with lines through the light.
+  std::vector<std::vector<EevPair>> eevPairs;
   bool building = false;  // inside build(): progress reports and cancellation apply
 
   Impl(const Scene& s, const FrameGeometry& f, MesherOptions o);
@@ -153,6 +170,7 @@ struct DiscontinuityMesher::Impl {
 
   static EeeKey eeeKey(int light, int lightEdge, int e1, int e2);
 
+
   /// VEE lines: seen from a light vertex, two outline edges whose images
   /// cross (the paper's checkForEEE, Fig. 12: EV surfaces of one light vertex
   /// that cross bound two EEE surfaces). Found by projecting the edges from
@@ -179,6 +197,34 @@ struct DiscontinuityMesher::Impl {
   /// are outline edges seen along its lines (what castEeeFamily casts).
   std::pair<EeeFamily, std::vector<std::pair<ExactFT, ExactFT>>> eeeIntervals(const EeeKey& key) const;
   void castEeeSurfaces(int lightId, const std::set<EeeKey>& eee);
+
+  // --- EEE with three occluder edges (type 5, EeeTriples.cpp) --------------
+  /// The lines through W, a point of E and a point of a third edge F that
+  /// cross the light (EEV lines) bound the type 5 families (an edge at W, E,
+  /// F): every family with lines through the light has such a line at an end
+  /// of its parameter range, unless a light edge ends it, which is an EEEE
+  /// line of a type 4 family (see collectTriplesFromEee). `plane` holds W
+  /// and E, `chord` is the light's section by it, (a, b) is E's part in
+  /// front of the light. Only edges F of `scope` objects when `movedOnly`.
+  void collectEevTriples(int lightId, int w, int e, const ExactPoint3& a, const ExactPoint3& b,
+                         const ExactPlane3& plane, const std::vector<ExactPoint3>& chord, const Box3& region,
+                         bool movedOnly);
+  /// The lines of a type 4 family (light edge, E1, E2) that also meet a
+  /// third edge F (EEEE lines) end type 5 families (E1, E2, F) at the light's
+  /// boundary. Found by sampling the family densely in doubles and looking
+  /// for sign changes of the side of F: candidates only (two crossings
+  /// within one step of 1/64 of a run can be missed), the cast decides
+  /// exactly. Only edges F of `scope` objects when `movedOnly`.
+  void collectEeeeTriples(const EeeKey& key, const std::vector<int>& voxels, bool movedOnly);
+  /// An update: forgets the pairs of moved features (castNonEmitter finds
+  /// them anew) and looks for a moved F among the static pairs whose region
+  /// meets a moved box. Call before castNonEmitterSurfaces.
+  void collectEevTriplesOfStaticPairs(int lightId, const std::vector<Box3>& movedBoxes);
+  static EeeTripleKey eeeTripleKey(int light, int e0, int e1, int e2);
+  /// Casts one type 5 family against the grid's blockers.
+  std::optional<EeeCast> castEeeTripleFamily(const EeeTripleKey& key);
+  /// Casts and registers the families in `eeeTriples` of this light, then clears them.
+  void castEeeTripleSurfaces(int lightId);
 
   /// A convex polygon whose vertices are exactly coplanar: the only faces
   /// that can lie exactly in a pencil's plane.

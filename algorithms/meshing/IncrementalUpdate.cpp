@@ -332,6 +332,19 @@ class IncrementalUpdate {
         const EeeKey key = Impl::eeeKey(surface.lightId, surface.generators.lightEdge, surface.generators.edges[0],
                                         surface.generators.edges[1]);
         auto cast = m_.castEeeFamily(key);
+        if (cast) m_.collectEeeeTriples(key, cast->voxels, true);  // a moved third edge on its lines
+        report_.secondsStaticEee += secondsSince(eeeStart);
+        m_.frontiers[id].everywhere = cast && cast->unreceivedLines;
+        std::vector<ReceiverPiece> pieces = cast ? std::move(cast->pieces) : std::vector<ReceiverPiece>{};
+        if (!samePieces(surface.pieces, pieces)) changedStatic_.emplace_back(id, std::move(pieces));
+      } else if (surface.type == EventType::EeeOccluders && surface.generators.edges.size() == 3) {
+        // Its lines run from the light past the three edges to their pieces.
+        if (!m_.frontiers[id].everywhere && !tripleRegionMeetsMovedObject(surface)) continue;
+        ++report_.staticSurfacesResswept;
+        ++report_.staticEeeRecast;
+        const auto eeeStart = std::chrono::steady_clock::now();
+        const auto& edges = surface.generators.edges;
+        auto cast = m_.castEeeTripleFamily(Impl::eeeTripleKey(surface.lightId, edges[0], edges[1], edges[2]));
         report_.secondsStaticEee += secondsSince(eeeStart);
         m_.frontiers[id].everywhere = cast && cast->unreceivedLines;
         std::vector<ReceiverPiece> pieces = cast ? std::move(cast->pieces) : std::vector<ReceiverPiece>{};
@@ -402,6 +415,26 @@ class IncrementalUpdate {
       beyond.push_back(toVec3(piece.b));
     }
     return !surface.pieces.empty() && meets(beyond);
+  }
+
+  /// Where a type 5 family's lines can be changed by the moved object: in
+  /// the hull of the light, its three edges and its pieces (each line runs
+  /// from the light past the edges to its piece, within the chord tolerance).
+  bool tripleRegionMeetsMovedObject(const DiscontinuitySurface& surface) const {
+    const double margin = 4e-6 * m_.scene.size;  // beyond the EEE chord tolerance (1e-6 of the size)
+    std::vector<Vec3> points = m_.lights[surface.lightId].vertices;
+    for (int e : surface.generators.edges) {
+      points.push_back(m_.topology.vertices()[m_.topology.edges()[e].v0].position);
+      points.push_back(m_.topology.vertices()[m_.topology.edges()[e].v1].position);
+    }
+    for (const ReceiverPiece& piece : surface.pieces) {
+      points.push_back(toVec3(piece.a));
+      points.push_back(toVec3(piece.b));
+    }
+    const MotionVolume hull = convexHullVolume(points);
+    for (const Box3& box : report_.movedBoxes)
+      if (mayIntersect(hull, box, margin)) return true;
+    return false;
   }
 
   /// Horizon lines lie in a receiver's own plane; for the receivers whose
@@ -513,9 +546,11 @@ class IncrementalUpdate {
       m_.castLightVertexSurfaces(l);
       m_.castLightEdgeSurfaces(l);
       m_.castFacePlaneSurfaces(l);
+      m_.collectEevTriplesOfStaticPairs(l, report_.movedBoxes);
       m_.castNonEmitterSurfaces(l, eee);
       checkForEEE(l, eee);
       m_.castEeeSurfaces(l, eee);
+      m_.castEeeTripleSurfaces(l);
       m_.addLightPlaneTraces(l);
     }
     m_.addContactEdges();

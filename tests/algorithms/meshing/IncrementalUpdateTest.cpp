@@ -267,3 +267,39 @@ TEST(LightingCache, RelightingChangedPolygonsOnlyEqualsRefiningEverything) {
 
 }  // namespace
 }  // namespace penumbra
+
+namespace penumbra {
+namespace {
+
+// Three bars at three heights whose images cross: EEE surfaces of three
+// occluder edges (type 5) appear, move and vanish as the lowest bar turns
+// and slides under the other two.
+TEST(IncrementalUpdate, ThreeCrossingBarsEqualFullRecompute) {
+  SceneBuilder b;
+  b.light(test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 2.0, false), 100.0);
+  b.object({test::horizontalRect(-2, -2, 2, 2, 0.0, true)});
+  b.object(test::boxFaces({-1.0, -0.04, 1.2}, {1.0, 0.04, 1.25}));
+  b.object(test::boxFaces({-0.04, -1.0, 0.8}, {0.04, 1.0, 0.85}));
+  b.object(test::boxFaces({-1.0, -0.04, 0.4}, {1.0, 0.04, 0.45}));
+  Scene scene = b.build();
+  scene.objects[3].dynamic = true;
+  RigidScaleTransform first, second, third;
+  first.rotationDegrees = 35;
+  first.translate = {0.05, 0.1, 0};
+  second.rotationDegrees = 40;
+  second.translate = {0.08, 0.12, 0};
+  third.rotationDegrees = 60;
+  third.translate = {-0.2, 0.3, 0.1};
+  scene.objects[3].poses = {first, second, third};
+  scene.size = scene.computeSize();
+  ShadowSolution solution(scene, scene.frame(0));
+  EXPECT_GT(solution.mesher().stats().surfacesByType[static_cast<int>(EventType::EeeOccluders)], 0);
+  for (int k = 1; k < scene.frameCount(); ++k) {
+    const std::string what = "frame " + std::to_string(k);
+    expectReportSound(solution.update(scene.frame(k)), what);
+    expectSameAsFullRecompute(scene, solution, what);
+  }
+}
+
+}  // namespace
+}  // namespace penumbra

@@ -1,0 +1,317 @@
+// EEE surfaces of three occluder edges (type 5): candidates from the lines
+// that end their families (EEV lines of non-emitter pairs, exactly; EEEE
+// lines of type 4 families, by dense sampling), cast along one of the edges.
+
+#include <algorithm>
+#include <cmath>
+
+#include "events/Tangency.h"
+#include "meshing/DiscontinuityMesherImpl.h"
+#include "meshing/MotionVolumeBuilder.h"
+#include "scene/PolygonPlane.h"
+
+namespace penumbra {
+
+namespace {
+
+ExactFT valueAt(const ExactPlane3& plane, const ExactPoint3& p) {
+  return plane.a() * p.x() + plane.b() * p.y() + plane.c() * p.z() + plane.d();
+}
+
+/// The parts of the runs where the lines may cross the light and meet both
+/// edges, from a dense scan in doubles (256 lines a run, each part widened
+/// by a step): the exact samples of castEee then land on the part crossing
+/// the light, often a short stretch of E0. A part narrower than a step can
+/// be missed.
+std::vector<std::pair<ExactFT, ExactFT>> runsThroughLight(const EeeFamily& family, const LightFrame& light,
+                                                          const std::vector<std::pair<ExactFT, ExactFT>>& runs) {
+  const Vec3 e0 = toVec3(family.lightFrom), e1 = toVec3(family.lightTo);
+  const Vec3 a1 = toVec3(family.a1), b1 = toVec3(family.b1), a2 = toVec3(family.a2), b2 = toVec3(family.b2);
+  const ExactAffine& plane = light.chart.plane();
+  const Vec3 normal{CGAL::to_double(plane.a), CGAL::to_double(plane.b), CGAL::to_double(plane.c)};
+  const double offset = CGAL::to_double(plane.d);
+  Box3 box;
+  for (const Vec3& v : light.vertices) box.add(v);
+  const double margin = 1e-6 * norm(box.hi - box.lo);
+  auto mayCross = [&](double t) {
+    const Vec3 p = e0 + (e1 - e0) * t;
+    const Vec3 d = cross(cross(a1 - p, b1 - p), cross(a2 - p, b2 - p));
+    const double rise = dot(normal, d);
+    if (!(std::fabs(rise) > 0)) return true;  // degenerate: let the exact cast decide
+    const Vec3 origin = p - d * ((dot(normal, p) + offset) / rise);
+    const std::size_t n = light.vertices.size();
+    int positive = 0, negative = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec3& u = light.vertices[k];
+      const Vec3& v = light.vertices[(k + 1) % n];
+      const double side = dot(cross(v - u, origin - u), normal) / (norm(v - u) * norm(normal));
+      positive += side > margin;
+      negative += side < -margin;
+    }
+    return positive == 0 || negative == 0;
+  };
+  constexpr int steps = 256;
+  std::vector<std::pair<ExactFT, ExactFT>> parts;
+  for (const auto& [t0, t1] : runs) {
+    const double d0 = CGAL::to_double(t0), d1 = CGAL::to_double(t1);
+    std::vector<bool> maybe(steps + 1);
+    for (int i = 0; i <= steps; ++i) maybe[i] = mayCross(d0 + (d1 - d0) * i / steps);
+    for (int i = 0; i <= steps;) {
+      if (!maybe[i]) {
+        ++i;
+        continue;
+      }
+      int j = i;
+      while (j + 1 <= steps && maybe[j + 1]) ++j;
+      ExactFT from = i == 0 ? t0 : ExactFT(d0 + (d1 - d0) * (i - 1) / steps);
+      ExactFT to = j == steps ? t1 : ExactFT(d0 + (d1 - d0) * (j + 1) / steps);
+      if (from < t0) from = t0;
+      if (to > t1) to = t1;
+      if (from < to) parts.emplace_back(from, to);
+      i = j + 1;
+    }
+  }
+  return parts;
+}
+
+}  // namespace
+
+EeeTripleKey DiscontinuityMesher::Impl::eeeTripleKey(int light, int e0, int e1, int e2) {
+  std::array<int, 3> edges{e0, e1, e2};
+  std::sort(edges.begin(), edges.end());
+  return {light, edges[0], edges[1], edges[2]};
+}
+
+void DiscontinuityMesher::Impl::collectEevTriples(int lightId, int w, int e, const ExactPoint3& a, const ExactPoint3& b,
+                                                  const ExactPlane3& plane, const std::vector<ExactPoint3>& chord,
+                                                  const Box3& region, bool movedOnly) {
+  const LightFrame& light = lights[lightId];
+  const TopologyVertex& vertex = topology.vertices()[w];
+  const ExactPoint3 pw = toExact(vertex.position);
+  const ExactVector3 normal = CGAL::cross_product(a - pw, b - pw);
+  // Side of x about the line through W and `through`, in the plane.
+  auto sideOf = [&](const ExactPoint3& through, const ExactPoint3& x) {
+    return CGAL::sign(CGAL::cross_product(through - pw, x - pw) * normal);
+  };
+  for (int f : edgesNear(voxelsOfBox(region))) {
+    const TopologyEdge& third = topology.edges()[f];
+    if (f == e || third.v0 == w || third.v1 == w || sharesVertex(f, e)) continue;
+    if (movedOnly && !scope.wants(third.object)) continue;
+    if (third.polygons.empty() || light.polygonInPlane[third.polygons.front()]) continue;
+    const ExactPoint3 p = toExact(topology.vertices()[third.v0].position);
+    const ExactPoint3 q = toExact(topology.vertices()[third.v1].position);
+    const ExactFT vp = valueAt(plane, p), vq = valueAt(plane, q);
+    // F must cross the plane at one point (an F in the plane, or touching it
+    // at an end, meets W's lines in EV events already cast).
+    if (CGAL::sign(vp) * CGAL::sign(vq) != CGAL::NEGATIVE) continue;
+    const ExactPoint3 x = lerp(p, q, vp / (vp - vq));
+    if (CGAL::sign(light.chart.plane()(x)) != CGAL::POSITIVE) continue;
+    // The line W–x must meet E (x in the double wedge of W over E) ...
+    if (sideOf(a, x) * sideOf(b, x) == CGAL::POSITIVE) continue;
+    // ... and the light's chord.
+    bool left = false, right = false, on = false;
+    for (const ExactPoint3& c : chord) {
+      const CGAL::Sign s = sideOf(x, c);
+      left = left || s == CGAL::POSITIVE;
+      right = right || s == CGAL::NEGATIVE;
+      on = on || s == CGAL::ZERO;
+    }
+    if (!on && !(left && right)) continue;
+    for (int ew : vertex.edges)
+      if (ew != e && ew != f && !sharesVertex(ew, e) && !sharesVertex(ew, f))
+        eeeTriples.insert(eeeTripleKey(lightId, ew, e, f));
+  }
+}
+
+void DiscontinuityMesher::Impl::collectEeeeTriples(const EeeKey& key, const std::vector<int>& voxels, bool movedOnly) {
+  const int lightId = key[0];
+  const LightFrame& light = lights[lightId];
+  const TopologyEdge &edge1 = topology.edges()[key[2]], &edge2 = topology.edges()[key[3]];
+  const auto position = [&](int v) { return topology.vertices()[v].position; };
+  const Vec3 a1 = position(edge1.v0), b1 = position(edge1.v1), a2 = position(edge2.v0), b2 = position(edge2.v1);
+  const int n = static_cast<int>(light.vertices.size());
+  const Vec3 l0 = light.vertices[key[1]], l1 = light.vertices[(key[1] + 1) % n];
+  const Vec3 lightNormal = polygonPlane(light.vertices).normal;
+  struct Third {
+    int edge;
+    Vec3 q, g;
+  };
+  std::vector<Third> thirds;
+  for (int f : edgesNear(voxels)) {
+    const TopologyEdge& third = topology.edges()[f];
+    if (f == key[2] || f == key[3] || sharesVertex(f, key[2]) || sharesVertex(f, key[3])) continue;
+    if (movedOnly && !scope.wants(third.object)) continue;
+    if (third.polygons.empty() || light.polygonInPlane[third.polygons.front()]) continue;
+    thirds.push_back({f, position(third.v0), position(third.v1) - position(third.v0)});
+  }
+  if (thirds.empty()) return;
+  struct LineAt {
+    Vec3 p, d;
+    bool valid = false;
+  };
+  auto lineAt = [&](double t) {
+    LineAt line;
+    line.p = l0 + (l1 - l0) * t;
+    line.d = cross(cross(a1 - line.p, b1 - line.p), cross(a2 - line.p, b2 - line.p));
+    if (dot(line.d, lightNormal) < 0) line.d = line.d * -1.0;
+    line.valid = norm(line.d) > 0;
+    return line;
+  };
+  auto side = [](const LineAt& line, const Third& f) {
+    const Vec3 w = f.q - line.p, m = cross(line.d, f.g);
+    const double scale = norm(w) * norm(line.d) * norm(f.g);
+    return scale > 0 ? dot(w, m) / scale : 0.0;
+  };
+  // Does the line meet F's segment beyond the light?
+  auto meets = [](const LineAt& line, const Third& f) {
+    const Vec3 w = line.p - f.q;
+    const double dd = dot(line.d, line.d), dg = dot(line.d, f.g), gg = dot(f.g, f.g);
+    const double denominator = dd * gg - dg * dg;
+    if (!(denominator > 0)) return false;
+    const double s = (dg * dot(f.g, w) - gg * dot(line.d, w)) / denominator;
+    const double v = (dd * dot(f.g, w) - dg * dot(line.d, w)) / denominator;
+    return s > 0 && v > -1e-6 && v < 1 + 1e-6;
+  };
+  constexpr int steps = 64;
+  constexpr double margin = 1e-9;
+  const auto intervals = eeeIntervals(key).second;
+  for (const auto& [t0, t1] : intervals) {
+    const double d0 = CGAL::to_double(t0), d1 = CGAL::to_double(t1);
+    LineAt previous = lineAt(d0);
+    for (int i = 1; i <= steps; ++i) {
+      const double t = d0 + (d1 - d0) * i / steps;
+      const LineAt line = lineAt(t);
+      if (previous.valid && line.valid)
+        for (const Third& f : thirds) {
+          const double s0 = side(previous, f), s1 = side(line, f);
+          if (!(s0 * s1 <= 0 || std::fabs(s0) <= margin || std::fabs(s1) <= margin)) continue;
+          const double u = s0 == s1 ? 0.5 : s0 / (s0 - s1);
+          const LineAt crossing = lineAt(d0 + (d1 - d0) * (i - 1 + std::clamp(u, 0.0, 1.0)) / steps);
+          if (crossing.valid && (meets(crossing, f) || meets(previous, f) || meets(line, f)))
+            eeeTriples.insert(eeeTripleKey(lightId, key[2], key[3], f.edge));
+        }
+      previous = line;
+    }
+  }
+}
+
+void DiscontinuityMesher::Impl::collectEevTriplesOfStaticPairs(int lightId, const std::vector<Box3>& movedBoxes) {
+  std::vector<EevPair>& pairs = eevPairs[lightId];
+  pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
+                             [&](const EevPair& pair) {
+                               return scope.wants(objectOfVertex(pair.vertex)) || scope.wants(objectOfEdge(pair.edge));
+                             }),
+              pairs.end());
+  for (const EevPair& pair : pairs) {
+    bool near = false;
+    for (const Box3& box : movedBoxes) near = near || pair.region.overlaps(box);
+    if (!near) continue;
+    const ExactPoint3 pw = toExact(topology.vertices()[pair.vertex].position);
+    collectEevTriples(lightId, pair.vertex, pair.edge, pair.a, pair.b, ExactPlane3(pw, pair.a, pair.b), pair.chord,
+                      pair.region, true);
+  }
+}
+
+std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::castEeeTripleFamily(
+    const EeeTripleKey& key) {
+  const int lightId = key[0];
+  const LightFrame& light = lights[lightId];
+  auto at = [&](int v) { return toExact(topology.vertices()[v].position); };
+  const TopologyEdge &edge0 = topology.edges()[key[1]], &edge1 = topology.edges()[key[2]],
+                     &edge2 = topology.edges()[key[3]];
+  EeeFamily family{at(edge0.v0), at(edge0.v1), at(edge1.v0), at(edge1.v1), at(edge2.v0), at(edge2.v1),
+                   light.exactVertices};
+  // Along E0 the lines pass an end of E1 or E2, or turn E1 or E2 from an
+  // outline edge into none, where E0 crosses a plane through the other two.
+  std::vector<ExactFT> ts{ExactFT(0), ExactFT(1)};
+  auto crossing = [&](const ExactPlane3& plane) {
+    if (plane.is_degenerate()) return;
+    const ExactFT f0 = valueAt(plane, family.lightFrom), f1 = valueAt(plane, family.lightTo);
+    if (CGAL::sign(f0) * CGAL::sign(f1) == CGAL::NEGATIVE) ts.push_back(f0 / (f0 - f1));
+  };
+  for (const ExactPoint3& v : {family.a1, family.b1}) crossing(ExactPlane3(v, family.a2, family.b2));
+  for (const ExactPoint3& v : {family.a2, family.b2}) crossing(ExactPlane3(v, family.a1, family.b1));
+  for (int e : {key[2], key[3]})
+    for (int polygonId : topology.edges()[e].polygons) {
+      const auto& q = frame.polygons[polygonId].vertices;
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        const ExactPlane3 plane(toExact(q[i]), toExact(q[(i + 1) % q.size()]), toExact(q[(i + 2) % q.size()]));
+        if (!plane.is_degenerate()) {
+          crossing(plane);
+          break;
+        }
+      }
+    }
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  // Keep the runs where the lines meet both segments; whether they cross
+  // the light and see all three edges as outline edges changes at
+  // irrational t and is decided per sampled line.
+  std::vector<std::pair<ExactFT, ExactFT>> intervals;
+  auto inUnit = [](const ExactFT& u) { return CGAL::sign(u) != CGAL::NEGATIVE && u <= 1; };
+  for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+    const auto line = eeeLineAt(family, light.chart.plane(), (ts[i] + ts[i + 1]) / 2);
+    if (!line || !inUnit(line->u1) || !inUnit(line->u2)) continue;
+    if (!intervals.empty() && intervals.back().second == ts[i]) intervals.back().second = ts[i + 1];
+    else intervals.emplace_back(ts[i], ts[i + 1]);
+  }
+  intervals = runsThroughLight(family, light, intervals);
+  if (intervals.empty()) return std::nullopt;
+  Box3 region;
+  std::vector<Vec3> ends{toVec3(family.lightFrom), toVec3(family.lightTo), toVec3(family.a1),
+                         toVec3(family.b1),        toVec3(family.a2),      toVec3(family.b2)};
+  for (const Vec3& v : light.vertices) region.add(v);
+  for (const Vec3& e : ends) {
+    region.add(e);
+    for (const Vec3& v : light.vertices) region.add(farAlong(v, e, reach));
+  }
+  EeeCast result;
+  result.voxels = voxelsOfBox(region);
+  auto adjacentConvex = [&](int polygonId) {
+    if (!polygonConvex[polygonId]) return false;
+    for (int e : {key[1], key[2], key[3]})
+      for (int face : topology.edges()[e].polygons)
+        if (face == polygonId) return true;
+    return false;
+  };
+  std::vector<const ExactTriangle*> blockers;
+  for (int polygonId : grid.polygonsNear(result.voxels)) {
+    if (light.polygonInPlane[polygonId] || adjacentConvex(polygonId)) continue;
+    for (const ExactTriangle& t : triangles[polygonId]) blockers.push_back(&t);
+  }
+  const EeeLineFilter allOutline = [&](const EeeLine& line) {
+    for (int e : {key[1], key[2], key[3]})
+      if (!planeTangentAtEdge(topology, frame, e, line.origin)) return false;
+    return true;
+  };
+  EeeCastOptions options;
+  options.chordTolerance = 1e-6 * scene.size;
+  options.initialSamples = 32;  // the part crossing the light can be a short run of E0
+  ++stats.surfacesCast;
+  result.pieces = castEee(family, light.chart.plane(), intervals, blockers, options, &result.unreceivedLines,
+                          allOutline);
+  return result;
+}
+
+void DiscontinuityMesher::Impl::castEeeTripleSurfaces(int lightId) {
+  for (auto it = eeeTriples.begin(); it != eeeTriples.end();) {
+    const EeeTripleKey key = *it;
+    if (key[0] != lightId) {
+      ++it;
+      continue;
+    }
+    it = eeeTriples.erase(it);
+    auto cast = castEeeTripleFamily(key);
+    if (!cast) continue;
+    DiscontinuitySurface surface;
+    surface.type = EventType::EeeOccluders;
+    surface.lightId = lightId;
+    surface.generators.edges = {key[1], key[2], key[3]};
+    surface.pieces = std::move(cast->pieces);
+    PencilFrontier frontier;
+    frontier.everywhere = cast->unreceivedLines;
+    registerSurface(std::move(surface), cast->voxels, std::nullopt, std::move(frontier));
+  }
+}
+
+}  // namespace penumbra
