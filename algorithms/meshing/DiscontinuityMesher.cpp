@@ -437,6 +437,32 @@ void DiscontinuityMesher::Impl::collectVeeCandidates(int lightId, std::set<EeeKe
   const Vec3 w = cross(n, u);
   const double minimumHeight = 1e-9 * scene.size;
   const int count = static_cast<int>(light.vertices.size());
+  // An edge can be an outline edge seen from some light point when it is one
+  // from a light vertex or a plane of its faces cuts the light (the status
+  // changes only across those planes). A family's outline stretch can start
+  // and end inside the light edge, at such planes, with its lines meeting
+  // both edges all along: then only its end vertices' images find it.
+  std::vector<bool> mayBeOutline(topology.edgeCount(), false);
+  for (int e = 0; e < topology.edgeCount(); ++e) {
+    for (int k = 0; k < count && !mayBeOutline[e]; ++k)
+      mayBeOutline[e] = planeTangentAtEdge(topology, frame, e, light.vertices[k]);
+    for (int polygonId : topology.edges()[e].polygons) {
+      if (mayBeOutline[e]) break;
+      const auto& q = frame.polygons[polygonId].vertices;
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        const ExactPlane3 facePlane(toExact(q[i]), toExact(q[(i + 1) % q.size()]), toExact(q[(i + 2) % q.size()]));
+        if (facePlane.is_degenerate()) continue;
+        bool above = false, below = false;
+        for (const ExactPoint3& v : light.exactVertices) {
+          const CGAL::Oriented_side side = facePlane.oriented_side(v);
+          above = above || side == CGAL::ON_POSITIVE_SIDE;
+          below = below || side == CGAL::ON_NEGATIVE_SIDE;
+        }
+        mayBeOutline[e] = above && below;
+        break;
+      }
+    }
+  }
   for (int k = 0; k < count; ++k) {
     const Vec3& v = light.vertices[k];
     struct Image {
@@ -452,7 +478,7 @@ void DiscontinuityMesher::Impl::collectVeeCandidates(int lightId, std::set<EeeKe
       if (ha <= minimumHeight && hb <= minimumHeight) continue;
       if (ha < minimumHeight) { a = a + (b - a) * ((minimumHeight - ha) / (hb - ha)); ha = minimumHeight; }
       if (hb < minimumHeight) { b = b + (a - b) * ((minimumHeight - hb) / (ha - hb)); hb = minimumHeight; }
-      if (!planeTangentAtEdge(topology, frame, e, v)) continue;
+      if (!mayBeOutline[e]) continue;
       const Vec3 pa = (a - v) / ha, pb = (b - v) / hb;
       images.push_back({e, dot(pa, u), dot(pa, w), dot(pb, u), dot(pb, w)});
     }

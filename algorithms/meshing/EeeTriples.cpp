@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "events/Tangency.h"
 #include "meshing/DiscontinuityMesherImpl.h"
@@ -18,57 +19,100 @@ ExactFT valueAt(const ExactPlane3& plane, const ExactPoint3& p) {
   return plane.a() * p.x() + plane.b() * p.y() + plane.c() * p.z() + plane.d();
 }
 
-/// The parts of the runs where the lines may cross the light and meet both
-/// edges, from a dense scan in doubles (256 lines a run, each part widened
-/// by a step): the exact samples of castEee then land on the part crossing
-/// the light, often a short stretch of E0. A part narrower than a step can
-/// be missed.
-std::vector<std::pair<ExactFT, ExactFT>> runsThroughLight(const EeeFamily& family, const LightFrame& light,
-                                                          const std::vector<std::pair<ExactFT, ExactFT>>& runs) {
+/// The parts of the runs where the family's lines are events: they cross
+/// the light and all three edges are outline edges seen along them. E1's
+/// and E2's status is fixed on each run (its changes are rational breaks of
+/// the runs: tested exactly at a run's middle); the light's edges and the
+/// planes of E0's faces are crossed where a polynomial of degree at most 3
+/// in t vanishes. Those roots are located in doubles (a scan of 512 lines a
+/// run, then bisection to the last bit), so a part can be short without
+/// being missed, unless two roots lie within one step. castEee's exact
+/// samples and bisection then work inside each part.
+std::vector<std::pair<ExactFT, ExactFT>> eventRuns(const EeeFamily& family, const LightFrame& light,
+                                                   const std::vector<std::pair<ExactFT, ExactFT>>& runs,
+                                                   const std::vector<Vec3>& e0FaceNormals,
+                                                   const std::function<bool(const Vec3& eye, int which)>& outline) {
   const Vec3 e0 = toVec3(family.lightFrom), e1 = toVec3(family.lightTo);
   const Vec3 a1 = toVec3(family.a1), b1 = toVec3(family.b1), a2 = toVec3(family.a2), b2 = toVec3(family.b2);
   const ExactAffine& plane = light.chart.plane();
   const Vec3 normal{CGAL::to_double(plane.a), CGAL::to_double(plane.b), CGAL::to_double(plane.c)};
   const double offset = CGAL::to_double(plane.d);
-  Box3 box;
-  for (const Vec3& v : light.vertices) box.add(v);
-  const double margin = 1e-6 * norm(box.hi - box.lo);
-  auto mayCross = [&](double t) {
-    const Vec3 p = e0 + (e1 - e0) * t;
-    const Vec3 d = cross(cross(a1 - p, b1 - p), cross(a2 - p, b2 - p));
-    const double rise = dot(normal, d);
-    if (!(std::fabs(rise) > 0)) return true;  // degenerate: let the exact cast decide
-    const Vec3 origin = p - d * ((dot(normal, p) + offset) / rise);
-    const std::size_t n = light.vertices.size();
+  const std::size_t n = light.vertices.size();
+  auto pointAt = [&](double t) { return e0 + (e1 - e0) * t; };
+  auto directionAt = [&](double t) {
+    const Vec3 p = pointAt(t);
+    return cross(cross(a1 - p, b1 - p), cross(a2 - p, b2 - p));
+  };
+  auto originAt = [&](double t) {
+    const Vec3 p = pointAt(t), d = directionAt(t);
+    return p - d * ((dot(normal, p) + offset) / dot(normal, d));
+  };
+  // Sign pattern: the light's plane against the line, the origin against
+  // each light edge, the line against each plane of E0's faces.
+  auto state = [&](double t) {
+    const Vec3 d = directionAt(t);
+    std::vector<int> signs;
+    auto sign = [](double x) { return (x > 0) - (x < 0); };
+    signs.push_back(sign(dot(normal, d)));
+    const Vec3 origin = originAt(t);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec3& u = light.vertices[k];
+      const Vec3& v = light.vertices[(k + 1) % n];
+      signs.push_back(sign(dot(cross(v - u, origin - u), normal)));
+    }
+    for (const Vec3& m : e0FaceNormals) signs.push_back(sign(dot(m, d)));
+    return signs;
+  };
+  auto onLight = [&](double t) {
+    const Vec3 origin = originAt(t);
     int positive = 0, negative = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const Vec3& u = light.vertices[k];
       const Vec3& v = light.vertices[(k + 1) % n];
-      const double side = dot(cross(v - u, origin - u), normal) / (norm(v - u) * norm(normal));
-      positive += side > margin;
-      negative += side < -margin;
+      const double side = dot(cross(v - u, origin - u), normal);
+      positive += side > 0;
+      negative += side < 0;
     }
     return positive == 0 || negative == 0;
   };
-  constexpr int steps = 256;
+  constexpr int steps = 512;
   std::vector<std::pair<ExactFT, ExactFT>> parts;
   for (const auto& [t0, t1] : runs) {
     const double d0 = CGAL::to_double(t0), d1 = CGAL::to_double(t1);
-    std::vector<bool> maybe(steps + 1);
-    for (int i = 0; i <= steps; ++i) maybe[i] = mayCross(d0 + (d1 - d0) * i / steps);
-    for (int i = 0; i <= steps;) {
-      if (!maybe[i]) {
-        ++i;
-        continue;
+    const double mid = CGAL::to_double((t0 + t1) / 2);
+    // E1 and E2: seen along a line through ℓ(t), their planes hold ℓ(t).
+    if (!std::isfinite(mid) || !outline(pointAt(mid), 1) || !outline(pointAt(mid), 2)) continue;
+    std::vector<double> breaks{d0, d1};
+    double previousT = d0;
+    std::vector<int> previous = state(d0);
+    for (int i = 1; i <= steps; ++i) {
+      const double t = d0 + (d1 - d0) * i / steps;
+      std::vector<int> current = state(t);
+      if (current != previous) {
+        double lo = previousT, hi = t;
+        for (int j = 0; j < 60 && hi - lo > 0; ++j) {
+          const double m = 0.5 * (lo + hi);
+          if (m <= lo || m >= hi) break;
+          (state(m) == previous ? lo : hi) = m;
+        }
+        breaks.push_back(hi);
       }
-      int j = i;
-      while (j + 1 <= steps && maybe[j + 1]) ++j;
-      ExactFT from = i == 0 ? t0 : ExactFT(d0 + (d1 - d0) * (i - 1) / steps);
-      ExactFT to = j == steps ? t1 : ExactFT(d0 + (d1 - d0) * (j + 1) / steps);
+      previous = std::move(current);
+      previousT = t;
+    }
+    std::sort(breaks.begin(), breaks.end());
+    for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
+      const double m = 0.5 * (breaks[i] + breaks[i + 1]);
+      const Vec3 origin = originAt(m);
+      const bool finite = std::isfinite(origin.x) && std::isfinite(origin.y) && std::isfinite(origin.z);
+      if (!(breaks[i] < breaks[i + 1]) || !finite || !onLight(m) || !outline(origin, 0)) continue;
+      ExactFT from = i == 0 ? t0 : ExactFT(breaks[i]);
+      ExactFT to = i + 2 == breaks.size() ? t1 : ExactFT(breaks[i + 1]);
       if (from < t0) from = t0;
       if (to > t1) to = t1;
-      if (from < to) parts.emplace_back(from, to);
-      i = j + 1;
+      if (!(from < to)) continue;
+      if (!parts.empty() && parts.back().second == from) parts.back().second = to;
+      else parts.emplace_back(from, to);
     }
   }
   return parts;
@@ -252,10 +296,14 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
   for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
     const auto line = eeeLineAt(family, light.chart.plane(), (ts[i] + ts[i + 1]) / 2);
     if (!line || !inUnit(line->u1) || !inUnit(line->u2)) continue;
-    if (!intervals.empty() && intervals.back().second == ts[i]) intervals.back().second = ts[i + 1];
-    else intervals.emplace_back(ts[i], ts[i + 1]);
+    intervals.emplace_back(ts[i], ts[i + 1]);  // not merged: eventRuns tests E1 and E2 once a run
   }
-  intervals = runsThroughLight(family, light, intervals);
+  std::vector<Vec3> e0FaceNormals;
+  for (int polygonId : edge0.polygons) e0FaceNormals.push_back(polygonPlane(frame.polygons[polygonId].vertices).normal);
+  const std::array<int, 3> generators{key[1], key[2], key[3]};
+  intervals = eventRuns(family, light, intervals, e0FaceNormals, [&](const Vec3& eye, int which) {
+    return planeTangentAtEdge(topology, frame, generators[which], eye);
+  });
   if (intervals.empty()) return std::nullopt;
   Box3 region;
   std::vector<Vec3> ends{toVec3(family.lightFrom), toVec3(family.lightTo), toVec3(family.a1),
@@ -286,7 +334,6 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
   };
   EeeCastOptions options;
   options.chordTolerance = 1e-6 * scene.size;
-  options.initialSamples = 32;  // the part crossing the light can be a short run of E0
   ++stats.surfacesCast;
   result.pieces = castEee(family, light.chart.plane(), intervals, blockers, options, &result.unreceivedLines,
                           allOutline);

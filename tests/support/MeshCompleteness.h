@@ -3,6 +3,8 @@
 // the labelled backprojection (aspect) from the reference path is the same at
 // random interior points.
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 #include <random>
@@ -18,6 +20,7 @@ namespace penumbra::test {
 struct CompletenessReport {
   int faces = 0;
   int inconsistentFaces = 0;
+  int narrowFaces = 0;  ///< not probed: no triangle wider than 1e-6 of the mesh's extent
   std::vector<std::string> examples;  ///< a few descriptions of inconsistent faces
 };
 
@@ -33,8 +36,32 @@ inline std::string aspectAt(const ReferenceIrradiance& reference, int lights, co
 inline CompletenessReport checkCompleteness(const ReceiverMesh& mesh, const ReferenceIrradiance& reference,
                                             int lights, int samples, unsigned seed) {
   CompletenessReport report;
+  // A point sampled in a sliver triangle lies on the face's boundary to the
+  // precision of the probe, where the neighbour's aspect is as right as the
+  // face's: probe only triangles wider than 1e-6 of the mesh's extent.
+  const std::vector<MeshTriangle> triangles = triangulate(mesh);
+  double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
+  for (const MeshTriangle& t : triangles)
+    for (const ExactPoint2* q : {&t.a, &t.b, &t.c}) {
+      const double c[2] = {CGAL::to_double(q->x()), CGAL::to_double(q->y())};
+      for (int i = 0; i < 2; ++i) lo[i] = std::min(lo[i], c[i]), hi[i] = std::max(hi[i], c[i]);
+    }
+  const double minimumWidth = 1e-6 * std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
+  auto width = [](const MeshTriangle& t) {
+    const double ax = CGAL::to_double(t.a.x()), ay = CGAL::to_double(t.a.y());
+    const double bx = CGAL::to_double(t.b.x()), by = CGAL::to_double(t.b.y());
+    const double cx = CGAL::to_double(t.c.x()), cy = CGAL::to_double(t.c.y());
+    const double area2 = std::fabs((bx - ax) * (cy - ay) - (by - ay) * (cx - ax));
+    const double longest = std::max({std::hypot(bx - ax, by - ay), std::hypot(cx - bx, cy - by), std::hypot(ax - cx, ay - cy)});
+    return longest > 0 ? area2 / longest : 0.0;
+  };
   std::map<int, std::vector<MeshTriangle>> byFace;
-  for (const MeshTriangle& t : triangulate(mesh)) byFace[t.faceId].push_back(t);
+  std::map<int, bool> seen;
+  for (const MeshTriangle& t : triangles) {
+    seen[t.faceId] = true;
+    if (width(t) > minimumWidth) byFace[t.faceId].push_back(t);
+  }
+  report.narrowFaces = static_cast<int>(seen.size() - byFace.size());
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> unit(0.05, 0.95);
   for (const auto& [faceId, faceTriangles] : byFace) {
