@@ -105,14 +105,21 @@ std::vector<std::pair<ExactFT, ExactFT>> eventRuns(const EeeFamily& family, cons
       const double m = 0.5 * (breaks[i] + breaks[i + 1]);
       const Vec3 origin = originAt(m);
       const bool finite = std::isfinite(origin.x) && std::isfinite(origin.y) && std::isfinite(origin.z);
-      if (!(breaks[i] < breaks[i + 1]) || !finite || !onLight(m) || !outline(origin, 0)) continue;
-      ExactFT from = i == 0 ? t0 : ExactFT(breaks[i]);
-      ExactFT to = i + 2 == breaks.size() ? t1 : ExactFT(breaks[i + 1]);
+      if (!(breaks[i] < breaks[i + 1]) || !finite) continue;
+      if (!onLight(m) || !outline(origin, 0)) continue;
+      // A step wider on each side: the exact samples then straddle the true
+      // ends, where castEee bisects and runs the curve a hair past them.
+      const double step = (d1 - d0) / steps;
+      ExactFT from = i == 0 ? t0 : ExactFT(breaks[i] - step);
+      ExactFT to = i + 2 == breaks.size() ? t1 : ExactFT(breaks[i + 1] + step);
       if (from < t0) from = t0;
       if (to > t1) to = t1;
       if (!(from < to)) continue;
-      if (!parts.empty() && parts.back().second == from) parts.back().second = to;
-      else parts.emplace_back(from, to);
+      if (!parts.empty() && !(parts.back().second < from)) {
+        if (parts.back().second < to) parts.back().second = to;
+      } else {
+        parts.emplace_back(from, to);
+      }
     }
   }
   return parts;

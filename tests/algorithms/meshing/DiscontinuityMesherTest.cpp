@@ -230,3 +230,42 @@ TEST(DiscontinuityMesher, BoxRestingOnTheFloorMeshIsComplete) {
 
 }  // namespace
 }  // namespace penumbra
+
+#include "scene/SceneError.h"
+#include "scene/SceneLoader.h"
+
+namespace penumbra {
+namespace {
+
+// The definition of a complete mesh on the default scene: at three random
+// points of every face (sliver triangles aside) the labelled aspect of the
+// reference path is the same. Needs every family, EEE of three occluder
+// edges among them (books against the shelf and the wall).
+TEST(DiscontinuityMesher, DefaultSceneMeshIsComplete) {
+  const Scene scene =
+      loadScene(std::string(PENUMBRA_SOURCE_DATA_DIR) + "/office-145.scene.json",
+                [](const std::string& path, std::vector<std::string>&) -> std::vector<std::vector<Vec3>> {
+                  throw SceneError(path + ": unexpected mesh");
+                })
+          .scene;
+  const FrameGeometry frame = scene.frame(0);
+  DiscontinuityMesher mesher(scene, frame);
+  mesher.build();
+  EXPECT_GT(mesher.stats().surfacesByType[static_cast<int>(EventType::EeeOccluders)], 0);
+  const ReferenceIrradiance reference(scene, frame);
+  int faces = 0, inconsistent = 0;
+  std::string examples;
+  for (const ReceiverMesh& mesh : mesher.meshes()) {
+    if (mesh.faceCount() <= 1) continue;
+    EXPECT_TRUE(mesh.isValid()) << "polygon " << mesh.polygonId();
+    const auto report = test::checkCompleteness(mesh, reference, 1, 3, 1);
+    faces += report.faces;
+    inconsistent += report.inconsistentFaces;
+    for (const std::string& e : report.examples) examples += e + "\n";
+  }
+  EXPECT_GT(faces, 800);
+  EXPECT_EQ(inconsistent, 0) << examples;
+}
+
+}  // namespace
+}  // namespace penumbra
