@@ -143,7 +143,7 @@ int DiscontinuityMesher::Impl::registerSurface(DiscontinuitySurface surface, con
     surfaces.emplace_back();
     pencils.emplace_back();
     frontiers.emplace_back();
-    eeeRunHulls.emplace_back();
+    eeeRuns.emplace_back();
   }
   surface.id = id;
   if (!voxels.empty()) grid.addSurface(voxels, id);
@@ -151,7 +151,7 @@ int DiscontinuityMesher::Impl::registerSurface(DiscontinuitySurface surface, con
   surfaces[id] = std::move(surface);
   pencils[id] = std::move(pencil);
   frontiers[id] = std::move(frontier);
-  eeeRunHulls[id].reset();
+  eeeRuns[id].reset();
   return id;
 }
 
@@ -163,7 +163,7 @@ void DiscontinuityMesher::Impl::retireSurface(int id) {
   surface.removed = true;
   pencils[id].reset();
   frontiers[id] = PencilFrontier{};
-  eeeRunHulls[id].reset();
+  eeeRuns[id].reset();
   freeSurfaceIds.push_back(id);
 }
 

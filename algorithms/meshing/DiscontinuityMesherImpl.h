@@ -58,6 +58,13 @@ struct CastScope {
 /// (light, light edge, E1, E2) with E1 < E2: an EEE family to cast.
 using EeeKey = std::array<int, 4>;
 
+/// The points whose convex hull holds an EEE family's lines over a short run
+/// of its parameter, and their box (a cheap first test).
+struct EeeRun {
+  std::vector<Vec3> points;
+  Box3 box;
+};
+
 /// (light, E0, E1, E2) with E0 < E1 < E2: an EEE family of three occluder edges.
 using EeeTripleKey = std::array<int, 4>;
 
@@ -92,9 +99,10 @@ struct DiscontinuityMesher::Impl {
   /// an EEE surface with a light edge only `everywhere`, set when some of its
   /// lines end on no lit front (their ends are then unknown).
   std::vector<PencilFrontier> frontiers;
-  /// For a static EEE family with a light edge: the hulls of its lines over
-  /// short runs of the light edge (IncrementalUpdate), made when first needed.
-  std::vector<std::optional<std::vector<MotionVolume>>> eeeRunHulls;
+  /// For a static EEE family with a light edge: the crossings of its lines
+  /// at the ends of short runs of the light edge, whose hull holds the run's
+  /// lines (IncrementalUpdate), made when first needed.
+  std::vector<std::optional<std::vector<EeeRun>>> eeeRuns;
   std::vector<int> freeSurfaceIds;  // removed slots, reused
   std::vector<ReceiverMesh> meshes;
   std::vector<std::vector<SourcedSegment>> pending;  // per receiver

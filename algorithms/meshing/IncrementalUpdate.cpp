@@ -353,7 +353,7 @@ class IncrementalUpdate {
     }
   }
 
-  std::vector<MotionVolume> eeeRunHulls(const DiscontinuitySurface& surface) const {
+  std::vector<EeeRun> eeeRuns(const DiscontinuitySurface& surface) const {
     const EeeKey key = Impl::eeeKey(surface.lightId, surface.generators.lightEdge, surface.generators.edges[0],
                                     surface.generators.edges[1]);
     const auto [family, intervals] = m_.eeeIntervals(key);
@@ -366,21 +366,38 @@ class IncrementalUpdate {
       out.push_back(toVec3(lerp(family.a2, family.b2, line->u2)));
       return true;
     };
-    std::vector<MotionVolume> hulls;
-    const int runs = 8;
+    std::vector<EeeRun> runs;
+    const int perInterval = 8;
     for (const auto& [t0, t1] : intervals)
-      for (int i = 0; i < runs; ++i) {
-        const ExactFT ta = t0 + (t1 - t0) * i / runs, tb = t0 + (t1 - t0) * (i + 1) / runs;
-        std::vector<Vec3> points;
-        if (!crossings(ta, points) || !crossings(tb, points)) {
+      for (int i = 0; i < perInterval; ++i) {
+        const ExactFT ta = t0 + (t1 - t0) * i / perInterval, tb = t0 + (t1 - t0) * (i + 1) / perInterval;
+        EeeRun run;
+        if (!crossings(ta, run.points) || !crossings(tb, run.points)) {
           // A degenerate end (the line is undefined there): the run's lines
           // lie in the hull of the run of the light edge and both edges.
-          points = {toVec3(lerp(family.lightFrom, family.lightTo, ta)), toVec3(lerp(family.lightFrom, family.lightTo, tb)),
-                    toVec3(family.a1), toVec3(family.b1), toVec3(family.a2), toVec3(family.b2)};
+          run.points = {toVec3(lerp(family.lightFrom, family.lightTo, ta)),
+                        toVec3(lerp(family.lightFrom, family.lightTo, tb)),
+                        toVec3(family.a1), toVec3(family.b1), toVec3(family.a2), toVec3(family.b2)};
         }
-        hulls.push_back(convexHullVolume(points));
+        for (const Vec3& p : run.points) run.box.add(p);
+        runs.push_back(std::move(run));
       }
-    return hulls;
+    return runs;
+  }
+
+  /// Whether a moved box may meet the hull of `points` (whose box is
+  /// `bounds`): the boxes first, the hull only where they overlap.
+  bool hullMeetsMovedBox(const std::vector<Vec3>& points, const Box3& bounds, double margin) const {
+    Box3 widened = bounds;
+    widened.lo = widened.lo - Vec3{margin, margin, margin};
+    widened.hi = widened.hi + Vec3{margin, margin, margin};
+    bool near = false;
+    for (const Box3& box : report_.movedBoxes) near = near || widened.overlaps(box);
+    if (!near) return false;
+    const MotionVolume hull = convexHullVolume(points);
+    for (const Box3& box : report_.movedBoxes)
+      if (mayIntersect(hull, box, margin)) return true;
+    return false;
   }
 
   /// Where an EEE family's lines can be changed by the moved object: from
@@ -393,28 +410,35 @@ class IncrementalUpdate {
   /// generators, or ends on no lit front (then the test is not made).
   bool eeeRegionMeetsMovedObject(const DiscontinuitySurface& surface) {
     const double margin = 4e-6 * m_.scene.size;  // beyond the EEE chord tolerance (1e-6 of the size)
-    auto meetsVolume = [&](const MotionVolume& region) {
-      for (const Box3& box : report_.movedBoxes)
-        if (mayIntersect(region, box, margin)) return true;
-      return false;
-    };
-    auto meets = [&](const std::vector<Vec3>& points) { return meetsVolume(convexHullVolume(points)); };
-    // The runs' hulls depend on the generators alone (static here): made
-    // once per surface, on the first update that needs them.
-    std::optional<std::vector<MotionVolume>>& runs = m_.eeeRunHulls[surface.id];
-    if (!runs) runs = eeeRunHulls(surface);
-    for (const MotionVolume& hull : *runs)
-      if (meetsVolume(hull)) return true;
+    // Every run's lines lie in the hull of the light edge and both edges:
+    // far from every moved box, no run needs to be made at all.
+    const int lightCount = static_cast<int>(m_.lights[surface.lightId].vertices.size());
+    std::vector<Vec3> generators{m_.lights[surface.lightId].vertices[surface.generators.lightEdge],
+                                 m_.lights[surface.lightId].vertices[(surface.generators.lightEdge + 1) % lightCount]};
     std::vector<Vec3> beyond;
-    for (int e : surface.generators.edges) {
-      beyond.push_back(m_.topology.vertices()[m_.topology.edges()[e].v0].position);
-      beyond.push_back(m_.topology.vertices()[m_.topology.edges()[e].v1].position);
+    for (int e : surface.generators.edges)
+      for (int v : {m_.topology.edges()[e].v0, m_.topology.edges()[e].v1}) {
+        generators.push_back(m_.topology.vertices()[v].position);
+        beyond.push_back(m_.topology.vertices()[v].position);
+      }
+    Box3 generatorBox;
+    for (const Vec3& p : generators) generatorBox.add(p);
+    if (hullMeetsMovedBox(generators, generatorBox, margin)) {
+      // The runs depend on the generators alone (static here): made once
+      // per surface, on the first update that needs them.
+      std::optional<std::vector<EeeRun>>& runs = m_.eeeRuns[surface.id];
+      if (!runs) runs = eeeRuns(surface);
+      for (const EeeRun& run : *runs)
+        if (hullMeetsMovedBox(run.points, run.box, margin)) return true;
     }
+    if (surface.pieces.empty()) return false;
     for (const ReceiverPiece& piece : surface.pieces) {
       beyond.push_back(toVec3(piece.a));
       beyond.push_back(toVec3(piece.b));
     }
-    return !surface.pieces.empty() && meets(beyond);
+    Box3 beyondBox;
+    for (const Vec3& p : beyond) beyondBox.add(p);
+    return hullMeetsMovedBox(beyond, beyondBox, margin);
   }
 
   /// Where a type 5 family's lines can be changed by the moved object: in
@@ -431,10 +455,9 @@ class IncrementalUpdate {
       points.push_back(toVec3(piece.a));
       points.push_back(toVec3(piece.b));
     }
-    const MotionVolume hull = convexHullVolume(points);
-    for (const Box3& box : report_.movedBoxes)
-      if (mayIntersect(hull, box, margin)) return true;
-    return false;
+    Box3 bounds;
+    for (const Vec3& p : points) bounds.add(p);
+    return hullMeetsMovedBox(points, bounds, margin);
   }
 
   /// Horizon lines lie in a receiver's own plane; for the receivers whose
