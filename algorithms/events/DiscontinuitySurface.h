@@ -54,6 +54,9 @@ struct DiscontinuitySurface {
   std::vector<int> objects;
   std::vector<SurfaceIntersection> intersections;
   std::vector<ReceiverPiece> pieces;
+  /// EEE with a light edge: the run of castEee's samples each piece came
+  /// from (what lets an update re-cast only the runs a motion can touch).
+  std::vector<int> pieceRuns;
 };
 
 }  // namespace penumbra

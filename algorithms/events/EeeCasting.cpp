@@ -263,23 +263,46 @@ bool eeeLineValid(const EeeLine& line) {
          (!line.throughE0 || CGAL::sign(line.s0) == CGAL::POSITIVE);
 }
 
+std::vector<ExactFT> eeeSampleParameters(const std::pair<ExactFT, ExactFT>& interval, const EeeCastOptions& options) {
+  const auto& [t0, t1] = interval;
+  const int n = std::max(1, options.initialSamples);
+  std::vector<ExactFT> ts{t0};
+  const double d0 = CGAL::to_double(t0), d1 = CGAL::to_double(t1);
+  double last = d0;
+  for (int i = 1; i < n; ++i) {
+    // Interior parameters are doubles, so their numbers stay shallow.
+    const double t = d0 + (d1 - d0) * i / n;
+    if (t > last && ExactFT(t) > t0 && ExactFT(t) < t1) {
+      ts.emplace_back(t);
+      last = t;
+    }
+  }
+  ts.push_back(t1);
+  return ts;
+}
+
 std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& lightPlane,
                                    const std::vector<std::pair<ExactFT, ExactFT>>& intervals,
                                    const std::vector<const ExactTriangle*>& blockers, const EeeCastOptions& options,
-                                   bool* unreceivedLines, const EeeLineFilter& isEvent) {
+                                   bool* unreceivedLines, const EeeLineFilter& isEvent, const EeeRunSelection& castRun,
+                                   std::vector<int>* pieceRuns) {
   std::vector<ReceiverPiece> pieces;
   const EeeSampler sampler(family, lightPlane, blockers, isEvent);
   EeeRefiner refiner(sampler, options, pieces);
-  for (const auto& [t0, t1] : intervals) {
-    const int n = std::max(1, options.initialSamples);
-    std::vector<Sample> samples{sampler.at(t0)};
-    const double d0 = CGAL::to_double(t0), d1 = CGAL::to_double(t1);
-    for (int i = 1; i < n; ++i) {
-      const double t = d0 + (d1 - d0) * i / n;
-      if (t > samples.back().td && ExactFT(t) > t0 && ExactFT(t) < t1) samples.push_back(sampler.at(t));
+  int run = 0;
+  for (const auto& interval : intervals) {
+    const std::vector<ExactFT> ts = eeeSampleParameters(interval, options);
+    std::vector<std::optional<Sample>> samples(ts.size());
+    auto sampleAt = [&](std::size_t i) -> const Sample& {
+      if (!samples[i]) samples[i] = sampler.at(ts[i]);
+      return *samples[i];
+    };
+    for (std::size_t i = 0; i + 1 < ts.size(); ++i, ++run) {
+      if (castRun && !castRun(run)) continue;
+      const std::size_t before = pieces.size();
+      refiner.refine(sampleAt(i), sampleAt(i + 1), 0);
+      if (pieceRuns) pieceRuns->insert(pieceRuns->end(), pieces.size() - before, run);
     }
-    samples.push_back(sampler.at(t1));
-    for (std::size_t i = 0; i + 1 < samples.size(); ++i) refiner.refine(samples[i], samples[i + 1], 0);
   }
   if (unreceivedLines) *unreceivedLines = sampler.unreceived();
   return pieces;

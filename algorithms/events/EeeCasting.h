@@ -56,6 +56,14 @@ struct EeeCastOptions {
 
 /// Casts the family over the given t-intervals (where both edges are outline
 /// edges seen along the line and the line meets both segments).
+/// The parameters of castEee's initial samples on one interval, its ends
+/// included. A run is the stretch between two consecutive ones; castEee's
+/// pieces of a run depend only on the lines of that run.
+std::vector<ExactFT> eeeSampleParameters(const std::pair<ExactFT, ExactFT>& interval, const EeeCastOptions& options);
+
+/// Which runs to cast (numbered over all intervals in order); empty: all.
+using EeeRunSelection = std::function<bool(int run)>;
+
 /// Which sampled lines are events (e.g. every generator an outline edge seen
 /// along the line, where that can change at irrational t); empty: all.
 using EeeLineFilter = std::function<bool(const EeeLine&)>;
@@ -64,9 +72,11 @@ std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& l
                                    const std::vector<std::pair<ExactFT, ExactFT>>& intervals,
                                    const std::vector<const ExactTriangle*>& blockers,
                                    const EeeCastOptions& options, bool* unreceivedLines = nullptr,
-                                   const EeeLineFilter& isEvent = {});
+                                   const EeeLineFilter& isEvent = {}, const EeeRunSelection& castRun = {},
+                                   std::vector<int>* pieceRuns = nullptr);
 // unreceivedLines, when given, is set when some sampled line reaches past
 // the generators unblocked without landing on a lit front (a back face, or
-// nothing): those lines' ends are not among the pieces.
+// nothing): those lines' ends are not among the pieces. pieceRuns, when
+// given, receives the run of every piece.
 
 }  // namespace penumbra

@@ -568,7 +568,14 @@ std::pair<EeeFamily, std::vector<std::pair<ExactFT, ExactFT>>> DiscontinuityMesh
   return {std::move(family), std::move(intervals)};
 }
 
-std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::castEeeFamily(const EeeKey& key) {
+EeeCastOptions DiscontinuityMesher::Impl::eeeCastOptions() const {
+  EeeCastOptions eeeOptions;
+  eeeOptions.chordTolerance = 1e-6 * scene.size;
+  return eeeOptions;
+}
+
+std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::castEeeFamily(
+    const EeeKey& key, const EeeRunSelection& castRun) {
   const int lightId = key[0], k = key[1], e1 = key[2], e2 = key[3];
   const LightFrame& light = lights[lightId];
   const int n = static_cast<int>(light.exactVertices.size());
@@ -600,10 +607,9 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
     if (light.polygonInPlane[polygonId] || adjacentConvex(polygonId)) continue;
     for (const ExactTriangle& t : triangles[polygonId]) blockers.push_back(&t);
   }
-  EeeCastOptions eeeOptions;
-  eeeOptions.chordTolerance = 1e-6 * scene.size;
   ++stats.surfacesCast;
-  result.pieces = castEee(family, light.chart.plane(), intervals, blockers, eeeOptions, &result.unreceivedLines);
+  result.pieces = castEee(family, light.chart.plane(), intervals, blockers, eeeCastOptions(), &result.unreceivedLines,
+                          {}, castRun, &result.pieceRuns);
   return result;
 }
 
@@ -619,6 +625,7 @@ void DiscontinuityMesher::Impl::castEeeSurfaces(int lightId, const std::set<EeeK
     surface.generators.lightEdge = key[1];
     surface.generators.edges = {key[2], key[3]};
     surface.pieces = std::move(cast->pieces);
+    surface.pieceRuns = std::move(cast->pieceRuns);
     PencilFrontier frontier;
     frontier.everywhere = cast->unreceivedLines;
     registerSurface(std::move(surface), cast->voxels, std::nullopt, std::move(frontier));

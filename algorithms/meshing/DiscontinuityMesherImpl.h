@@ -197,10 +197,14 @@ struct DiscontinuityMesher::Impl {
   /// light edge makes both edges outline edges.
   struct EeeCast {
     std::vector<ReceiverPiece> pieces;
+    std::vector<int> pieceRuns;  ///< see castEee
     std::vector<int> voxels;
     bool unreceivedLines = false;  ///< see castEee
   };
-  std::optional<EeeCast> castEeeFamily(const EeeKey& key);
+  /// The runs to cast: all when empty (see castEee).
+  std::optional<EeeCast> castEeeFamily(const EeeKey& key, const EeeRunSelection& castRun = {});
+  /// The sampling every type 4 family is cast with.
+  EeeCastOptions eeeCastOptions() const;
   /// The family of a key and the parts of the light edge where both edges
   /// are outline edges seen along its lines (what castEeeFamily casts).
   std::pair<EeeFamily, std::vector<std::pair<ExactFT, ExactFT>>> eeeIntervals(const EeeKey& key) const;

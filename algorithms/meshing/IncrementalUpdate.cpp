@@ -27,6 +27,7 @@
 // moved object (CastScope), so the result equals a full recompute.
 
 #include <algorithm>
+#include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -324,19 +325,49 @@ class IncrementalUpdate {
                  surface.generators.lightEdge >= 0 && surface.generators.edges.size() == 2) {
         // Its lines run from the light edge past both edges (blockers lie
         // between) to their receivers (the pieces): unless some line ends on
-        // no lit front, that hull bounds where a moved object matters.
-        if (!m_.frontiers[id].everywhere && !eeeRegionMeetsMovedObject(surface)) continue;
+        // no lit front, hulls of those lines over short runs bound where a
+        // moved object matters, and only the runs it meets are cast again.
+        std::optional<std::vector<bool>> runs;  // nothing: every run
+        if (!m_.frontiers[id].everywhere) {
+          runs = runsMeetingMovedObject(surface);
+          if (runs && std::find(runs->begin(), runs->end(), true) == runs->end()) continue;
+        }
         ++report_.staticSurfacesResswept;
         ++report_.staticEeeRecast;
         const auto eeeStart = std::chrono::steady_clock::now();
         const EeeKey key = Impl::eeeKey(surface.lightId, surface.generators.lightEdge, surface.generators.edges[0],
                                         surface.generators.edges[1]);
-        auto cast = m_.castEeeFamily(key);
+        EeeRunSelection castRun;
+        if (runs) castRun = [&](int run) { return run < static_cast<int>(runs->size()) && (*runs)[run]; };
+        auto cast = m_.castEeeFamily(key, castRun);
         if (cast) m_.collectEeeeTriples(key, cast->voxels, true);  // a moved third edge on its lines
         report_.secondsStaticEee += secondsSince(eeeStart);
+        // Runs not cast again had no unreceived lines (or all were cast).
         m_.frontiers[id].everywhere = cast && cast->unreceivedLines;
-        std::vector<ReceiverPiece> pieces = cast ? std::move(cast->pieces) : std::vector<ReceiverPiece>{};
-        if (!samePieces(surface.pieces, pieces)) changedStatic_.emplace_back(id, std::move(pieces));
+        std::vector<ReceiverPiece> pieces;
+        std::vector<int> pieceRuns;
+        if (cast && !runs) {
+          pieces = std::move(cast->pieces);
+          pieceRuns = std::move(cast->pieceRuns);
+        } else if (cast) {
+          // Both lists are in run order: merge, the old pieces of runs kept.
+          std::size_t fresh = 0;
+          for (std::size_t old = 0; old <= surface.pieces.size(); ++old) {
+            const int oldRun = old < surface.pieces.size() ? surface.pieceRuns[old] : INT_MAX;
+            while (fresh < cast->pieces.size() && cast->pieceRuns[fresh] <= oldRun) {
+              pieces.push_back(cast->pieces[fresh]);
+              pieceRuns.push_back(cast->pieceRuns[fresh++]);
+            }
+            if (old < surface.pieces.size() && !(*runs)[oldRun]) {
+              pieces.push_back(surface.pieces[old]);
+              pieceRuns.push_back(oldRun);
+            }
+          }
+        }
+        if (!samePieces(surface.pieces, pieces)) {
+          surface.pieceRuns = std::move(pieceRuns);
+          changedStatic_.emplace_back(id, std::move(pieces));
+        }
       } else if (surface.type == EventType::EeeOccluders && surface.generators.edges.size() == 3) {
         // Its lines run from the light past the three edges to their pieces.
         if (!m_.frontiers[id].everywhere && !tripleRegionMeetsMovedObject(surface)) continue;
@@ -367,10 +398,10 @@ class IncrementalUpdate {
       return true;
     };
     std::vector<EeeRun> runs;
-    const int perInterval = 8;
-    for (const auto& [t0, t1] : intervals)
-      for (int i = 0; i < perInterval; ++i) {
-        const ExactFT ta = t0 + (t1 - t0) * i / perInterval, tb = t0 + (t1 - t0) * (i + 1) / perInterval;
+    for (const auto& interval : intervals) {
+      const std::vector<ExactFT> ts = eeeSampleParameters(interval, m_.eeeCastOptions());
+      for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+        const ExactFT &ta = ts[i], &tb = ts[i + 1];
         EeeRun run;
         if (!crossings(ta, run.points) || !crossings(tb, run.points)) {
           // A degenerate end (the line is undefined there): the run's lines
@@ -382,6 +413,7 @@ class IncrementalUpdate {
         for (const Vec3& p : run.points) run.box.add(p);
         runs.push_back(std::move(run));
       }
+    }
     return runs;
   }
 
@@ -400,45 +432,66 @@ class IncrementalUpdate {
     return false;
   }
 
-  /// Where an EEE family's lines can be changed by the moved object: from
-  /// the light edge to the generators, inside the hulls of the lines'
-  /// crossings over short runs of t (on a run the crossings with the light
-  /// edge and both edges move monotonically, so each line's segment lies in
-  /// the hull of the run's end crossings); beyond the generators, inside the
-  /// hull of the edges and the pieces (each line ends on its piece, within
-  /// the chord tolerance). A line with no piece is blocked before the
-  /// generators, or ends on no lit front (then the test is not made).
-  bool eeeRegionMeetsMovedObject(const DiscontinuitySurface& surface) {
+  /// Which runs of an EEE family (castEee's, see eeeSampleParameters) the
+  /// moved object can change: from the light edge to the generators, inside
+  /// the hull of the lines' crossings at the run's ends (on a run the
+  /// crossings with the light edge and both edges move monotonically, so
+  /// each line's segment lies in that hull); beyond the generators, inside
+  /// the hull of the edges and the run's pieces (each line ends on its piece,
+  /// within the chord tolerance). A line with no piece is blocked before the
+  /// generators, or ends on no lit front (then this is not asked). Nothing
+  /// when the pieces do not know their runs.
+  std::optional<std::vector<bool>> runsMeetingMovedObject(const DiscontinuitySurface& surface) {
     const double margin = 4e-6 * m_.scene.size;  // beyond the EEE chord tolerance (1e-6 of the size)
-    // Every run's lines lie in the hull of the light edge and both edges:
-    // far from every moved box, no run needs to be made at all.
+    if (surface.pieceRuns.size() != surface.pieces.size()) return std::nullopt;
+    // Every run's lines lie in the hull of the light edge and both edges,
+    // and beyond them in the hull of the edges and all pieces: far from
+    // every moved box, no run needs to be made at all.
     const int lightCount = static_cast<int>(m_.lights[surface.lightId].vertices.size());
     std::vector<Vec3> generators{m_.lights[surface.lightId].vertices[surface.generators.lightEdge],
                                  m_.lights[surface.lightId].vertices[(surface.generators.lightEdge + 1) % lightCount]};
-    std::vector<Vec3> beyond;
+    std::vector<Vec3> edgeEnds;
     for (int e : surface.generators.edges)
-      for (int v : {m_.topology.edges()[e].v0, m_.topology.edges()[e].v1}) {
-        generators.push_back(m_.topology.vertices()[v].position);
-        beyond.push_back(m_.topology.vertices()[v].position);
-      }
-    Box3 generatorBox;
-    for (const Vec3& p : generators) generatorBox.add(p);
-    if (hullMeetsMovedBox(generators, generatorBox, margin)) {
-      // The runs depend on the generators alone (static here): made once
-      // per surface, on the first update that needs them.
-      std::optional<std::vector<EeeRun>>& runs = m_.eeeRuns[surface.id];
-      if (!runs) runs = eeeRuns(surface);
-      for (const EeeRun& run : *runs)
-        if (hullMeetsMovedBox(run.points, run.box, margin)) return true;
-    }
-    if (surface.pieces.empty()) return false;
+      for (int v : {m_.topology.edges()[e].v0, m_.topology.edges()[e].v1})
+        edgeEnds.push_back(m_.topology.vertices()[v].position);
+    generators.insert(generators.end(), edgeEnds.begin(), edgeEnds.end());
+    auto boxOf = [](const std::vector<Vec3>& points) {
+      Box3 box;
+      for (const Vec3& p : points) box.add(p);
+      return box;
+    };
+    std::vector<Vec3> beyond = edgeEnds;
     for (const ReceiverPiece& piece : surface.pieces) {
       beyond.push_back(toVec3(piece.a));
       beyond.push_back(toVec3(piece.b));
     }
-    Box3 beyondBox;
-    for (const Vec3& p : beyond) beyondBox.add(p);
-    return hullMeetsMovedBox(beyond, beyondBox, margin);
+    const bool before = hullMeetsMovedBox(generators, boxOf(generators), margin);
+    const bool after = !surface.pieces.empty() && hullMeetsMovedBox(beyond, boxOf(beyond), margin);
+    // The runs depend on the generators alone (static here): made once per
+    // surface, on the first update that needs them.
+    std::optional<std::vector<EeeRun>>& runs = m_.eeeRuns[surface.id];
+    if (!runs && (before || after)) runs = eeeRuns(surface);
+    std::vector<bool> meets(runs ? runs->size() : 0, false);
+    if (!runs) return meets;  // nothing near: no run
+    for (int r : surface.pieceRuns)
+      if (r < 0 || r >= static_cast<int>(meets.size())) return std::nullopt;
+    if (before)
+      for (std::size_t r = 0; r < meets.size(); ++r) meets[r] = hullMeetsMovedBox((*runs)[r].points, (*runs)[r].box, margin);
+    if (after) {
+      std::vector<std::vector<Vec3>> piecesOfRun(meets.size());
+      for (std::size_t i = 0; i < surface.pieces.size(); ++i) {
+        const std::size_t r = static_cast<std::size_t>(surface.pieceRuns[i]);
+        piecesOfRun[r].push_back(toVec3(surface.pieces[i].a));
+        piecesOfRun[r].push_back(toVec3(surface.pieces[i].b));
+      }
+      for (std::size_t r = 0; r < meets.size(); ++r) {
+        if (meets[r] || piecesOfRun[r].empty()) continue;
+        std::vector<Vec3> points = edgeEnds;
+        points.insert(points.end(), piecesOfRun[r].begin(), piecesOfRun[r].end());
+        meets[r] = hullMeetsMovedBox(points, boxOf(points), margin);
+      }
+    }
+    return meets;
   }
 
   /// Where a type 5 family's lines can be changed by the moved object: in

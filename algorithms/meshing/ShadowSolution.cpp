@@ -214,6 +214,9 @@ const std::vector<SolvedFace>& ShadowSolution::faces() const { return impl_->fac
 double ShadowSolution::secondsBackprojection() const { return impl_->secondsBackprojection; }
 
 double ShadowSolution::faceIrradiance(const SolvedFace& face, const Vec3& p) const { return impl_->evaluate(face, p); }
+double ShadowSolution::faceIrradiance(const SolvedFace& face, const Vec3& p, const Vec3& inside) const {
+  return impl_->evaluateAtCorner(face, p, inside);
+}
 
 double ShadowSolution::irradiance(const Vec3& p, int polygonId) const {
   const ReceiverMesh& mesh = impl_->mesher.mesh(polygonId);

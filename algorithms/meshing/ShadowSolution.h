@@ -63,6 +63,11 @@ class ShadowSolution {
 
   /// Irradiance of one face's backprojection at p (p in that closed face).
   double faceIrradiance(const SolvedFace& face, const Vec3& p) const;
+  /// The same, and where the backprojection does not rebuild validly at p
+  /// itself (p on the face's boundary, where region vertices meet), the
+  /// value a hair (1e-9 of the way) towards `inside`, a point inside the
+  /// face, before the reference path: the limit from inside the face.
+  double faceIrradiance(const SolvedFace& face, const Vec3& p, const Vec3& inside) const;
 
   /// Every face triangulated (constrained, inside the face only), corners lit.
   std::vector<LitTriangle> litTriangles() const;
