@@ -65,6 +65,48 @@ DiscontinuityMesher::Impl::Impl(const Scene& s, const FrameGeometry& f, MesherOp
   meshes.reserve(frame.polygons.size());
   for (const ScenePolygon& polygon : frame.polygons) meshes.emplace_back(polygon);
   pending.resize(frame.polygons.size());
+  analyse(frame);
+}
+
+void DiscontinuityMesher::Impl::analyse(const FrameGeometry& of) {
+  const auto start = std::chrono::steady_clock::now();
+  bool anyDynamic = false;
+  for (const SceneObject& object : scene.objects) anyDynamic = anyDynamic || object.dynamic;
+  incrementalStructures = options.keepHiddenSurfaces && (anyDynamic || options.keepForEditing);
+  SceneAnalysisRequest request;
+  request.lights = options.lights;
+  request.receivers = options.receivers;
+  // A receiver that may still move can enter any polygon's shadow later.
+  request.silentOccluders = !incrementalStructures;
+  analysis = options.sceneAnalysis ? SceneAnalysis(scene, of, request)
+                                   : SceneAnalysis::withoutSkips(scene, of, request);
+  stats.secondsAnalysis = secondsSince(start);
+  stats.incrementalStructures = incrementalStructures;
+}
+
+bool DiscontinuityMesher::Impl::silentFeature(int lightId, const std::vector<int>& polygons) const {
+  for (int polygonId : polygons)
+    if (!analysis.casts(lightId, polygonId)) return true;
+  return false;
+}
+
+bool DiscontinuityMesher::Impl::wantsHorizon(int lightId, int receiverId) const {
+  // Unseen by this light but lit by another: its edges there are kept, so
+  // that the mesh stays the one without skips (they change no value).
+  const ReceiverLighting lighting = analysis.lighting(lightId, receiverId);
+  return !options.boundariesOnly && (lighting == ReceiverLighting::Shadowed ||
+                                     (lighting == ReceiverLighting::Unseen && analysis.seenByAnyLight(receiverId)));
+}
+
+bool DiscontinuityMesher::Impl::supportsLight(int lightId, const ExactPoint3& apex, const ExactPoint3& a,
+                                              const ExactPoint3& b) const {
+  bool above = false, below = false;
+  for (const ExactPoint3& v : lights[lightId].exactVertices) {
+    const CGAL::Orientation o = CGAL::orientation(apex, a, b, v);
+    above = above || o == CGAL::POSITIVE;
+    below = below || o == CGAL::NEGATIVE;
+  }
+  return !(above && below);
 }
 
 void DiscontinuityMesher::Impl::placePolygon(const ScenePolygon& polygon) {
@@ -124,6 +166,11 @@ void DiscontinuityMesher::Impl::cast(DiscontinuitySurface surface, const Pencil&
 int DiscontinuityMesher::Impl::registerSurface(DiscontinuitySurface surface, const std::vector<int>& voxels,
                                                std::optional<Pencil> pencil, PencilFrontier frontier) {
   if (surface.pieces.empty() && !options.keepHiddenSurfaces) return -1;  // hidden everywhere: nothing to keep
+  if (!incrementalStructures) {  // a frame that will not move: what only an update reads is not kept
+    if (surface.pieces.empty()) return -1;
+    std::vector<SurfaceIntersection>().swap(surface.intersections);
+    frontier = PencilFrontier{};
+  }
   std::vector<int>& objects = surface.objects;
   objects.clear();
   for (int v : surface.generators.vertices) objects.push_back(objectOfVertex(v));
@@ -146,7 +193,7 @@ int DiscontinuityMesher::Impl::registerSurface(DiscontinuitySurface surface, con
     eeeRunHulls.emplace_back();
   }
   surface.id = id;
-  if (!voxels.empty()) grid.addSurface(voxels, id);
+  if (!voxels.empty() && incrementalStructures) grid.addSurface(voxels, id);
   queuePieces(surface);
   surfaces[id] = std::move(surface);
   pencils[id] = std::move(pencil);
@@ -169,6 +216,10 @@ void DiscontinuityMesher::Impl::retireSurface(int id) {
 
 void DiscontinuityMesher::Impl::queuePieces(const DiscontinuitySurface& surface) {
   for (const ReceiverPiece& piece : surface.pieces) {
+    if (!analysis.receiverAsked(piece.receiverId)) {
+      ++stats.skips.piecesOnReceiversNotAsked;
+      continue;
+    }
     const PlaneChart& chart = meshes[piece.receiverId].chart();
     pending[piece.receiverId].push_back(
         {chart.toChart(piece.a), chart.toChart(piece.b), {surface.id, surface.type, surface.lightId}});
@@ -181,6 +232,7 @@ void DiscontinuityMesher::Impl::clipToFront(ExactPoint3& a, ExactPoint3& b, cons
 }
 
 void DiscontinuityMesher::Impl::castLightVertexSurfaces(int lightId) {
+  if (!castsFor(lightId)) return;
   const LightFrame& light = lights[lightId];
   for (int k = 0; k < static_cast<int>(light.vertices.size()); ++k) {
     const Vec3& v = light.vertices[k];
@@ -188,11 +240,19 @@ void DiscontinuityMesher::Impl::castLightVertexSurfaces(int lightId) {
       const TopologyEdge& edge = topology.edges()[e];
       if (!scope.wants(edge.object)) continue;
       if (edge.polygons.empty() || lights[lightId].polygonInPlane[edge.polygons.front()]) continue;
+      if (silentFeature(lightId, edge.polygons)) {
+        ++stats.skips.featuresOfSilentPolygons;
+        continue;
+      }
       ExactPoint3 a = toExact(topology.vertices()[edge.v0].position);
       ExactPoint3 b = toExact(topology.vertices()[edge.v1].position);
       const ExactFT fa = light.chart.plane()(a), fb = light.chart.plane()(b);
       if (CGAL::sign(fa) != CGAL::POSITIVE && CGAL::sign(fb) != CGAL::POSITIVE) continue;
       if (!planeTangentAtEdge(topology, frame, e, v)) continue;
+      if (options.boundariesOnly && !supportsLight(lightId, toExact(v), a, b)) {
+        ++stats.skips.evNotExtremal;
+        continue;
+      }
       clipToFront(a, b, fa, fb);
       DiscontinuitySurface surface;
       surface.type = EventType::EvLightVertex;
@@ -224,6 +284,7 @@ std::vector<std::pair<ExactFT, ExactFT>> DiscontinuityMesher::Impl::outlineRuns(
 }
 
 void DiscontinuityMesher::Impl::castLightEdgeSurfaces(int lightId) {
+  if (!castsFor(lightId)) return;
   const LightFrame& light = lights[lightId];
   const int n = static_cast<int>(light.vertices.size());
   for (int k = 0; k < n; ++k) {
@@ -232,6 +293,10 @@ void DiscontinuityMesher::Impl::castLightEdgeSurfaces(int lightId) {
     for (int w = 0; w < topology.vertexCount(); ++w) {
       const TopologyVertex& vertex = topology.vertices()[w];
       if (vertex.polygons.empty() || !scope.wants(vertex.object)) continue;
+      if (silentFeature(lightId, vertex.polygons)) {
+        ++stats.skips.featuresOfSilentPolygons;
+        continue;
+      }
       const ExactPoint3 pw = toExact(vertex.position);
       if (CGAL::sign(light.chart.plane()(pw)) != CGAL::POSITIVE) continue;
       if (CGAL::collinear(e0, e1, pw)) continue;
@@ -297,6 +362,7 @@ std::vector<int> DiscontinuityMesher::Impl::verticesNear(const std::vector<int>&
 // from the light lie in the box of its shadow frustum. Either way every pair
 // with a line is found; a pair without one casts nothing.
 void DiscontinuityMesher::Impl::castNonEmitterSurfaces(int lightId, std::set<EeeKey>& eee) {
+  if (!castsFor(lightId) || options.boundariesOnly) return;
   const LightFrame& light = lights[lightId];
   Box3 lightBox;
   for (const Vec3& v : light.vertices) lightBox.add(v);
@@ -341,6 +407,11 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
   const TopologyVertex& vertex = topology.vertices()[w];
   if (vertex.polygons.empty() || edge.polygons.empty()) return;
   if (light.polygonInPlane[vertex.polygons.front()] || light.polygonInPlane[edge.polygons.front()]) return;
+  if (silentFeature(lightId, vertex.polygons) || silentFeature(lightId, edge.polygons)) {
+    ++stats.skips.featuresOfSilentPolygons;
+    return;
+  }
+  ++stats.skips.nonEmitterPairsConsidered;
   const ExactPoint3 pw = toExact(vertex.position);
   ExactPoint3 a = toExact(topology.vertices()[edge.v0].position), b = toExact(topology.vertices()[edge.v1].position);
   if (CGAL::sign(light.chart.plane()(pw)) != CGAL::POSITIVE) return;
@@ -391,6 +462,7 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
     lineExists = s0 != s1;  // the chord passes from one half of the complement to the other
   }
   if (!lineExists) return;
+  ++stats.skips.nonEmitterPairsWithLine;
   if (!planeTangentAtEdge(topology, frame, e, vertex.position)) return;
   // W must be an outline corner seen along the line: split E where that can change.
   for (const auto& [from, to] : outlineRuns(w, a, b)) {
@@ -418,6 +490,7 @@ EeeKey DiscontinuityMesher::Impl::eeeKey(int light, int lightEdge, int e1, int e
 }
 
 void DiscontinuityMesher::Impl::collectVeeCandidates(int lightId, std::set<EeeKey>& eee) {
+  if (!castsFor(lightId) || options.boundariesOnly) return;
   const LightFrame& light = lights[lightId];
   const PolygonPlane plane = polygonPlane(light.vertices);
   const Vec3 n = plane.normal;
@@ -536,8 +609,15 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
   const int n = static_cast<int>(light.exactVertices.size());
   const ExactPoint3& l0 = light.exactVertices[k];
   const ExactPoint3& l1 = light.exactVertices[(k + 1) % n];
+  if (!castsFor(lightId) || options.boundariesOnly) return std::nullopt;
+  if (silentFeature(lightId, topology.edges()[e1].polygons) || silentFeature(lightId, topology.edges()[e2].polygons)) {
+    ++stats.skips.featuresOfSilentPolygons;
+    return std::nullopt;
+  }
+  ++stats.skips.eeeKeysConsidered;
   auto [family, intervals] = eeeIntervals(key);
   if (intervals.empty()) return std::nullopt;
+  ++stats.skips.eeeKeysWithLine;
   // Blockers: the box of the light edge, both edges and the lines' far ends.
   Box3 region;
   std::vector<Vec3> lightEnds{toVec3(l0), toVec3(l1)};
@@ -604,10 +684,15 @@ bool DiscontinuityMesher::Impl::exactlyPlanarConvex(const std::vector<ExactPoint
 }
 
 void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
+  if (!castsFor(lightId) || options.boundariesOnly) return;
   const LightFrame& light = lights[lightId];
   const int n = static_cast<int>(light.vertices.size());
   for (const ScenePolygon& polygon : frame.polygons) {
     if (light.polygonInPlane[polygon.id] || !scope.wants(polygon.objectIndex)) continue;
+    if (!analysis.casts(lightId, polygon.id)) {
+      ++stats.skips.featuresOfSilentPolygons;
+      continue;
+    }
     std::vector<ExactPoint3> face;
     for (const Vec3& v : polygon.vertices) face.push_back(toExact(v));
     if (!exactlyPlanarConvex(face)) continue;
@@ -727,6 +812,8 @@ std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int li
   std::vector<ExactSegment2> traces;
   std::set<int> edgesSeen;
   voxels = voxelsOfBox(*region);
+  // (After `voxels`: an update finds the stored lines there and drops them.)
+  if (!wantsHorizon(lightId, receiver.id)) return {};
   for (int polygonId : grid.polygonsNear(voxels)) {
     if (polygonId == receiver.id || light.polygonInPlane[polygonId]) continue;
     for (const ExactTriangle& t : triangles[polygonId]) {
@@ -826,6 +913,8 @@ std::optional<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLine(
 void DiscontinuityMesher::Impl::addHorizonEvents(int lightId) {
   std::vector<int> voxels;
   for (const ScenePolygon& receiver : frame.polygons)
+    if (horizonRegion(lightId, receiver) && !wantsHorizon(lightId, receiver.id)) ++stats.skips.horizonSearchesSkipped;
+  for (const ScenePolygon& receiver : frame.polygons)
     for (DiscontinuitySurface& line : horizonLines(lightId, receiver, voxels))
       registerSurface(std::move(line), voxels, std::nullopt);
 }
@@ -835,6 +924,11 @@ void DiscontinuityMesher::Impl::addLightPlaneTraces(int lightId) {
   const ExactAffine& f = light.chart.plane();
   for (const ScenePolygon& receiver : frame.polygons) {
     if (!scope.wants(receiver.objectIndex)) continue;
+    const ReceiverLighting lighting = analysis.lighting(lightId, receiver.id);
+    if (lighting == ReceiverLighting::NotAsked || !analysis.seenByAnyLight(receiver.id)) {
+      ++stats.skips.lightPlaneTracesSkipped;  // (counts every such receiver, cut by the plane or not)
+      continue;
+    }
     const std::size_t n = receiver.vertices.size();
     std::vector<ExactPoint3> crossings;
     bool above = false, below = false;
@@ -878,6 +972,10 @@ void DiscontinuityMesher::Impl::addContactEdges() {
     receivers = grid.polygonsNear(voxels);
   }
   for (int receiverId : receivers) {
+    if (!analysis.receiverAsked(receiverId) || !analysis.seenByAnyLight(receiverId)) {
+      ++stats.skips.contactReceiversSkipped;  // zero on both sides of any contact
+      continue;
+    }
     const ScenePolygon& receiver = frame.polygons[receiverId];
     const auto& receiverTriangles = triangles[receiver.id];
     if (receiverTriangles.empty()) continue;
@@ -972,6 +1070,10 @@ void DiscontinuityMesher::Impl::build() {
   insertPending();
   countSurfaces();
   stats.secondsInsert = secondsSince(insertStart);
+  for (int l = 0; l < static_cast<int>(lights.size()); ++l) stats.skips.lightsNotAsked += castsFor(l) ? 0 : 1;
+  stats.intersectionListBytes = 0;
+  for (const DiscontinuitySurface& s : surfaces) stats.intersectionListBytes += s.intersections.capacity() * sizeof(SurfaceIntersection);
+  stats.voxelSurfaceListBytes = grid.surfaceListBytes();
   checkpoint(1.0);
   building = false;
 }
@@ -982,7 +1084,16 @@ DiscontinuityMesher::~DiscontinuityMesher() = default;
 void DiscontinuityMesher::build() { impl_->build(); }
 UpdateReport DiscontinuityMesher::update(const FrameGeometry& next) {
   const auto start = std::chrono::steady_clock::now();
-  UpdateReport report = impl_->update(next);
+  bool moved = next.polygons.size() != impl_->frame.polygons.size();
+  for (std::size_t i = 0; !moved && i < next.polygons.size(); ++i)
+    moved = next.polygons[i].vertices != impl_->frame.polygons[i].vertices;
+  UpdateReport report;
+  if (moved && !impl_->incrementalStructures) {
+    report.reason = "no incremental structures (no dynamic object, keepForEditing off): recomputed from scratch";
+  } else {
+    if (moved) impl_->analyse(next);  // the update's casts decide with the new frame's analysis
+    report = impl_->update(next);
+  }
   if (report.incremental) return report;
   // The update could not go incrementally (report.reason): from scratch.
   const Scene& scene = impl_->scene;
@@ -1007,5 +1118,6 @@ const std::vector<ReceiverMesh>& DiscontinuityMesher::meshes() const { return im
 const MesherStats& DiscontinuityMesher::stats() const { return impl_->stats; }
 const UniformGrid& DiscontinuityMesher::grid() const { return impl_->grid; }
 const SceneTopology& DiscontinuityMesher::topology() const { return impl_->topology; }
+const SceneAnalysis& DiscontinuityMesher::analysis() const { return impl_->analysis; }
 
 }  // namespace penumbra

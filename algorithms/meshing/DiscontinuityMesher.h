@@ -19,6 +19,7 @@
 #include <memory>
 #include <vector>
 
+#include "analysis/SceneAnalysis.h"
 #include "events/DiscontinuitySurface.h"
 #include "events/PencilCasting.h"
 #include "grid/UniformGrid.h"
@@ -36,11 +37,56 @@ struct MesherOptions {
   /// grid's voxel lists (a motion can uncover them). Needed by update();
   /// off saves their memory for a single static frame.
   bool keepHiddenSurfaces = true;
+  /// The incremental structures (intersection lists stored with the
+  /// surfaces, the grid's voxel surface lists, hidden surfaces, pencil
+  /// frontiers) are built only when the scene has a dynamic object or this
+  /// is set (interactive editing moves objects the file does not: the app
+  /// sets it). Without them update() recomputes a moved frame from scratch.
+  bool keepForEditing = false;
+
+  // --- Asking for less (issue 9). The default is the complete exact result. ---
+  /// Skip what the scene analysis (analysis/SceneAnalysis.h) proves empty:
+  /// unseen receivers, unoccluded receivers' shadow work, polygons that
+  /// shadow no asked-for receiver. Off casts everything; the mesh edges on
+  /// every receiver some light sees and all irradiance are the same (tested),
+  /// unseen receivers then may carry contact and light-plane edges.
+  bool sceneAnalysis = true;
+  /// Lights to compute (indices into Scene::lights); empty: all. The others
+  /// cast nothing and add nothing to the irradiance.
+  std::vector<int> lights;
+  /// Receivers to mesh and light (PolygonIds); empty: all. The others keep
+  /// their boundary only and irradiance 0 (not computed); every polygon
+  /// still occludes.
+  std::vector<int> receivers;
+  /// A quick preview: only the maximal umbra and penumbra boundaries (EV
+  /// surfaces whose plane supports both the light and the occluder), the
+  /// light-plane traces and the contacts; no non-emitter EV, EEE, face-plane
+  /// or horizon surfaces. Faces are then not complete: irradiance inside a
+  /// penumbra is that face's seed backprojection rebuilt, not exact.
+  bool boundariesOnly = false;
   /// Called now and then during a full build (and a ShadowSolution's
   /// backprojections) with the fraction done, 0 to 1. Returning false asks
   /// to stop: the computation then throws OperationCancelled
   /// (scene/SceneError.h). Empty: no reports.
   std::function<bool(double)> progress;
+};
+
+/// Work the scene analysis and the options left out, by reason (issue 9).
+/// The counts are of a full build (an update does not add to them).
+struct SkipCounts {
+  int lightsNotAsked = 0;
+  int featuresOfSilentPolygons = 0;  ///< generators on a polygon that shadows no asked-for receiver: not cast
+  int horizonSearchesSkipped = 0;    ///< (light, receiver) cut by the light: unoccluded, unseen by every light, or not asked
+  int lightPlaneTracesSkipped = 0;   ///< (light, receiver) pairs: receiver unseen by every light, or not asked
+  int contactReceiversSkipped = 0;   ///< receivers no asked-for light sees, or not asked
+  int piecesOnReceiversNotAsked = 0; ///< visible pieces dropped: their receiver is not asked for
+  int evNotExtremal = 0;             ///< boundaries only: EV surfaces not on an umbra/penumbra boundary
+  int familiesNotEnumerated = 0;     ///< boundaries only: (light, family) enumerations left out
+  // Tests the mesher always made (now counted): candidates against the exact test's survivors.
+  int nonEmitterPairsConsidered = 0; ///< (vertex, edge) candidates from the grid
+  int nonEmitterPairsWithLine = 0;   ///< of which share a line through the light (exact)
+  int eeeKeysConsidered = 0;         ///< (light edge, edge, edge) candidates
+  int eeeKeysWithLine = 0;           ///< of which a valid line meets all three over some interval (exact)
 };
 
 struct MesherStats {
@@ -49,6 +95,11 @@ struct MesherStats {
   int contactEdges = 0;
   double secondsEnumerateAndCast = 0.0;
   double secondsInsert = 0.0;
+  double secondsAnalysis = 0.0;
+  SkipCounts skips;
+  bool incrementalStructures = true;    ///< built (see MesherOptions::keepForEditing)
+  std::size_t intersectionListBytes = 0;
+  std::size_t voxelSurfaceListBytes = 0;
 };
 
 class DiscontinuityMesher {
@@ -80,6 +131,8 @@ class DiscontinuityMesher {
   const MesherStats& stats() const;
   const UniformGrid& grid() const;
   const SceneTopology& topology() const;
+  /// What the current frame calls for (the analysis of the last build or update).
+  const SceneAnalysis& analysis() const;
 
  private:
   friend class IncrementalUpdate;

@@ -91,6 +91,21 @@ struct DiscontinuityMesher::Impl {
   CastScope scope;
   bool building = false;  // inside build(): progress reports and cancellation apply
 
+  // --- Scene analysis and options asking for less (issue 9) ---------------
+  SceneAnalysis analysis;
+  bool incrementalStructures = true;  // see MesherOptions::keepForEditing
+  /// The analysis of a frame (the current one, or the next of an update) under the options.
+  void analyse(const FrameGeometry& of);
+  /// The light is asked for (MesherOptions::lights).
+  bool castsFor(int lightId) const { return analysis.lightAsked(lightId); }
+  /// A feature on these polygons lies on each: a line through it that reaches
+  /// an asked-for receiver crosses that receiver's shaft in every one of them.
+  bool silentFeature(int lightId, const std::vector<int>& polygons) const;
+  /// Horizon lines of (light, receiver) are called for (shadowed, asked, not a preview).
+  bool wantsHorizon(int lightId, int receiverId) const;
+  /// Boundaries only: the plane through the apex and segment a–b leaves the light on one side.
+  bool supportsLight(int lightId, const ExactPoint3& apex, const ExactPoint3& a, const ExactPoint3& b) const;
+
   Impl(const Scene& s, const FrameGeometry& f, MesherOptions o);
 
   // --- Scene state ---------------------------------------------------------

@@ -64,8 +64,15 @@ struct ShadowSolution::Impl {
     solved.polygonId = mesh.polygonId();
     solved.faceId = face.faceId;
     const Vec3 seed = toVec3(mesh.chart().lift(face.interiorPoint));
-    for (int l = 0; l < static_cast<int>(scene.lights.size()); ++l)
+    for (int l = 0; l < static_cast<int>(scene.lights.size()); ++l) {
+      // Unseen (proven: nothing of the light reaches the face) or not asked for: empty, zero.
+      const ReceiverLighting lighting = mesher.analysis().lighting(l, mesh.polygonId());
+      if (lighting == ReceiverLighting::NotAsked || lighting == ReceiverLighting::Unseen) {
+        solved.aspects.emplace_back().lightIndex = l;
+        continue;
+      }
       solved.aspects.push_back(reference->visibleRegion(seed, mesh.polygonId(), l));
+    }
     return solved;
   }
 

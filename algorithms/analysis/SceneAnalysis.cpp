@@ -1,0 +1,250 @@
+#include "analysis/SceneAnalysis.h"
+
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+
+#include "geometry/Kernel.h"
+#include "geometry/PlaneChart.h"
+#include "geometry/PolygonTriangulation.h"
+#include "meshing/MotionVolumeBuilder.h"
+#include "scene/PolygonPlane.h"
+
+namespace penumbra {
+
+namespace {
+
+using FilteredPoint = FilteredKernel::Point_3;
+
+FilteredPoint filtered(const Vec3& p) { return {p.x, p.y, p.z}; }
+
+struct Triangle {
+  std::array<Vec3, 3> corners;
+  Box3 box;
+};
+
+std::vector<Triangle> trianglesOf(const ScenePolygon& polygon) {
+  std::vector<Triangle> out;
+  for (const auto& t : triangulatePolygon(polygon.vertices, polygon.normal)) {
+    Triangle triangle{{polygon.vertices[t[0]], polygon.vertices[t[1]], polygon.vertices[t[2]]}, {}};
+    for (const Vec3& c : triangle.corners) triangle.box.add(c);
+    out.push_back(triangle);
+  }
+  return out;
+}
+
+/// Signs of an exact plane function at points: (any positive, any zero).
+struct Signs {
+  bool positive = false, zero = false, negative = false;
+};
+
+Signs signsOf(const ExactAffine& f, const std::vector<Vec3>& points) {
+  Signs s;
+  for (const Vec3& p : points) {
+    const CGAL::Sign sign = CGAL::sign(f(toExact(p)));
+    s.positive = s.positive || sign == CGAL::POSITIVE;
+    s.zero = s.zero || sign == CGAL::ZERO;
+    s.negative = s.negative || sign == CGAL::NEGATIVE;
+  }
+  return s;
+}
+
+Signs signsAbout(const Triangle& t, const std::vector<Vec3>& points) {
+  Signs s;
+  const FilteredPoint a = filtered(t.corners[0]), b = filtered(t.corners[1]), c = filtered(t.corners[2]);
+  for (const Vec3& p : points) {
+    const CGAL::Orientation o = CGAL::orientation(a, b, c, filtered(p));
+    s.positive = s.positive || o == CGAL::POSITIVE;
+    s.zero = s.zero || o == CGAL::COPLANAR;
+    s.negative = s.negative || o == CGAL::NEGATIVE;
+  }
+  return s;
+}
+
+/// The shaft between one receiver and one light: what can cut a segment from
+/// a point of the receiver to a point of the light.
+struct Shaft {
+  const std::vector<Vec3>& receiver;
+  const std::vector<Vec3>& light;
+  std::vector<Vec3> points;  // both
+  Box3 box;
+  MotionVolume hull;
+  double margin;
+  /// The receiver's plane when every receiver vertex lies exactly on it.
+  const ExactAffine* receiverPlane = nullptr;
+
+  Shaft(const std::vector<Vec3>& r, const std::vector<Vec3>& l, double margin_, const ExactAffine* exactPlane)
+      : receiver(r), light(l), margin(margin_), receiverPlane(exactPlane) {
+    points = receiver;
+    points.insert(points.end(), light.begin(), light.end());
+    for (const Vec3& p : points) box.add(p);
+    hull = convexHullVolume(points);
+  }
+
+  /// False only when the triangle provably meets no open segment receiver–light
+  /// (the triangle wholly behind the light is the caller's test).
+  bool mayBlock(const Triangle& t) const {
+    if (!t.box.overlaps(box)) return false;
+    const Signs r = signsAbout(t, receiver), l = signsAbout(t, light);
+    const bool oneSide = !((r.positive || l.positive) && (r.negative || l.negative));
+    // Weakly on one side: a segment meets the plane inside only when both ends lie on it.
+    if (oneSide && !(r.zero && l.zero)) return false;
+    // Wholly on or behind an exactly planar receiver: a segment from it to a
+    // light point in front stays strictly in front (points behind give nothing).
+    if (receiverPlane && !signsOf(*receiverPlane, {t.corners.begin(), t.corners.end()}).positive) return false;
+    return mayIntersect(hull, t.box, margin);
+  }
+};
+
+}  // namespace
+
+const char* toString(ReceiverLighting lighting) {
+  switch (lighting) {
+    case ReceiverLighting::NotAsked: return "not asked";
+    case ReceiverLighting::Unseen: return "unseen";
+    case ReceiverLighting::Unoccluded: return "unoccluded";
+    case ReceiverLighting::Shadowed: return "shadowed";
+  }
+  return "?";
+}
+
+SceneAnalysis::SceneAnalysis(const Scene& scene, const FrameGeometry& frame, const SceneAnalysisRequest& request) {
+  const auto start = std::chrono::steady_clock::now();
+  analysed_ = true;
+  const int lightCount = static_cast<int>(scene.lights.size());
+  const int polygonCount = static_cast<int>(frame.polygons.size());
+  lightAsked_.assign(lightCount, request.lights.empty());
+  for (int l : request.lights)
+    if (l >= 0 && l < lightCount) lightAsked_[l] = 1;
+  receiverAsked_.assign(polygonCount, request.receivers.empty());
+  for (int r : request.receivers)
+    if (r >= 0 && r < polygonCount) receiverAsked_[r] = 1;
+  silentTested_ = request.silentOccluders;
+  lighting_.assign(lightCount, std::vector<ReceiverLighting>(polygonCount, ReceiverLighting::NotAsked));
+  casts_.assign(lightCount, std::vector<char>(polygonCount, silentTested_ ? 0 : 1));
+  counts_.assign(lightCount, {});
+
+  std::vector<std::vector<Triangle>> triangles(polygonCount);
+  std::vector<ExactAffine> receiverPlanes;
+  for (const ScenePolygon& polygon : frame.polygons) {
+    triangles[polygon.id] = trianglesOf(polygon);
+    receiverPlanes.push_back(PlaneChart(polygon.normal, polygon.centroid).plane());
+  }
+  const double margin = 1e-7 * scene.size;
+  for (int l = 0; l < lightCount; ++l) {
+    if (!lightAsked_[l]) continue;
+    const std::vector<Vec3>& light = scene.lights[l].polygon;
+    const PolygonPlane plane = polygonPlane(light);
+    const ExactAffine lightPlane = PlaneChart(plane.normal, plane.centroid).plane();
+    LightAnalysisCounts& counts = counts_[l];
+    std::vector<char> behind(polygonCount, 0);
+    for (const ScenePolygon& polygon : frame.polygons) {
+      behind[polygon.id] = !signsOf(lightPlane, polygon.vertices).positive;
+      counts.polygonsBehindLight += behind[polygon.id];
+    }
+    for (const ScenePolygon& receiver : frame.polygons) {
+      if (!receiverAsked_[receiver.id]) continue;
+      ReceiverLighting& status = lighting_[l][receiver.id];
+      bool lightBehindReceiver = !signsOf(receiverPlanes[receiver.id], light).positive;
+      for (const Triangle& t : triangles[receiver.id])
+        lightBehindReceiver = lightBehindReceiver && !signsAbout(t, light).positive;
+      if (behind[receiver.id] || lightBehindReceiver) {
+        status = ReceiverLighting::Unseen;
+        ++counts.unseenReceivers;
+        continue;
+      }
+      status = ReceiverLighting::Unoccluded;
+      const Signs onPlane = signsOf(receiverPlanes[receiver.id], receiver.vertices);
+      const bool exactlyPlanar = !onPlane.positive && !onPlane.negative;
+      const Shaft shaft(receiver.vertices, light, margin, exactlyPlanar ? &receiverPlanes[receiver.id] : nullptr);
+      for (const ScenePolygon& occluder : frame.polygons) {
+        if (occluder.id == receiver.id || behind[occluder.id]) continue;
+        if (status == ReceiverLighting::Shadowed && casts_[l][occluder.id]) continue;  // nothing new to learn
+        if (!occluder.bounds.overlaps(shaft.box)) continue;
+        const bool blocks = std::any_of(triangles[occluder.id].begin(), triangles[occluder.id].end(),
+                                        [&](const Triangle& t) { return shaft.mayBlock(t); });
+        if (!blocks) continue;
+        status = ReceiverLighting::Shadowed;
+        casts_[l][occluder.id] = 1;
+      }
+      ++(status == ReceiverLighting::Shadowed ? counts.shadowedReceivers : counts.unoccludedReceivers);
+    }
+    for (int p = 0; p < polygonCount; ++p) {
+      if (behind[p]) continue;
+      ++(casts_[l][p] ? counts.castingPolygons : counts.silentPolygons);
+    }
+  }
+  seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+SceneAnalysis SceneAnalysis::withoutSkips(const Scene& scene, const FrameGeometry& frame,
+                                          const SceneAnalysisRequest& request) {
+  SceneAnalysis a;
+  a.analysed_ = true;
+  const int lightCount = static_cast<int>(scene.lights.size());
+  const int polygonCount = static_cast<int>(frame.polygons.size());
+  a.lightAsked_.assign(lightCount, request.lights.empty());
+  for (int l : request.lights)
+    if (l >= 0 && l < lightCount) a.lightAsked_[l] = 1;
+  a.receiverAsked_.assign(polygonCount, request.receivers.empty());
+  for (int r : request.receivers)
+    if (r >= 0 && r < polygonCount) a.receiverAsked_[r] = 1;
+  a.lighting_.assign(lightCount, std::vector<ReceiverLighting>(polygonCount, ReceiverLighting::NotAsked));
+  a.casts_.assign(lightCount, std::vector<char>(polygonCount, 1));
+  a.counts_.assign(lightCount, {});
+  for (int l = 0; l < lightCount; ++l)
+    for (int r = 0; r < polygonCount; ++r)
+      if (a.lightAsked_[l] && a.receiverAsked_[r]) {
+        a.lighting_[l][r] = ReceiverLighting::Shadowed;
+        ++a.counts_[l].shadowedReceivers;
+      }
+  for (int l = 0; l < lightCount; ++l) a.counts_[l].castingPolygons = a.lightAsked_[l] ? polygonCount : 0;
+  return a;
+}
+
+bool SceneAnalysis::lightAsked(int light) const { return !analysed_ || lightAsked_.at(light); }
+
+bool SceneAnalysis::receiverAsked(int polygonId) const { return !analysed_ || receiverAsked_.at(polygonId); }
+
+ReceiverLighting SceneAnalysis::lighting(int light, int polygonId) const {
+  return analysed_ ? lighting_.at(light).at(polygonId) : ReceiverLighting::Shadowed;
+}
+
+bool SceneAnalysis::seenByAnyLight(int polygonId) const {
+  if (!analysed_) return true;
+  for (const auto& perLight : lighting_) {
+    const ReceiverLighting s = perLight.at(polygonId);
+    if (s == ReceiverLighting::Unoccluded || s == ReceiverLighting::Shadowed) return true;
+  }
+  return false;
+}
+
+bool SceneAnalysis::casts(int light, int polygonId) const {
+  return !analysed_ || (lightAsked_.at(light) && casts_.at(light).at(polygonId));
+}
+
+int SceneAnalysis::receiversAsked() const {
+  return static_cast<int>(std::count(receiverAsked_.begin(), receiverAsked_.end(), 1));
+}
+
+std::string SceneAnalysis::summary() const {
+  std::ostringstream out;
+  if (!analysed_) return "scene analysis off: every light, every receiver, every polygon casting\n";
+  out << "receivers asked: " << receiversAsked() << " of " << receiverAsked_.size() << "\n";
+  for (int l = 0; l < lightCount(); ++l) {
+    out << "light " << l << ": ";
+    if (!lightAsked_[l]) {
+      out << "not asked (not computed)\n";
+      continue;
+    }
+    const LightAnalysisCounts& c = counts_[l];
+    out << c.unseenReceivers << " receivers unseen (zero, no surfaces), " << c.unoccludedReceivers
+        << " unoccluded (analytic value, no shadow work), " << c.shadowedReceivers << " shadowed; "
+        << c.polygonsBehindLight << " polygons behind the light, ";
+    if (silentTested_) out << c.silentPolygons << " shadow no asked-for receiver (cast nothing)\n";
+    else out << "every polygon casts (receivers may move: incremental structures kept)\n";
+  }
+  return out.str();
+}
+
+}  // namespace penumbra
