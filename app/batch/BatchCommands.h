@@ -23,6 +23,11 @@ struct RunOptions {
   std::string mode = "incremental";
   double tolerance = 0.01;  ///< refinement, relative to the frame's maximum; 0: none
   int grid = 15;            ///< voxels per axis of the regular grid
+  // Asking for less (issue 9); the defaults give the complete exact result.
+  std::vector<int> lights;     ///< light indices; empty: all
+  std::vector<int> receivers;  ///< PolygonIds; empty: all
+  bool boundariesOnly = false; ///< preview: maximal umbra/penumbra boundaries only
+  bool noSceneAnalysis = false; ///< cast everything (same result, slower; for comparisons)
 };
 
 struct SensorGridOptions {

@@ -32,13 +32,19 @@ struct BatchPipeline::Impl {
   }
 };
 
-BatchPipeline::BatchPipeline(const std::string& scenePath, int gridResolution, double tolerance)
+BatchPipeline::BatchPipeline(const std::string& scenePath, int gridResolution, double tolerance,
+                             const std::string& lights, const std::string& receivers, bool boundariesOnly,
+                             bool sceneAnalysis)
     : impl_(std::make_unique<Impl>()) {
   Impl& p = *impl_;
   p.scenePath = scenePath;
   p.source->SetFileName(scenePath.c_str());
   p.index->SetInputConnection(p.source->GetOutputPort(0));
   p.index->SetGridResolution(gridResolution, gridResolution, gridResolution);
+  p.index->SetLightSubset(lights.c_str());
+  p.index->SetReceiverSubset(receivers.c_str());
+  p.index->SetBoundariesOnly(boundariesOnly);
+  p.index->SetSceneAnalysis(sceneAnalysis);
   p.meshUpdate->SetInputConnection(p.index->GetOutputPort(0));
   p.meshUpdate->GenerateMeshOff();  // the irradiance filter lights the mesh
   p.irradiance->SetInputConnection(p.meshUpdate->GetOutputPort(0));

@@ -16,7 +16,9 @@ namespace penumbra::batch {
 
 class BatchPipeline {
  public:
-  BatchPipeline(const std::string& scenePath, int gridResolution, double tolerance);
+  /// `lights`, `receivers`: comma-separated subsets ("" for all); see vtkPenumbraSurfaceIndex.
+  BatchPipeline(const std::string& scenePath, int gridResolution, double tolerance, const std::string& lights = "",
+                const std::string& receivers = "", bool boundariesOnly = false, bool sceneAnalysis = true);
   ~BatchPipeline();
 
   /// The mesh and backprojections of frame k (from scratch when asked, else

@@ -103,6 +103,54 @@ nlohmann::ordered_json updateJson(const UpdateReport& u) {
   return j;
 }
 
+std::string joined(const std::vector<int>& list) {
+  std::string text;
+  for (int v : list) text += (text.empty() ? "" : ",") + std::to_string(v);
+  return text;
+}
+
+/// The scene analysis of the frame and what the mesher skipped by it (issue 9).
+nlohmann::ordered_json analysisJson(const DiscontinuityMesher& mesher, const RunOptions& options) {
+  const SceneAnalysis& a = mesher.analysis();
+  const MesherStats& m = mesher.stats();
+  nlohmann::ordered_json j;
+  j["enabled"] = !options.noSceneAnalysis;
+  j["boundaries_only"] = options.boundariesOnly;
+  j["lights_asked"] = options.lights;
+  j["receivers_asked"] = a.receiversAsked();
+  j["incremental_structures"] = m.incrementalStructures;
+  j["silent_occluders_tested"] = a.silentOccludersTested();
+  j["seconds"] = a.seconds();
+  nlohmann::ordered_json lights = nlohmann::ordered_json::array();
+  for (int l = 0; l < a.lightCount(); ++l) {
+    const LightAnalysisCounts& c = a.counts(l);
+    lights.push_back({{"light", l},
+                      {"asked", a.lightAsked(l)},
+                      {"receivers_unseen", c.unseenReceivers},
+                      {"receivers_unoccluded", c.unoccludedReceivers},
+                      {"receivers_shadowed", c.shadowedReceivers},
+                      {"polygons_behind_light", c.polygonsBehindLight},
+                      {"polygons_casting", c.castingPolygons},
+                      {"polygons_silent", c.silentPolygons}});
+  }
+  j["per_light"] = std::move(lights);
+  const SkipCounts& s = m.skips;
+  j["skipped"] = {{"lights_not_asked", s.lightsNotAsked},
+                  {"features_of_silent_polygons", s.featuresOfSilentPolygons},
+                  {"horizon_searches", s.horizonSearchesSkipped},
+                  {"light_plane_traces", s.lightPlaneTracesSkipped},
+                  {"contact_receivers", s.contactReceiversSkipped},
+                  {"pieces_on_receivers_not_asked", s.piecesOnReceiversNotAsked},
+                  {"ev_not_extremal", s.evNotExtremal}};
+  j["exact_tests"] = {{"non_emitter_pairs_considered", s.nonEmitterPairsConsidered},
+                      {"non_emitter_pairs_with_line", s.nonEmitterPairsWithLine},
+                      {"eee_keys_considered", s.eeeKeysConsidered},
+                      {"eee_keys_with_line", s.eeeKeysWithLine}};
+  j["intersection_list_bytes"] = m.intersectionListBytes;
+  j["voxel_surface_list_bytes"] = m.voxelSurfaceListBytes;
+  return j;
+}
+
 }  // namespace
 
 int runRun(const RunOptions& options) {
@@ -139,7 +187,16 @@ int runRun(const RunOptions& options) {
   stats["scene"] = scene.filePath;
   stats["requested_mode"] = options.mode;
   stats["frames"] = nlohmann::ordered_json::array();
-  BatchPipeline pipeline(options.scene, options.grid, options.tolerance);
+  for (int l : options.lights)
+    if (l < 0 || l >= static_cast<int>(scene.lights.size()))
+      throw InputError("--lights: " + std::to_string(l) + " is not a light index (the scene has " +
+                       std::to_string(scene.lights.size()) + ")");
+  for (int r : options.receivers)
+    if (r < 0 || r >= scene.polygonCount())
+      throw InputError("--receivers: " + std::to_string(r) + " is not a PolygonId (the scene has " +
+                       std::to_string(scene.polygonCount()) + " polygons)");
+  BatchPipeline pipeline(options.scene, options.grid, options.tolerance, joined(options.lights),
+                         joined(options.receivers), options.boundariesOnly, !options.noSceneAnalysis);
   vtkPenumbraShadowState* state = pipeline.state();
   for (int k = first; k <= last; ++k) {
     const auto start = std::chrono::steady_clock::now();
@@ -209,6 +266,7 @@ int runRun(const RunOptions& options) {
                        {"non_finite_triangles", r.nonFiniteTriangles}};
     f["non_finite_vertices"] = r.nonFiniteVertices;
     if (wentIncremental) f["update"] = updateJson(update);
+    f["scene_analysis"] = analysisJson(mesher, options);  // skip counts: of the last full build
     f["grid_resolution"] = {options.grid, options.grid, options.grid};
     f["tolerance"] = options.tolerance;
     f["peak_rss_bytes"] = peakResidentBytes();

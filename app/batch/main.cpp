@@ -65,6 +65,22 @@ int main(int argc, char** argv) {
   runCommand->add_option("--grid", run.grid, "Voxels per axis of the regular grid")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  runCommand->add_option("--lights", run.lights,
+                         "Only these lights (indices, comma-separated; default: all): the others cast "
+                         "nothing and add nothing to the irradiance")
+      ->delimiter(',');
+  runCommand->add_option("--receivers", run.receivers,
+                         "Only these receivers (PolygonIds, comma-separated; default: all): mesh and "
+                         "irradiance on them as in the complete result; the others keep their boundary "
+                         "and irradiance 0 (not computed); every polygon still occludes")
+      ->delimiter(',');
+  runCommand->add_flag("--boundaries-only", run.boundariesOnly,
+                       "Quick preview: only the maximal umbra/penumbra boundaries (extremal EV surfaces), "
+                       "light-plane traces and contacts; no non-emitter EV, EEE or horizon events, so "
+                       "irradiance inside penumbrae is not exact (default: the complete mesh)");
+  runCommand->add_flag("--no-scene-analysis", run.noSceneAnalysis,
+                       "Cast everything, even what the scene analysis proves empty (same result, "
+                       "slower; for comparisons)");
 
   SensorGridOptions grid;
   CLI::App* gridCommand = app.add_subcommand(

@@ -12,6 +12,10 @@
 #include <limits>
 #include <functional>
 #include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "meshing/Refinement.h"
 #include "meshing/ShadowSolution.h"
@@ -19,6 +23,25 @@
 #include "scene/Scene.h"
 
 vtkStandardNewMacro(vtkPenumbraShadowState);
+
+namespace
+{
+std::string OptionsKey(const penumbra::MesherOptions& o)
+{
+  std::ostringstream key;
+  key << o.sceneAnalysis << o.boundariesOnly << o.keepForEditing << " lights";
+  for (int l : o.lights)
+  {
+    key << ' ' << l;
+  }
+  key << " receivers";
+  for (int r : o.receivers)
+  {
+    key << ' ' << r;
+  }
+  return key.str();
+}
+}
 vtkInformationKeyMacro(vtkPenumbraShadowState, SHADOW_STATE, ObjectBase);
 
 struct vtkPenumbraShadowState::Internals
@@ -26,6 +49,7 @@ struct vtkPenumbraShadowState::Internals
   std::shared_ptr<const penumbra::Scene> Scene; // the solution refers to it
   std::unique_ptr<penumbra::ShadowSolution> Solution;
   std::array<int, 3> SolutionGrid{ 0, 0, 0 };
+  std::string SolutionOptions; // the options of the solution, as OptionsKey() writes them
   penumbra::UpdateReport LastReport;
   // Lit triangles per refinement tolerance, each following the solution:
   // after an incremental update only the polygons it changed are lit again.
@@ -48,7 +72,58 @@ vtkPenumbraShadowState::vtkPenumbraShadowState()
   this->Internal->LastReport.reason = "no solution yet";
 }
 
-vtkPenumbraShadowState::~vtkPenumbraShadowState() = default;
+vtkPenumbraShadowState::~vtkPenumbraShadowState()
+{
+  this->SetLightSubset(nullptr);
+  this->SetReceiverSubset(nullptr);
+}
+
+namespace
+{
+/// "0, 3,7" → {0, 3, 7}; null or empty → {} (all). Non-numbers are an error.
+std::vector<int> parseIndexList(const char* text, const char* what)
+{
+  std::vector<int> out;
+  std::string item;
+  std::istringstream in(text ? text : "");
+  while (std::getline(in, item, ','))
+  {
+    const auto first = item.find_first_not_of(" \t");
+    if (first == std::string::npos)
+    {
+      continue;
+    }
+    std::size_t used = 0;
+    int value = -1;
+    try
+    {
+      value = std::stoi(item.substr(first), &used);
+    }
+    catch (const std::exception&)
+    {
+      used = 0;
+    }
+    if (used == 0 || value < 0)
+    {
+      throw std::invalid_argument(std::string(what) + ": '" + item + "' is not an index >= 0");
+    }
+    out.push_back(value);
+  }
+  return out;
+}
+}
+
+penumbra::MesherOptions vtkPenumbraShadowState::RequestedOptions() const
+{
+  penumbra::MesherOptions options;
+  options.gridResolution = { this->GridResolution[0], this->GridResolution[1], this->GridResolution[2] };
+  options.sceneAnalysis = this->SceneAnalysis;
+  options.boundariesOnly = this->BoundariesOnly;
+  options.keepForEditing = this->KeepIncrementalStructures;
+  options.lights = parseIndexList(this->LightSubset, "LightSubset");
+  options.receivers = parseIndexList(this->ReceiverSubset, "ReceiverSubset");
+  return options;
+}
 
 vtkPenumbraShadowState* vtkPenumbraShadowState::GetFromData(vtkDataObject* data)
 {
@@ -120,7 +195,9 @@ vtkPenumbraShadowState::AdvanceKind vtkPenumbraShadowState::Advance(
   const penumbra::FrameGeometry& next = *handle.GetFrameGeometry();
 
   const bool sameScene = in.Solution && in.Scene == handle.GetScene();
-  const bool sameGrid = in.SolutionGrid == grid;
+  const penumbra::MesherOptions requested = this->RequestedOptions();
+  const std::string optionsKey = OptionsKey(requested);
+  const bool sameGrid = in.SolutionGrid == grid && in.SolutionOptions == optionsKey;
   if (sameScene && sameGrid)
   {
     if (in.Solution->frame().frame == next.frame)
@@ -147,11 +224,10 @@ vtkPenumbraShadowState::AdvanceKind vtkPenumbraShadowState::Advance(
 
   std::string reason = !in.Solution ? "first frame"
     : !sameScene                    ? "another scene"
-                                    : "grid resolution changed";
+                                    : "grid resolution or meshing options changed";
   this->Reset();
   const auto start = std::chrono::steady_clock::now();
-  penumbra::MesherOptions options;
-  options.gridResolution = grid;
+  penumbra::MesherOptions options = requested;
   // The solution keeps its options: route them through the state, which
   // forgets the caller's callback when this call ends.
   in.Progress = std::move(progress);
@@ -172,6 +248,7 @@ vtkPenumbraShadowState::AdvanceKind vtkPenumbraShadowState::Advance(
     throw;
   }
   in.SolutionGrid = grid;
+  in.SolutionOptions = optionsKey;
   in.LastReport = penumbra::UpdateReport{};
   in.LastReport.incremental = false;
   in.LastReport.reason = "full build: " + reason;
@@ -224,6 +301,7 @@ void vtkPenumbraShadowState::Reset()
   this->Internal->Solution.reset();
   this->Internal->Scene.reset();
   this->Internal->SolutionGrid = { 0, 0, 0 };
+  this->Internal->SolutionOptions.clear();
 }
 
 const penumbra::ShadowSolution* vtkPenumbraShadowState::GetSolution() const

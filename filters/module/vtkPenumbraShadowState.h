@@ -44,6 +44,7 @@
 #include <string> // For the last update's reason
 namespace penumbra
 {
+struct MesherOptions;
 struct RefinedLighting;
 struct RefinementOptions;
 class ShadowSolution;
@@ -96,6 +97,31 @@ public:
    */
   vtkSetVector3Macro(GridResolution, int);
   vtkGetVector3Macro(GridResolution, int);
+  ///@}
+
+  ///@{
+  /**
+   * Asking for less (issue 9; the defaults give the complete exact result).
+   * SceneAnalysis (default on): skip the work the scene analysis proves empty
+   * (same result; off only to compare). BoundariesOnly (default off): a quick
+   * preview with the maximal umbra/penumbra boundaries only, not exact inside
+   * penumbrae. KeepIncrementalStructures (default off): build intersection
+   * and voxel surface lists even when no object is dynamic (interactive
+   * editing; the app sets it). LightSubset / ReceiverSubset (default empty:
+   * all): comma-separated light indices / PolygonIds; other lights add
+   * nothing, other receivers keep their boundary and irradiance 0.
+   * A change rebuilds the solution from scratch.
+   */
+  vtkSetMacro(SceneAnalysis, bool);
+  vtkGetMacro(SceneAnalysis, bool);
+  vtkSetMacro(BoundariesOnly, bool);
+  vtkGetMacro(BoundariesOnly, bool);
+  vtkSetMacro(KeepIncrementalStructures, bool);
+  vtkGetMacro(KeepIncrementalStructures, bool);
+  vtkSetStringMacro(LightSubset);
+  vtkGetStringMacro(LightSubset);
+  vtkSetStringMacro(ReceiverSubset);
+  vtkGetStringMacro(ReceiverSubset);
   ///@}
 
   /**
@@ -179,6 +205,13 @@ public:
    * How many polygons the last Lighting() at this tolerance lit again.
    */
   int GetLastLightingRelit(double tolerance) const;
+
+  /**
+   * The mesher's options from the settings above (grid, scene analysis,
+   * subsets, preview, kept structures); throws std::invalid_argument for a
+   * subset that is not a list of indices.
+   */
+  penumbra::MesherOptions RequestedOptions() const;
 #endif
 
 protected:
@@ -186,6 +219,11 @@ protected:
   ~vtkPenumbraShadowState() override;
 
   int GridResolution[3];
+  bool SceneAnalysis = true;
+  bool BoundariesOnly = false;
+  bool KeepIncrementalStructures = false;
+  char* LightSubset = nullptr;
+  char* ReceiverSubset = nullptr;
   int NumberOfFullBuilds = 0;
   int NumberOfUpdates = 0;
   int LastAdvance = NOTHING;

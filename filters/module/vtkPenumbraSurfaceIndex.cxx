@@ -30,6 +30,8 @@ vtkPenumbraSurfaceIndex::vtkPenumbraSurfaceIndex()
 vtkPenumbraSurfaceIndex::~vtkPenumbraSurfaceIndex()
 {
   this->ShadowState->Delete();
+  this->SetLightSubset(nullptr);
+  this->SetReceiverSubset(nullptr);
 }
 
 vtkPenumbraShadowState* vtkPenumbraSurfaceIndex::GetShadowState()
@@ -88,6 +90,11 @@ int vtkPenumbraSurfaceIndex::RequestData(
   }
 
   this->ShadowState->SetGridResolution(this->GridResolution);
+  this->ShadowState->SetSceneAnalysis(this->SceneAnalysis);
+  this->ShadowState->SetBoundariesOnly(this->BoundariesOnly);
+  this->ShadowState->SetKeepIncrementalStructures(this->KeepIncrementalStructures);
+  this->ShadowState->SetLightSubset(this->LightSubset);
+  this->ShadowState->SetReceiverSubset(this->ReceiverSubset);
   this->UpdateProgress(0.05);
   if (this->GetAbortExecute())
   {

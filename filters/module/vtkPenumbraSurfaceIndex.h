@@ -58,6 +58,31 @@ public:
   vtkGetVector3Macro(GridResolution, int);
   ///@}
 
+  ///@{
+  /**
+   * Asking for less (issue 9; the defaults give the complete exact result).
+   * SceneAnalysis (default on): skip the work the scene analysis proves empty
+   * (same result; off only to compare). BoundariesOnly (default off): a quick
+   * preview with the maximal umbra/penumbra boundaries only, not exact inside
+   * penumbrae. KeepIncrementalStructures (default off): build intersection
+   * and voxel surface lists even when no object is dynamic (interactive
+   * editing; the app sets it). LightSubset / ReceiverSubset (default empty:
+   * all): comma-separated light indices / PolygonIds; other lights add
+   * nothing, other receivers keep their boundary and irradiance 0.
+   * Passed to the shadow state; a change rebuilds the solution from scratch.
+   */
+  vtkSetMacro(SceneAnalysis, bool);
+  vtkGetMacro(SceneAnalysis, bool);
+  vtkSetMacro(BoundariesOnly, bool);
+  vtkGetMacro(BoundariesOnly, bool);
+  vtkSetMacro(KeepIncrementalStructures, bool);
+  vtkGetMacro(KeepIncrementalStructures, bool);
+  vtkSetStringMacro(LightSubset);
+  vtkGetStringMacro(LightSubset);
+  vtkSetStringMacro(ReceiverSubset);
+  vtkGetStringMacro(ReceiverSubset);
+  ///@}
+
   /**
    * The shadow state this filter owns and advances (never nullptr).
    */
@@ -82,6 +107,11 @@ protected:
     vtkInformationVector* outputVector) override;
 
   int GridResolution[3];
+  bool SceneAnalysis = true;
+  bool BoundariesOnly = false;
+  bool KeepIncrementalStructures = false;
+  char* LightSubset = nullptr;
+  char* ReceiverSubset = nullptr;
   vtkPenumbraShadowState* ShadowState;
 
 private:

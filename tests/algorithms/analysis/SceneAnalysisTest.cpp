@@ -167,13 +167,22 @@ TEST(SceneAnalysis, SkipsChangeNothingOnRandomScenes) {
   for (int k = 0; k < 4; ++k) expectSkipsChangeNothing(randomScene(random), "random scene " + std::to_string(k));
 }
 
-// The default scene: the mesh with and without skips on every polygon (the
-// meshes alone: two full casts take most of this test's ~tens of seconds).
-// The backprojections then agree by construction (same faces, same seed
-// points) except for unseen receivers, whose zero is checked against the
-// reference at their corners.
+// The default scene's frame 0, its box held still (a static frame: every skip
+// applies, silent occluders included): the mesh with and without skips on
+// every polygon. Meshes alone: two full casts take most of this test's tens
+// of seconds; the backprojections then agree by construction (same faces,
+// same seed points) except on unseen receivers, whose zero is checked
+// against the reference at their corners.
 TEST(SceneAnalysis, SkipsChangeNothingOnTheDefaultSceneMesh) {
-  const Scene scene = loadInline(std::string(PENUMBRA_SOURCE_DATA_DIR) + "/office-145.scene.json");
+  Scene scene = loadInline(std::string(PENUMBRA_SOURCE_DATA_DIR) + "/office-145.scene.json");
+  const FrameGeometry posed = scene.frame(0);
+  for (SceneObject& object : scene.objects) {
+    object.transform = RigidScaleTransform{};
+    object.dynamic = false;
+    object.poses.clear();
+  }
+  for (const ScenePolygon& polygon : posed.polygons)
+    scene.objects[polygon.objectIndex].polygons[polygon.indexInObject] = polygon.vertices;
   const FrameGeometry frame = scene.frame(0);
   DiscontinuityMesher skipping(scene, frame, withAnalysis(true));
   skipping.build();
@@ -193,6 +202,7 @@ TEST(SceneAnalysis, SkipsChangeNothingOnTheDefaultSceneMesh) {
     for (const Vec3& v : frame.polygons[r].vertices) EXPECT_EQ(reference.irradiance(v, static_cast<int>(r)), 0.0) << where;
   }
   EXPECT_GT(unseen, 0);  // the ceiling and every down-facing polygon at least
+  EXPECT_GT(skipping.stats().skips.featuresOfSilentPolygons, 0);
   EXPECT_LT(skipping.stats().surfacesCast, everything.stats().surfacesCast);
 }
 
