@@ -70,7 +70,8 @@ struct Shaft {
   Box3 box;
   MotionVolume hull;
   double margin;
-  /// The receiver's plane when every receiver vertex lies exactly on it.
+  /// The receiver's plane (its chart: the plane its horizon events and the
+  /// reference's horizon clipping use).
   const ExactAffine* receiverPlane = nullptr;
 
   Shaft(const std::vector<Vec3>& r, const std::vector<Vec3>& l, double margin_, const ExactAffine* exactPlane)
@@ -89,8 +90,9 @@ struct Shaft {
     const bool oneSide = !((r.positive || l.positive) && (r.negative || l.negative));
     // Weakly on one side: a segment meets the plane inside only when both ends lie on it.
     if (oneSide && !(r.zero && l.zero)) return false;
-    // Wholly on or behind an exactly planar receiver: a segment from it to a
-    // light point in front stays strictly in front (points behind give nothing).
+    // Wholly on or behind the receiver's plane: a segment from the receiver to
+    // a light point in front of it runs in front (points behind give nothing),
+    // and no edge of the triangle pierces the plane (no horizon event).
     if (receiverPlane && !signsOf(*receiverPlane, {t.corners.begin(), t.corners.end()}).positive) return false;
     return mayIntersect(hull, t.box, margin);
   }
@@ -154,9 +156,7 @@ SceneAnalysis::SceneAnalysis(const Scene& scene, const FrameGeometry& frame, con
         continue;
       }
       status = ReceiverLighting::Unoccluded;
-      const Signs onPlane = signsOf(receiverPlanes[receiver.id], receiver.vertices);
-      const bool exactlyPlanar = !onPlane.positive && !onPlane.negative;
-      const Shaft shaft(receiver.vertices, light, margin, exactlyPlanar ? &receiverPlanes[receiver.id] : nullptr);
+      const Shaft shaft(receiver.vertices, light, margin, &receiverPlanes[receiver.id]);
       for (const ScenePolygon& occluder : frame.polygons) {
         if (occluder.id == receiver.id || behind[occluder.id]) continue;
         if (status == ReceiverLighting::Shadowed && casts_[l][occluder.id]) continue;  // nothing new to learn

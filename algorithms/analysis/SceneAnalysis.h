@@ -14,7 +14,9 @@
 //   the receiver to the light. A triangle is cleared by one of: its box
 //   strictly apart from the box of receiver and light; all of it on or behind
 //   the light's plane; receiver and light weakly on one side of its plane (not
-//   both touching it); its box outside the convex hull of receiver and light
+//   both touching it); all of it on or behind the receiver's plane (no line
+//   from the light through it reaches the receiver's front beyond it, no edge
+//   of it pierces that plane); its box outside the convex hull of receiver and light
 //   (MotionVolumeBuilder's conservative test, widened by a margin). A triangle
 //   no test clears counts as a possible blocker.
 // - A polygon casts for a light when it is a possible blocker of some asked-for
