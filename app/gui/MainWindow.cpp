@@ -197,6 +197,7 @@ struct MainWindow::Impl {
     addClassification(pipeline.state(), result.litMesh);
     vtkSmartPointer<vtkPolyData> fans = surfaceFans(pipeline.state(), pipeline.sceneHandle(), result.surfaces);
     readSurfaceInfo(result.surfaces);
+    statusLabel->setToolTip(QString::fromStdString(result.sceneAnalysis));
     last = result;
     view->show(result, fans, frameCameraNext);
     frameCameraNext = false;
@@ -522,6 +523,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), impl_(std::make_u
   fileMenu->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
   QMenu* viewMenu = menuBar()->addMenu("&View");
   viewMenu->addAction("Reset camera", this, &MainWindow::resetCamera, QKeySequence("R"));
+  // Read-only: what the scene analysis found for this frame and what was skipped (issue 9).
+  viewMenu->addAction("Scene analysis...", this, [this]() {
+    QMessageBox::information(this, "Scene analysis", QString::fromStdString(impl_->last.sceneAnalysis));
+  });
   // The Move keys act on the object chosen in the Views dock (the first
   // dynamic object when none is): 2 cm, 5 degrees, 5 % a press.
   QMenu* moveMenu = menuBar()->addMenu("&Move");

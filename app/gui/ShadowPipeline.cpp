@@ -19,6 +19,7 @@
 #include "vtkPenumbraShadowState.h"
 #include "vtkPenumbraSurfaceIndex.h"
 
+#include "meshing/ShadowSolution.h"
 #include "scene/Scene.h"
 
 namespace penumbra::gui {
@@ -40,6 +41,21 @@ struct Stage {
   const char* name;
 };
 
+/// The scene analysis of the frame and what the last full build skipped by it.
+std::string sceneAnalysisText(const penumbra::DiscontinuityMesher& mesher) {
+  const penumbra::SkipCounts& s = mesher.stats().skips;
+  std::string text = mesher.analysis().summary();
+  text += "skipped in the last full build: " + std::to_string(s.featuresOfSilentPolygons) +
+          " generators on polygons that shadow nothing asked for, " + std::to_string(s.horizonSearchesSkipped) +
+          " horizon searches, " + std::to_string(s.lightPlaneTracesSkipped) + " light-plane traces and " +
+          std::to_string(s.contactReceiversSkipped) + " contact searches on unlit receivers\n";
+  text += "exact tests: " + std::to_string(s.nonEmitterPairsWithLine) + " of " +
+          std::to_string(s.nonEmitterPairsConsidered) + " non-emitter pairs and " + std::to_string(s.eeeKeysWithLine) +
+          " of " + std::to_string(s.eeeKeysConsidered) + " EEE candidates share a line through the light\n";
+  text += std::string("incremental structures: ") + (mesher.stats().incrementalStructures ? "kept" : "not built") + "\n";
+  return text;
+}
+
 }  // namespace
 
 struct ShadowPipeline::Impl {
@@ -57,6 +73,7 @@ struct ShadowPipeline::Impl {
   bool haveResult = false;
 
   Impl() {
+    index->SetKeepIncrementalStructures(true);  // objects are moved interactively
     index->SetInputConnection(source->GetOutputPort(0));
     update->SetInputConnection(index->GetOutputPort(0));
     irradiance->SetInputConnection(update->GetOutputPort(0));
@@ -208,6 +225,7 @@ FrameResult ShadowPipeline::compute(const std::string& fileName, int frame, cons
     result.facesModified = p.update->GetLastUpdateFacesModified();
     result.facesReevaluated = p.update->GetLastUpdateFacesReevaluated();
     result.maximumIrradiance = p.irradiance->GetMaximumIrradiance();
+    result.sceneAnalysis = sceneAnalysisText(state->GetSolution()->mesher());
     result.ok = true;
     p.haveResult = true;
   } catch (const std::exception& e) {

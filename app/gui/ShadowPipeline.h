@@ -80,6 +80,8 @@ struct FrameResult {
   int facesReevaluated = 0;
   double maximumIrradiance = 0.0;
   bool luminance = false;  ///< values are lux (Illuminance)
+  /// What the scene analysis found and the mesher skipped (read-only text, issue 9).
+  std::string sceneAnalysis;
 };
 
 class ShadowPipeline {

@@ -224,7 +224,8 @@ vtkPenumbraShadowState::AdvanceKind vtkPenumbraShadowState::Advance(
 
   std::string reason = !in.Solution ? "first frame"
     : !sameScene                    ? "another scene"
-                                    : "grid resolution or meshing options changed";
+    : in.SolutionGrid != grid       ? "grid resolution changed"
+                                    : "meshing options changed";
   this->Reset();
   const auto start = std::chrono::steady_clock::now();
   penumbra::MesherOptions options = requested;
