@@ -720,6 +720,10 @@ int MainWindow::frameCount() const { return impl_->frameCount; }
 int MainWindow::currentFrame() const { return impl_->frame; }
 QString MainWindow::sceneFile() const { return impl_->file; }
 QString MainWindow::statusText() const { return impl_->statusLabel->text(); }
+void MainWindow::setMeshingRequest(const QString& lights, const QString& receivers, bool boundariesOnly) {
+  impl_->pipeline.setMeshingRequest(lights.toStdString(), receivers.toStdString(), boundariesOnly);
+}
+
 QString MainWindow::inspectorText() const { return impl_->inspector->toPlainText(); }
 QString MainWindow::lastError() const { return impl_->lastError; }
 const CalculationGrid& MainWindow::calculationGrid() const { return impl_->grid; }

@@ -42,6 +42,9 @@ class MainWindow : public QMainWindow {
 
  public Q_SLOTS:
   void openScene(const QString& path);
+  /// Asks for less (issue 9): light and receiver subsets, the boundaries-only
+  /// preview (ShadowPipeline::setMeshingRequest). Call before openScene().
+  void setMeshingRequest(const QString& lights, const QString& receivers, bool boundariesOnly);
   void setFrame(int frame);
   void stepForward();
   void stepBack();

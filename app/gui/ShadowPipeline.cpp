@@ -137,6 +137,12 @@ vtkPenumbraSceneHandle* ShadowPipeline::sceneHandle() const {
   return impl_->haveResult ? vtkPenumbraSceneHandle::GetFromData(impl_->source->GetPolygonsOutput()) : nullptr;
 }
 
+void ShadowPipeline::setMeshingRequest(const std::string& lights, const std::string& receivers, bool boundariesOnly) {
+  impl_->index->SetLightSubset(lights.c_str());
+  impl_->index->SetReceiverSubset(receivers.c_str());
+  impl_->index->SetBoundariesOnly(boundariesOnly);
+}
+
 FrameResult ShadowPipeline::compute(const std::string& fileName, int frame, const ObjectOffsets& offsets,
                                     double refinementTolerance, bool luminance, const ProgressCallback& progress) {
   Impl& p = *impl_;
@@ -225,7 +231,8 @@ FrameResult ShadowPipeline::compute(const std::string& fileName, int frame, cons
     result.facesModified = p.update->GetLastUpdateFacesModified();
     result.facesReevaluated = p.update->GetLastUpdateFacesReevaluated();
     result.maximumIrradiance = p.irradiance->GetMaximumIrradiance();
-    result.sceneAnalysis = sceneAnalysisText(state->GetSolution()->mesher());
+    result.sceneAnalysis = (p.index->GetBoundariesOnly() ? "boundaries-only preview: not exact inside penumbrae\n" : "") +
+                           sceneAnalysisText(state->GetSolution()->mesher());
     result.ok = true;
     p.haveResult = true;
   } catch (const std::exception& e) {

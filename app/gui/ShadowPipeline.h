@@ -98,6 +98,11 @@ class ShadowPipeline {
   /// `offsets` on top of their poses, and copies its outputs. An offset
   /// change of the same file goes through the incremental path too.
   /// Never throws: failures come back in FrameResult::error.
+  /// Asks for less (issue 9; see vtkPenumbraSurfaceIndex): comma-separated
+  /// light indices and PolygonIds ("" for all), the boundaries-only preview.
+  /// Takes effect at the next compute(), which then builds from scratch.
+  void setMeshingRequest(const std::string& lights, const std::string& receivers, bool boundariesOnly);
+
   FrameResult compute(const std::string& fileName, int frame, const ObjectOffsets& offsets,
                       double refinementTolerance, bool luminance, const ProgressCallback& progress);
 

@@ -52,7 +52,15 @@ int main(int argc, char* argv[]) {
   QCommandLineOption thresholdOption("threshold", "Largest fraction of differing pixels (default 0.01).", "F", "0.01");
   QCommandLineOption layersOption("layers", "Views shown at start, comma separated (edges, surfaces, voxels, "
                                   "motion-volume, modified-regions, classification, isolux, grid).", "LIST");
-  parser.addOptions({frameOption, sizeOption, scriptOption, outputOption, baselineOption, thresholdOption, layersOption});
+  // Asking for less (issue 9); without these, the complete exact result.
+  QCommandLineOption lightsOption("lights", "Only these lights (indices, comma separated): the others cast nothing "
+                                  "and add nothing to the irradiance.", "LIST");
+  QCommandLineOption receiversOption("receivers", "Only these receivers (PolygonIds, comma separated): exact on them; "
+                                     "the others keep their boundary and show irradiance 0 (not computed).", "LIST");
+  QCommandLineOption boundariesOption("boundaries-only", "Quick preview: only the maximal umbra/penumbra boundaries "
+                                      "(no non-emitter EV, EEE or horizon events; not exact inside penumbrae).");
+  parser.addOptions({frameOption, sizeOption, scriptOption, outputOption, baselineOption, thresholdOption, layersOption,
+                     lightsOption, receiversOption, boundariesOption});
   parser.process(app);
 
   int width = 1280, height = 800;
@@ -70,6 +78,7 @@ int main(int argc, char* argv[]) {
   }
   penumbra::gui::MainWindow window;
   window.resize(width, height);
+  window.setMeshingRequest(parser.value(lightsOption), parser.value(receiversOption), parser.isSet(boundariesOption));
   for (const QString& name : parser.value(layersOption).split(',', Qt::SkipEmptyParts)) {
     const auto layer = penumbra::gui::layerFromName(name.toStdString());
     if (layer == penumbra::gui::Layer::Count) {
