@@ -92,17 +92,20 @@ MesherOptions withAnalysis(bool on) {
 
 /// Skips on against skips off: the same edges on every receiver some light
 /// sees (unseen ones: the boundary only when skipping), the same irradiance.
-void expectSkipsChangeNothing(const Scene& scene, const std::string& what) {
+MesherStats expectSkipsChangeNothing(const Scene& scene, const std::string& what) {
   const FrameGeometry frame = scene.frame(0);
   const ShadowSolution skipping(scene, frame, withAnalysis(true));
   const ShadowSolution everything(scene, frame, withAnalysis(false));
   const SceneAnalysis& analysis = skipping.mesher().analysis();
   const auto& a = skipping.mesher().meshes();
   const auto& b = everything.mesher().meshes();
-  ASSERT_EQ(a.size(), b.size());
+  if (a.size() != b.size()) {
+    ADD_FAILURE() << what << ": receiver counts differ";
+    return {};
+  }
   for (std::size_t r = 0; r < a.size(); ++r) {
     const std::string where = what + ", receiver " + std::to_string(r);
-    ASSERT_TRUE(a[r].isValid()) << where;
+    EXPECT_TRUE(a[r].isValid()) << where;
     if (analysis.seenByAnyLight(static_cast<int>(r))) {
       test::expectSameEdges(a[r], b[r], where);
     } else {
@@ -128,6 +131,7 @@ void expectSkipsChangeNothing(const Scene& scene, const std::string& what) {
         EXPECT_EQ(reference.irradiance(p, face.polygonId), 0.0) << what;
       }
   }
+  return skipping.mesher().stats();
 }
 
 TEST(SceneAnalysis, SkipsChangeNothingOnTheHandMadeScene) { expectSkipsChangeNothing(everyCase(), "every case"); }
@@ -160,6 +164,28 @@ Scene randomScene(std::mt19937& random) {
     b.object({test::horizontalRect(x, y, x + 0.3, y + 0.2, z, unit(random) < 0.5)});
   }
   return b.build();
+}
+
+// EEE with three occluder edges (type 5): three bars whose images cross, the
+// lowest turned (a static, shorter copy of IncrementalUpdateTest's scene), plus a bar
+// off to the side whose shadow falls past the floor (it casts nothing).
+TEST(SceneAnalysis, SkipsChangeNothingWithThreeOccluderEdgeEvents) {
+  SceneBuilder b;
+  b.light(test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 2.0, false), 100.0);
+  b.object({test::horizontalRect(-2, -2, 2, 2, 0.0, true)});
+  b.object(test::boxFaces({-0.7, -0.04, 1.2}, {0.7, 0.04, 1.25}));
+  b.object(test::boxFaces({-0.04, -0.7, 0.8}, {0.04, 0.7, 0.85}));
+  b.object(test::boxFaces({-0.7, -0.04, 0.4}, {0.7, 0.04, 0.45}));
+  b.object(test::boxFaces({3.0, -0.04, 1.0}, {3.5, 0.04, 1.05}));
+  Scene scene = b.build();
+  RigidScaleTransform turned;
+  turned.rotationDegrees = 35;
+  turned.translate = {0.05, 0.1, 0};
+  scene.objects[3].transform = turned;
+  scene.size = scene.computeSize();
+  const MesherStats stats = expectSkipsChangeNothing(scene, "three bars");
+  EXPECT_GT(stats.surfacesByType[static_cast<int>(EventType::EeeOccluders)], 0);
+  EXPECT_GT(stats.skips.featuresOfSilentPolygons, 0);
 }
 
 TEST(SceneAnalysis, SkipsChangeNothingOnRandomScenes) {
