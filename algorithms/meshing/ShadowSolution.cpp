@@ -174,13 +174,22 @@ struct ShadowSolution::Impl {
       return *value;
     }
     ++referenceCorners;
-    return reference->irradiance(p, face.polygonId);
+    return referenceIrradiance(p, face.polygonId);
   }
 
   double evaluate(const SolvedFace& face, const Vec3& p) const {
     if (const auto value = evaluateChecked(face, p)) return *value;
     ++referenceCorners;
-    return reference->irradiance(p, face.polygonId);
+    return referenceIrradiance(p, face.polygonId);
+  }
+
+  /// The reference at p from the lights asked for (MesherOptions::lights; all by default).
+  double referenceIrradiance(const Vec3& p, int polygonId) const {
+    if (options.lights.empty()) return reference->irradiance(p, polygonId);
+    double total = 0.0;
+    for (int l = 0; l < static_cast<int>(scene.lights.size()); ++l)
+      if (mesher.analysis().lightAsked(l)) total += reference->visibleRegion(p, polygonId, l).irradiance;
+    return total;
   }
 
   mutable int nudgedCorners = 0;
@@ -226,7 +235,7 @@ double ShadowSolution::irradiance(const Vec3& p, int polygonId) const {
   const ReceiverMesh& mesh = impl_->mesher.mesh(polygonId);
   const int faceId = mesh.locateFace(mesh.chart().toChart(p));
   const auto it = impl_->faceIndex.find({polygonId, faceId});
-  if (faceId < 0 || it == impl_->faceIndex.end()) return impl_->reference->irradiance(p, polygonId);
+  if (faceId < 0 || it == impl_->faceIndex.end()) return impl_->referenceIrradiance(p, polygonId);
   return impl_->evaluate(impl_->faces[it->second], p);
 }
 
