@@ -33,8 +33,28 @@ struct SensorGridOptions {
   std::vector<int> polygons;  ///< empty: floor and desk tops
 };
 
+struct StudyOptions {
+  std::string scene;
+  std::string out;
+  std::string frames;  ///< "A:B" inclusive; empty: the first frame and the next
+  int points = 1000;   ///< random probe points per frame
+  int boundaryPoints = -1;  ///< near discontinuity edges; < 0: as points
+  int vertexPoints = -1;    ///< mesh vertices sampled; < 0: as points
+  std::vector<double> tolerances;  ///< empty: 10 %, 3 %, 1 %, 0.3 %, 0.1 %
+  std::vector<double> spacings;    ///< uniform meshes, metres; empty: 0.4, 0.2, 0.1
+  std::vector<int> rays;           ///< per point; empty: 16, 64, 256, 1024, 4096
+  int grid = 15;
+  bool fullFirstFrameOnly = false;
+  bool uniformEveryFrame = false;
+  unsigned long long seed = 1;
+  int imagePixels = 120;
+  int imagePolygon = -1;
+  bool plots = true;
+};
+
 int runProbe(const ProbeOptions& options);
 int runRun(const RunOptions& options);
 int runSensorGrid(const SensorGridOptions& options);
+int runStudy(const StudyOptions& options);
 
 }  // namespace penumbra::batch

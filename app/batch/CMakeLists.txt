@@ -6,12 +6,16 @@ add_executable(penumbra-batch
   BatchPipeline.cpp
   ProbeCommand.cpp
   RunCommand.cpp
-  SensorGridCommand.cpp)
+  SensorGridCommand.cpp
+  StudyCommand.cpp)
 target_link_libraries(penumbra-batch PRIVATE
   Penumbra::Filters
   Penumbra::algorithms
+  penumbra_study_charts
   CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_compile_options(penumbra-batch PRIVATE ${PENUMBRA_WARNINGS})
 # Debian's VTK: modules with object factories need their auto-init.
-vtk_module_autoinit(TARGETS penumbra-batch MODULES Penumbra::Filters)
+find_package(VTK 9.1 REQUIRED COMPONENTS RenderingContextOpenGL2 RenderingFreeType RenderingOpenGL2)
+vtk_module_autoinit(TARGETS penumbra-batch MODULES Penumbra::Filters
+  VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::RenderingOpenGL2)

@@ -81,6 +81,53 @@ int main(int argc, char** argv) {
   gridCommand->add_option("--polygons", grid.polygons, "Polygon ids, comma separated")
       ->delimiter(',');
 
+  StudyOptions study;
+  CLI::App* studyCommand = app.add_subcommand(
+      "study", "What accuracy costs in time: exact mesh (incremental, full, refined), uniform meshes, "
+               "Monte Carlo and the brute-force reference on the same points; writes study.csv, "
+               "summary.json, error-vs-time plots and irradiance/error pictures");
+  studyCommand->add_option("scene", study.scene, "Scene file (*.scene.json)")->required();
+  studyCommand->add_option("--out", study.out, "Output folder")->required();
+  studyCommand->add_option("--frames", study.frames, "Frames A:B, inclusive (default: the first and the next)");
+  studyCommand->add_option("--points", study.points, "Random probe points per frame")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+  studyCommand->add_option("--boundary-points", study.boundaryPoints,
+                           "Points near discontinuity edges per frame (default: --points)")
+      ->check(CLI::Range(0, 10000000));
+  studyCommand->add_option("--vertex-points", study.vertexPoints,
+                           "Mesh vertices sampled per frame (default: --points)")
+      ->check(CLI::Range(1, 10000000));
+  studyCommand->add_option("--tolerances", study.tolerances,
+                           "Refinement tolerances, comma separated (default 0.1,0.03,0.01,0.003,0.001)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  studyCommand->add_option("--spacings", study.spacings,
+                           "Uniform mesh spacings in metres, comma separated (default 0.4,0.2,0.1)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  studyCommand->add_option("--rays", study.rays,
+                           "Monte Carlo rays per point, comma separated (default 16,64,256,1024,4096)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 100000000));
+  studyCommand->add_option("--grid", study.grid, "Voxels per axis of the regular grid")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  studyCommand->add_flag("--full-first-frame-only", study.fullFirstFrameOnly,
+                         "Build from scratch only the first frame (saves time on large scenes)");
+  studyCommand->add_flag("--uniform-every-frame", study.uniformEveryFrame,
+                         "Uniform meshes at every frame (default: the first and the last; their vertices "
+                         "take the slow reference path)");
+  studyCommand->add_option("--seed", study.seed, "Seed of the points and rays")->capture_default_str();
+  studyCommand->add_option("--image-pixels", study.imagePixels,
+                           "Pixels along the longer side of the pictures (0: none)")
+      ->check(CLI::Range(0, 2000))
+      ->capture_default_str();
+  studyCommand->add_option("--image-polygon", study.imagePolygon,
+                           "Polygon of the pictures (default: the largest facing up)")
+      ->check(CLI::NonNegativeNumber);
+  studyCommand->add_flag("!--no-plots", study.plots, "Do not draw the error-vs-time plots (they need X)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -93,6 +140,7 @@ int main(int argc, char** argv) {
     if (*probeCommand) return runProbe(probe);
     if (*runCommand) return runRun(run);
     if (*gridCommand) return runSensorGrid(grid);
+    if (*studyCommand) return runStudy(study);
     std::cerr << "error: no subcommand (see 'penumbra-batch --help')\n";
     return kExitUsage;
   } catch (const penumbra::InputError& e) {

@@ -24,6 +24,8 @@ set(CMAKE_AUTOUIC ON)
 
 add_executable(penumbra
   main.cpp
+  AccuracyPanel.cpp
+  AccuracyPanel.h
   MainWindow.cpp
   MainWindow.h
   ScriptRunner.cpp
@@ -38,6 +40,7 @@ add_executable(penumbra
 target_link_libraries(penumbra PRIVATE
   Penumbra::Filters
   Penumbra::algorithms
+  penumbra_study_charts
   Qt5::Widgets
   Qt5::Concurrent
   VTK::CommonCore
@@ -59,5 +62,6 @@ target_compile_definitions(penumbra PRIVATE QT_NO_KEYWORDS
   PENUMBRA_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/data/office-145.scene.json")
 # VTK's and Qt's macros are not -Wpedantic clean.
 target_compile_options(penumbra PRIVATE -Wall -Wextra)
+find_package(VTK 9.1 REQUIRED COMPONENTS RenderingContextOpenGL2)
 vtk_module_autoinit(TARGETS penumbra MODULES
-  VTK::InteractionStyle VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2)
+  VTK::RenderingContextOpenGL2 VTK::InteractionStyle VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2)

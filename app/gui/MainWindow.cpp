@@ -45,6 +45,7 @@
 #include <cmath>
 #include <map>
 
+#include "AccuracyPanel.h"
 #include "PenumbraMeshIO.h"
 #include "ShadowPipeline.h"
 #include "SolutionQueries.h"
@@ -96,6 +97,7 @@ struct MainWindow::Impl {
   QDoubleSpinBox* gridSpacing = nullptr;
   QLabel* gridStats = nullptr;
   QTableWidget* gridTable = nullptr;
+  AccuracyPanel* accuracy = nullptr;
 
   QString file;
   int frame = 0;
@@ -192,6 +194,7 @@ struct MainWindow::Impl {
     file = QString::fromStdString(result.fileName);
     frame = result.frame;
     frameCount = result.frameCount;
+    accuracy->setScene(file, frame);
     if (newFile) view->setSelectedObject(-1);
     if (newFile || result.dynamicObjects != dynamicObjects) fillMoveCombo(result.dynamicObjects);
     addClassification(pipeline.state(), result.litMesh);
@@ -683,6 +686,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), impl_(std::make_u
   addDockWidget(Qt::RightDockWidgetArea, inspectorDock);
   splitDockWidget(viewsDock, inspectorDock, Qt::Vertical);
   d.inspector->setMinimumWidth(260);
+
+  // --- Accuracy dock (hidden until View > Accuracy study): the study on demand.
+  d.accuracy = new AccuracyPanel;
+  d.accuracy->setObjectName("accuracy");
+  auto* accuracyDock = new QDockWidget("Accuracy study", this);
+  accuracyDock->setObjectName("accuracy-dock");
+  accuracyDock->setWidget(d.accuracy);
+  addDockWidget(Qt::BottomDockWidgetArea, accuracyDock);
+  accuracyDock->hide();
+  QAction* accuracyAction = accuracyDock->toggleViewAction();
+  accuracyAction->setText("Accuracy study");
+  viewMenu->addAction(accuracyAction);
 
   // --- Status bar.
   d.statusLabel = new QLabel("No scene");

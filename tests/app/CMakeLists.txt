@@ -139,3 +139,30 @@ target_compile_definitions(penumbra_batch_tests PRIVATE
 vtk_module_autoinit(TARGETS penumbra_batch_tests MODULES Penumbra::Filters)
 # The shared examples build a whole discontinuity mesh per frame: minutes.
 gtest_discover_tests(penumbra_batch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800)
+
+# study: the accuracy study on the tiny scene (the gtest StudyCommand reads
+# its CSV); bad input gives one line and leaves nothing; the plots under X.
+penumbra_batch_test(NAME study.bad-rays EXPECT_EXIT 2 ONE_ERROR_LINE ONLY_FILES
+  STDERR_REGEX "--rays"
+  ARGS study ${PENUMBRA_TINY_SCENE} --out out --rays 16,0)
+penumbra_batch_test(NAME study.frames-out-of-range EXPECT_EXIT nonzero ONE_ERROR_LINE ONLY_FILES
+  STDERR_REGEX "tiny-box.scene.json: frame 2 does not exist"
+  ARGS study ${PENUMBRA_TINY_SCENE} --out out --frames 0:2)
+penumbra_batch_test(NAME study.missing-scene EXPECT_EXIT nonzero ONE_ERROR_LINE ONLY_FILES
+  STDERR_REGEX "no-such.scene.json"
+  ARGS study no-such.scene.json --out out)
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  set(defs "")
+  penumbra_define(COMMAND ${XVFB_RUN} -a $<TARGET_FILE:penumbra-batch> study ${PENUMBRA_TINY_SCENE} --out out
+    --points 100 --tolerances 0.1,0.01 --spacings 0.4 --rays 16,256 --image-pixels 20)
+  penumbra_define(WORK_DIR "${CMAKE_CURRENT_BINARY_DIR}/work/study.plots")
+  penumbra_define(EXPECT_EXIT 0)
+  penumbra_define(STDOUT_REGEX "vertices +p99 +: exact incremental")
+  penumbra_define(MUST_EXIST out/study.csv out/summary.json out/accuracy-vertices-p99.png
+    out/accuracy-probe-max.png out/accuracy-boundary-p99.png out/frame_0001_methods.png)
+  add_test(NAME penumbra_batch.study.plots
+    COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/RunBatch.cmake)
+else()
+  add_test(NAME penumbra_batch.study.plots COMMAND ${CMAKE_COMMAND} -E echo "skipped: xvfb-run not found")
+endif()
