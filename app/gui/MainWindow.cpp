@@ -697,7 +697,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), impl_(std::make_u
   accuracyDock->hide();
   QAction* accuracyAction = accuracyDock->toggleViewAction();
   accuracyAction->setText("Accuracy study");
+  accuracyAction->setShortcut(QKeySequence("Ctrl+Shift+A"));
   viewMenu->addAction(accuracyAction);
+  viewMenu->addAction("Compute accuracy study", this, [accuracyDock, this]() {
+    accuracyDock->show();
+    impl_->accuracy->compute();
+  }, QKeySequence("Ctrl+Alt+A"));
+  connect(d.accuracy, &AccuracyPanel::studyFinished, this, [this](bool ok) {
+    impl_->statusLabel->setText(ok ? "Accuracy study: " + impl_->accuracy->summaryText()
+                                   : "Accuracy study did not finish");
+    Q_EMIT computationFinished(ok);
+  });
 
   // --- Status bar.
   d.statusLabel = new QLabel("No scene");
@@ -725,7 +735,7 @@ MainWindow::~MainWindow() {
   }
 }
 
-bool MainWindow::isBusy() const { return impl_->busy(); }
+bool MainWindow::isBusy() const { return impl_->busy() || impl_->accuracy->isBusy(); }
 int MainWindow::frameCount() const { return impl_->frameCount; }
 int MainWindow::currentFrame() const { return impl_->frame; }
 QString MainWindow::sceneFile() const { return impl_->file; }

@@ -42,9 +42,9 @@ struct SeriesStyle {
 const SeriesStyle kStyles[] = {
     {"exact-incremental", "exact, incremental", {0, 114, 178}, vtkPlotPoints::DIAMOND},
     {"exact-full", "exact, from scratch", {86, 180, 233}, vtkPlotPoints::DIAMOND},
-    {"refined", "exact mesh refined (10 % .. 0.1 %)", {0, 158, 115}, vtkPlotPoints::CIRCLE},
-    {"uniform", "uniform mesh (coarse .. fine)", {230, 159, 0}, vtkPlotPoints::SQUARE},
-    {"monte-carlo", "Monte Carlo (16 .. 4096 rays)", {213, 94, 0}, vtkPlotPoints::CROSS},
+    {"refined", "exact mesh, refined (per tolerance)", {0, 158, 115}, vtkPlotPoints::CIRCLE},
+    {"uniform", "uniform mesh (per spacing)", {230, 159, 0}, vtkPlotPoints::SQUARE},
+    {"monte-carlo", "Monte Carlo (per rays per point)", {213, 94, 0}, vtkPlotPoints::CROSS},
     {"reference", "brute-force exact", {204, 121, 167}, vtkPlotPoints::PLUS},
 };
 

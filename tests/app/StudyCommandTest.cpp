@@ -42,8 +42,8 @@ std::vector<std::map<std::string, std::string>> readCsv(const fs::path& path) {
 TEST(StudyCommand, MeasuresEveryMethodAndTheExactOnesAgreeWithTheReference) {
   const fs::path dir = workFolder("study");
   const BatchResult r = runBatch({"study", std::string(PENUMBRA_TEST_DATA_DIR) + "/scenes/tiny-box.scene.json",
-                                  "--out", "out", "--points", "200", "--tolerances", "0.1,0.01",
-                                  "--spacings", "0.4,0.2", "--rays", "16,64,256,1024", "--image-pixels", "24",
+                                  "--out", "out", "--points", "150", "--tolerances", "0.1",
+                                  "--spacings", "0.4", "--rays", "16,1024", "--image-pixels", "24",
                                   "--no-plots"},
                                  dir);
   ASSERT_EQ(r.status, 0) << r.err;

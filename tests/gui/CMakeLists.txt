@@ -31,6 +31,8 @@ penumbra_gui_test(views views.script)
 penumbra_gui_test(lighting lighting.script)
 penumbra_gui_test(errors errors.script)
 penumbra_gui_test(move move.script)
+# The accuracy panel: the study on the tiny scene in the worker thread.
+penumbra_gui_test(accuracy accuracy.script)
 # The default scene (data/office-145): its full build takes most of a minute.
 penumbra_gui_test(default-scene default-scene.script)
 if(XVFB_RUN)
