@@ -16,6 +16,9 @@ target_link_libraries(penumbra-batch PRIVATE
   nlohmann_json::nlohmann_json)
 target_compile_options(penumbra-batch PRIVATE ${PENUMBRA_WARNINGS})
 # Debian's VTK: modules with object factories need their auto-init.
-find_package(VTK 9.1 REQUIRED COMPONENTS RenderingContextOpenGL2 RenderingFreeType RenderingOpenGL2)
+# The study's charts render offscreen: the context, OpenGL, fonts and the
+# interactor style the context view asks for.
+find_package(VTK 9.1 REQUIRED COMPONENTS InteractionStyle RenderingContextOpenGL2 RenderingFreeType RenderingOpenGL2)
+target_link_libraries(penumbra-batch PRIVATE VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS penumbra-batch MODULES Penumbra::Filters
-  VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::RenderingOpenGL2)
+  VTK::InteractionStyle VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::RenderingOpenGL2)
