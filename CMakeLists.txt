@@ -18,6 +18,17 @@ endif()
 
 option(PENUMBRA_BUILD_TESTS "Build the test suite" ON)
 option(PENUMBRA_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(PENUMBRA_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PENUMBRA_BUILD_FUZZ "Build fuzz/: the soak runner, and the libFuzzer targets with clang" OFF)
+
+if(PENUMBRA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PENUMBRA_BUILD_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # Coverage feedback for libFuzzer in every library the fuzz targets link.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 set(PENUMBRA_WARNINGS -Wall -Wextra -Wpedantic)
 
@@ -33,4 +44,7 @@ if(PENUMBRA_BUILD_TESTS)
 endif()
 if(PENUMBRA_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(PENUMBRA_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

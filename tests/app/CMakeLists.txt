@@ -115,6 +115,9 @@ penumbra_batch_test(NAME sensor-grid.bad-polygon EXPECT_EXIT nonzero ONE_ERROR_L
   STDERR_REGEX "--polygons: 7 is not a polygon"
   ARGS sensor-grid ${PENUMBRA_MESH_SCENE} --out grid --polygons 0,7)
 
+# Malformed scenes and points files: refused, nothing written.
+include(${CMAKE_CURRENT_SOURCE_DIR}/BadInput.cmake)
+
 # penumbra_batch_tests: gtests that run penumbra-batch and read its files back
 # (VTK's XML reader, nlohmann) against the reference path.
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)

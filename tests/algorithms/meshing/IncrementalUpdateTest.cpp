@@ -9,6 +9,7 @@
 #include <random>
 
 #include "SceneBuilders.h"
+#include "SolutionChecks.h"
 #include "irradiance/ReferenceIrradiance.h"
 #include "meshing/MotionVolumeBuilder.h"
 #include "meshing/Refinement.h"
@@ -18,6 +19,7 @@ namespace penumbra {
 namespace {
 
 using test::SceneBuilder;
+using test::expectSameAsFullRecompute;
 
 /// A light over a floor with a static box and a dynamic box whose poses are
 /// the sequence to follow.
@@ -39,73 +41,6 @@ RigidScaleTransform translation(double x, double y, double z) {
   RigidScaleTransform t;
   t.translate = {x, y, z};
   return t;
-}
-
-struct EdgeKey {
-  ExactPoint2 a, b;
-  std::vector<std::pair<int, int>> kinds;  // (event type, light), sorted
-};
-
-std::vector<EdgeKey> edgeKeys(const ReceiverMesh& mesh) {
-  std::vector<EdgeKey> keys;
-  for (const MeshEdge& edge : mesh.edges()) {
-    EdgeKey key{edge.a, edge.b, {}};
-    for (const EdgeSource& s : edge.sources) key.kinds.emplace_back(static_cast<int>(s.type), s.lightId);
-    std::sort(key.kinds.begin(), key.kinds.end());
-    keys.push_back(std::move(key));
-  }
-  std::sort(keys.begin(), keys.end(), [](const EdgeKey& x, const EdgeKey& y) {
-    if (x.a != y.a) return CGAL::compare_xy(x.a, y.a) == CGAL::SMALLER;
-    if (x.b != y.b) return CGAL::compare_xy(x.b, y.b) == CGAL::SMALLER;
-    return x.kinds < y.kinds;
-  });
-  return keys;
-}
-
-double maximumIrradiance(const ShadowSolution& solution) {
-  double maximum = 0.0;
-  for (const SolvedFace& face : solution.faces())
-    for (const VisibleRegion& aspect : face.aspects) maximum = std::max(maximum, aspect.irradiance);
-  return maximum;
-}
-
-/// The incremental solution equals the one built from scratch for its frame.
-void expectSameAsFullRecompute(const Scene& scene, const ShadowSolution& incremental, const std::string& what) {
-  const ShadowSolution full(scene, incremental.frame());
-  const double tolerance = 1e-9 * std::max(1.0, maximumIrradiance(full));
-  const auto& meshesA = incremental.mesher().meshes();
-  const auto& meshesB = full.mesher().meshes();
-  ASSERT_EQ(meshesA.size(), meshesB.size());
-  for (std::size_t r = 0; r < meshesA.size(); ++r) {
-    ASSERT_TRUE(meshesA[r].isValid()) << what << ": receiver " << r;
-    const std::vector<EdgeKey> a = edgeKeys(meshesA[r]), b = edgeKeys(meshesB[r]);
-    ASSERT_EQ(a.size(), b.size()) << what << ": edge count on receiver " << r;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      ASSERT_TRUE(a[i].a == b[i].a && a[i].b == b[i].b) << what << ": edge " << i << " of receiver " << r;
-      ASSERT_EQ(a[i].kinds, b[i].kinds) << what << ": event types of edge " << i << " of receiver " << r;
-    }
-    ASSERT_EQ(meshesA[r].faceCount(), meshesB[r].faceCount()) << what << ": receiver " << r;
-  }
-  // Every face's stored backprojection against the full one, inside and at its corners.
-  std::map<std::pair<int, int>, const SolvedFace*> fullFaces;
-  for (const SolvedFace& f : full.faces()) fullFaces[{f.polygonId, f.faceId}] = &f;
-  std::map<std::pair<int, int>, const SolvedFace*> incrementalFaces;
-  for (const SolvedFace& f : incremental.faces()) incrementalFaces[{f.polygonId, f.faceId}] = &f;
-  ASSERT_EQ(incrementalFaces.size(), fullFaces.size()) << what;
-  for (std::size_t r = 0; r < meshesA.size(); ++r) {
-    for (const MeshFace& face : meshesA[r].faces()) {
-      const auto it = incrementalFaces.find({static_cast<int>(r), face.faceId});
-      ASSERT_NE(it, incrementalFaces.end()) << what << ": face without backprojection on receiver " << r;
-      const int fullId = meshesB[r].locateFace(face.interiorPoint);
-      ASSERT_GE(fullId, 0) << what;
-      const SolvedFace& other = *fullFaces.at({static_cast<int>(r), fullId});
-      std::vector<Vec3> points{toVec3(meshesA[r].chart().lift(face.interiorPoint))};
-      for (const ExactPoint2& corner : face.boundary.front()) points.push_back(toVec3(meshesA[r].chart().lift(corner)));
-      for (const Vec3& p : points)
-        ASSERT_NEAR(incremental.faceIrradiance(*it->second, p), full.faceIrradiance(other, p), tolerance)
-            << what << ": receiver " << r << " face " << face.faceId;
-    }
-  }
 }
 
 void expectReportSound(const UpdateReport& report, const std::string& what) {

@@ -1,0 +1,240 @@
+#!/usr/bin/env python3
+"""Writes the hard-case scenes of data/hard/ (issue 8, item 1).
+
+Every scene is small: one square light 1 m wide at z = 1 facing down over a
+4 m floor at z = 0, plus the occluders of the case. Coordinates are computed
+here in doubles and written with 17 significant digits, so the files are the
+exact inputs the tests see. Run from anywhere: python3 data/hard/make_scenes.py
+"""
+
+import json
+import math
+import os
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def rect(x0, y0, x1, y1, z, up):
+    if up:
+        return [[x0, y0, z], [x1, y0, z], [x1, y1, z], [x0, y1, z]]
+    return [[x0, y0, z], [x0, y1, z], [x1, y1, z], [x1, y0, z]]
+
+
+def box(lo, hi):
+    (ax, ay, az), (bx, by, bz) = lo, hi
+    return [
+        rect(ax, ay, bx, by, bz, True),
+        rect(ax, ay, bx, by, az, False),
+        [[ax, ay, az], [bx, ay, az], [bx, ay, bz], [ax, ay, bz]],
+        [[bx, by, az], [ax, by, az], [ax, by, bz], [bx, by, bz]],
+        [[ax, by, az], [ax, ay, az], [ax, ay, bz], [ax, by, bz]],
+        [[bx, ay, az], [bx, by, az], [bx, by, bz], [bx, ay, bz]],
+    ]
+
+
+def rotated_z(polygons, radians, centre):
+    c, s = math.cos(radians), math.sin(radians)
+    cx, cy = centre
+    return [[[cx + c * (x - cx) - s * (y - cy), cy + s * (x - cx) + c * (y - cy), z] for x, y, z in p]
+            for p in polygons]
+
+
+def mapped(polygons, f):
+    return [[f(v) for v in p] for p in polygons]
+
+
+LIGHT = rect(-0.5, -0.5, 0.5, 0.5, 1.0, False)
+FLOOR = rect(-2, -2, 2, 2, 0.0, True)
+
+
+def scene(name, description, objects, light=None, radiance=100.0):
+    return {
+        "format": "penumbra-scene/1",
+        "name": name,
+        "description": description,
+        "lights": [{"name": "panel", "polygon": light or LIGHT, "radiance": radiance}],
+        "objects": [{"name": n, **o} if isinstance(o, dict) else {"name": n, "polygons": o}
+                    for n, o in objects],
+    }
+
+
+def translation(x, y, z):
+    return {"translate": [x, y, z]}
+
+
+def scaled_scene(s, factor, offset=(0.0, 0.0, 0.0)):
+    """The scene with every coordinate multiplied by `factor`, then moved by `offset`."""
+    f = lambda v: [v[0] * factor + offset[0], v[1] * factor + offset[1], v[2] * factor + offset[2]]
+    s = json.loads(json.dumps(s))
+    for light in s["lights"]:
+        light["polygon"] = [f(v) for v in light["polygon"]]
+    for o in s["objects"]:
+        o["polygons"] = mapped(o["polygons"], f)
+    return s
+
+
+# The base of the size and translation cases: two boxes with overlapping
+# shadows (EEE with a light edge), one resting on the floor (contact).
+BASE = [
+    ("floor", [FLOOR]),
+    ("high-box", box((-0.35, -0.25, 0.55), (0.05, 0.15, 0.65))),
+    ("low-box", box((-0.1, -0.05, 0.0), (0.3, 0.35, 0.38))),
+]
+
+SCENES = {}
+
+SCENES["two-boxes"] = scene(
+    "two-boxes", "The base of the size and translation cases at 1 m: two boxes with overlapping "
+    "shadows, the low one resting on the floor.", BASE)
+
+SCENES["collinear-light-edge"] = scene(
+    "collinear-light-edge",
+    "An occluder quad whose top edge lies on the line of the light's edge y = -0.5, z = 1 "
+    "(x 0.5..0.9, touching the light's corner), sloping down and out to z = 0.6, plus a vertical "
+    "fin in the plane x = 0.5 of another light edge.",
+    [("floor", [FLOOR]),
+     ("sloped-quad", [[[0.5, -0.5, 1.0], [0.9, -0.5, 1.0], [0.9, -0.9, 0.6], [0.5, -0.9, 0.6]]]),
+     ("fin", [[[0.5, -0.2, 0.7], [0.5, 0.3, 0.7], [0.5, 0.3, 0.95], [0.5, -0.2, 0.95]]])])
+
+SCENES["vertex-in-light-plane"] = scene(
+    "vertex-in-light-plane",
+    "A pyramid whose apex (0.8, 0.1, 1) lies exactly in the light's plane beside the light; "
+    "its base square is at z = 0.5.",
+    [("floor", [FLOOR]),
+     ("pyramid", [
+         [[0.5, -0.2, 0.5], [0.5, 0.4, 0.5], [1.1, 0.4, 0.5], [1.1, -0.2, 0.5]],
+         [[0.5, -0.2, 0.5], [1.1, -0.2, 0.5], [0.8, 0.1, 1.0]],
+         [[1.1, -0.2, 0.5], [1.1, 0.4, 0.5], [0.8, 0.1, 1.0]],
+         [[1.1, 0.4, 0.5], [0.5, 0.4, 0.5], [0.8, 0.1, 1.0]],
+         [[0.5, 0.4, 0.5], [0.5, -0.2, 0.5], [0.8, 0.1, 1.0]]])])
+
+SCENES["face-coplanar-with-light"] = scene(
+    "face-coplanar-with-light",
+    "A box reaching up to the light's plane z = 1, its top face overlapping the light's strip "
+    "x 0.3..0.5, and a loose square in the light's plane overlapping x -0.7..-0.3 (contract: a "
+    "polygon lying in a light's plane does not occlude that light; the box's sides do).",
+    [("floor", [FLOOR]),
+     ("box-to-ceiling", box((0.3, -0.3, 0.7), (0.9, 0.3, 1.0))),
+     ("square-in-light-plane", [rect(-0.7, -0.2, -0.3, 0.2, 1.0, False)])])
+
+SCENES["shared-edge-and-vertex"] = scene(
+    "shared-edge-and-vertex",
+    "Three boxes at z 0.4..0.5: the first two share a whole edge (x = 0, y -0.3..0), the third "
+    "touches the second at one vertex only (0.3, 0.3, 0.5).",
+    [("floor", [FLOOR]),
+     ("box-a", box((-0.3, -0.3, 0.4), (0.0, 0.0, 0.5))),
+     ("box-b", box((0.0, -0.3, 0.5), (0.3, 0.3, 0.6))),
+     ("box-c", box((0.3, 0.3, 0.3), (0.5, 0.5, 0.5)))])
+
+SCENES["contact-on-receiver"] = scene(
+    "contact-on-receiver",
+    "A box resting on the floor (its bottom face in the floor's plane) and a thin slab leaning "
+    "with one edge on the floor: contact edges (D0).",
+    [("floor", [FLOOR]),
+     ("resting-box", box((-0.3, -0.2, 0.0), (0.1, 0.2, 0.3))),
+     ("leaning-slab", [[[0.4, -0.3, 0.0], [0.8, -0.3, 0.0], [0.8, 0.3, 0.4], [0.4, 0.3, 0.4]]])])
+
+SCENES["interpenetrating"] = scene(
+    "interpenetrating",
+    "Two boxes whose volumes overlap (their faces cross each other), one of them also sunk 5 cm "
+    "into the floor.",
+    [("floor", [FLOOR]),
+     ("box-a", box((-0.3, -0.3, 0.3), (0.1, 0.1, 0.6))),
+     ("box-b", rotated_z(box((-0.05, -0.1, -0.05), (0.35, 0.25, 0.45)), 0.3, (0.15, 0.07)))])
+
+SCENES["dynamic-through-static"] = scene(
+    "dynamic-through-static",
+    "A dynamic box passes through a static box over four frames: approaching, half inside, "
+    "through the middle, out the other side.",
+    [("floor", [FLOOR]),
+     ("static-box", box((-0.15, -0.15, 0.3), (0.15, 0.15, 0.5))),
+     ("moving-box", {"polygons": box((-0.6, -0.1, 0.35), (-0.45, 0.05, 0.45)), "dynamic": True,
+                     "poses": [translation(0, 0, 0), translation(0.3, 0, 0), translation(0.55, 0.02, 0),
+                               translation(0.9, 0.0, 0.01)]})])
+
+SCENES["sliver-polygons"] = scene(
+    "sliver-polygons",
+    "Occluders of aspect ratio 1e4: a 1 m x 0.1 mm strip at z = 0.5 and a needle triangle "
+    "0.5 m long and 50 µm wide, turned about z.",
+    [("floor", [FLOOR]),
+     ("strip", [rect(-0.5, 0.1, 0.5, 0.1001, 0.5, True)]),
+     ("needle", rotated_z([[[-0.25, -0.2, 0.6], [0.25, -0.2, 0.6], [0.25, -0.19995, 0.6]]], 0.4,
+                          (0.0, -0.2)))])
+
+SCENES["nearly-parallel-edges"] = scene(
+    "nearly-parallel-edges",
+    "Two thin bars at different heights turned about z by 0.3 rad and by 0.3 + 1e-7 rad: their "
+    "long edges are parallel to within 1e-7 rad, so the EEE quadrics they make with the light's "
+    "edges are nearly degenerate.",
+    [("floor", [FLOOR]),
+     ("upper-bar", rotated_z(box((-0.4, -0.05, 0.6), (0.4, 0.0, 0.62)), 0.3, (0.0, 0.0))),
+     ("lower-bar", rotated_z(box((-0.4, 0.02, 0.35), (0.4, 0.07, 0.37)), 0.3 + 1e-7, (0.0, 0.0)))])
+
+SCENES["four-events-one-point"] = scene(
+    "four-events-one-point",
+    "Two squares at z = 0.5 touching at one corner (0, 0, 0.5), a checkerboard: four occluder edges "
+    "meet there, so for each light vertex four EV surfaces (and the EV surfaces of every light edge "
+    "with that vertex) pass through one line, and four or more critical lines cross at one point of "
+    "the floor.",
+    [("floor", [FLOOR]),
+     ("square-sw", [rect(-0.2, -0.2, 0.0, 0.0, 0.5, True)]),
+     ("square-ne", [rect(0.0, 0.0, 0.2, 0.2, 0.5, True)])])
+
+SCENES["receiver-perpendicular-to-light"] = scene(
+    "receiver-perpendicular-to-light",
+    "A vertical wall in the plane x = 0.5 of a light edge, facing -x (the light is in front of it "
+    "and its edge x = 0.5 lies in the wall's plane), and a second wall at x = -1.2 facing +x, with a "
+    "box between.",
+    [("floor", [FLOOR]),
+     ("wall-in-light-edge-plane", [[[0.5, 1.0, 0.0], [0.5, -1.0, 0.0], [0.5, -1.0, 1.2], [0.5, 1.0, 1.2]]]),
+     ("far-wall", [[[-1.2, -1.0, 0.0], [-1.2, 1.0, 0.0], [-1.2, 1.0, 1.2], [-1.2, -1.0, 1.2]]]),
+     ("box", box((-0.5, -0.2, 0.4), (-0.2, 0.2, 0.6)))])
+
+SCENES["light-below-horizon"] = scene(
+    "light-below-horizon",
+    "A tilted receiver whose plane cuts the light in two (part of the light below its horizon), "
+    "turned about z so its horizon line is parallel to no light edge, with a box above it.",
+    [("floor", [FLOOR]),
+     ("tilted-panel", rotated_z([[[-0.6, -0.8, 0.2], [0.6, -0.8, 0.2], [0.6, 0.3, 1.3], [-0.6, 0.3, 1.3]]],
+                                0.35, (0.0, -0.25))),
+     ("box", box((-0.15, -0.55, 0.55), (0.15, -0.35, 0.65)))])
+
+SCENES["room-1mm"] = scaled_scene(scene(
+    "room-1mm", "The two-box base scene scaled by 1e-3: a 4 mm floor, a 1 mm light.", BASE), 1e-3)
+
+SCENES["room-1km"] = scaled_scene(scene(
+    "room-1km", "The two-box base scene scaled by 1e3: a 4 km floor, a 1 km light.", BASE), 1e3)
+
+SCENES["translated-1e6"] = scaled_scene(scene(
+    "translated-1e6", "The two-box base scene moved by (1e6, -1e6, 1e6) m.", BASE), 1.0,
+    (1e6, -1e6, 1e6))
+
+
+def stack():
+    boxes = []
+    z = 0.0
+    for i in range(5):
+        h = 0.08
+        half = 0.22 - 0.03 * i
+        polys = box((-half, -half, z), (half, half, z + h))
+        boxes.append(("box-%d" % i, rotated_z(polys, 0.25 * i, (0.0, 0.0))))
+        z += h
+    return boxes
+
+
+SCENES["box-stack"] = scene(
+    "box-stack",
+    "Five boxes stacked on the floor, each resting on the one below, each smaller and turned "
+    "0.25 rad further about z: contacts between boxes and deep EEE interplay of their edges.",
+    [("floor", [FLOOR])] + stack())
+
+
+def main():
+    for name, s in SCENES.items():
+        path = os.path.join(HERE, name + ".scene.json")
+        with open(path, "w") as out:
+            out.write(json.dumps(s, indent=1) + "\n")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,21 @@
+# Robustness tools (issue 8), outside the default build and CI:
+#   penumbra-soak            long random-motion run, any compiler (tools/soak.sh)
+#   penumbra_fuzz_scene_loader, penumbra_fuzz_geometry
+#                            libFuzzer targets, clang only (tools/fuzz.sh)
+add_executable(penumbra-soak SoakRunner.cpp)
+target_link_libraries(penumbra-soak PRIVATE Penumbra::algorithms)
+target_compile_options(penumbra-soak PRIVATE ${PENUMBRA_WARNINGS})
+
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(STATUS "fuzz/: the libFuzzer targets need clang (configure with CXX=clang++); soak runner only")
+  return()
+endif()
+
+foreach(target scene_loader geometry)
+  add_executable(penumbra_fuzz_${target} Fuzz_${target}.cpp)
+  target_link_libraries(penumbra_fuzz_${target} PRIVATE Penumbra::algorithms)
+  target_compile_options(penumbra_fuzz_${target} PRIVATE ${PENUMBRA_WARNINGS})
+  target_link_options(penumbra_fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(penumbra_fuzz_${target} PRIVATE
+    PENUMBRA_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endforeach()
