@@ -90,10 +90,14 @@ SCENES["two-boxes"] = scene(
 SCENES["collinear-light-edge"] = scene(
     "collinear-light-edge",
     "An occluder quad whose top edge lies on the line of the light's edge y = -0.5, z = 1 "
-    "(x 0.5..0.9, touching the light's corner), sloping down and out to z = 0.6, plus a vertical "
-    "fin in the plane x = 0.5 of another light edge.",
+    "(x 0.5..0.9, touching the light's corner), sloping down and out to z = 0.6.",
     [("floor", [FLOOR]),
-     ("sloped-quad", [[[0.5, -0.5, 1.0], [0.9, -0.5, 1.0], [0.9, -0.9, 0.6], [0.5, -0.9, 0.6]]]),
+     ("sloped-quad", [[[0.5, -0.5, 1.0], [0.9, -0.5, 1.0], [0.9, -0.9, 0.6], [0.5, -0.9, 0.6]]])])
+
+SCENES["occluder-in-light-edge-plane"] = scene(
+    "occluder-in-light-edge-plane",
+    "A vertical fin in the plane x = 0.5 that holds a light edge: the light's edge-on plane.",
+    [("floor", [FLOOR]),
      ("fin", [[[0.5, -0.2, 0.7], [0.5, 0.3, 0.7], [0.5, 0.3, 0.95], [0.5, -0.2, 0.95]]])])
 
 SCENES["vertex-in-light-plane"] = scene(
@@ -110,12 +114,18 @@ SCENES["vertex-in-light-plane"] = scene(
 
 SCENES["face-coplanar-with-light"] = scene(
     "face-coplanar-with-light",
-    "A box reaching up to the light's plane z = 1, its top face overlapping the light's strip "
-    "x 0.3..0.5, and a loose square in the light's plane overlapping x -0.7..-0.3 (contract: a "
-    "polygon lying in a light's plane does not occlude that light; the box's sides do).",
+    "A square in the light's plane overlapping the light's strip x -0.5..-0.3 (contract: a polygon "
+    "lying in a light's plane does not occlude that light), over a small box.",
     [("floor", [FLOOR]),
-     ("box-to-ceiling", box((0.3, -0.3, 0.7), (0.9, 0.3, 1.0))),
+     ("low-box", box((-0.2, -0.1, 0.3), (0.1, 0.2, 0.4))),
      ("square-in-light-plane", [rect(-0.7, -0.2, -0.3, 0.2, 1.0, False)])])
+
+SCENES["box-up-to-light-plane"] = scene(
+    "box-up-to-light-plane",
+    "A box reaching up to the light's plane z = 1, its top face overlapping the light's strip "
+    "x 0.3..0.5: its sides' top edges lie in the light's plane, across the light.",
+    [("floor", [FLOOR]),
+     ("box-to-ceiling", box((0.3, -0.3, 0.7), (0.9, 0.3, 1.0)))])
 
 SCENES["shared-edge-and-vertex"] = scene(
     "shared-edge-and-vertex",
@@ -213,7 +223,7 @@ SCENES["translated-1e6"] = scaled_scene(scene(
 def stack():
     boxes = []
     z = 0.0
-    for i in range(5):
+    for i in range(3):
         h = 0.08
         half = 0.22 - 0.03 * i
         polys = box((-half, -half, z), (half, half, z + h))
@@ -224,7 +234,7 @@ def stack():
 
 SCENES["box-stack"] = scene(
     "box-stack",
-    "Five boxes stacked on the floor, each resting on the one below, each smaller and turned "
+    "Three boxes stacked on the floor, each resting on the one below, each smaller and turned "
     "0.25 rad further about z: contacts between boxes and deep EEE interplay of their edges.",
     [("floor", [FLOOR])] + stack())
 

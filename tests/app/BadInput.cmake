@@ -35,7 +35,7 @@ penumbra_bad_input(malformed-json run "malformed JSON.*line 2, column 15")
 penumbra_bad_input(number-overflow sensor-grid "malformed JSON.*'1e999'.*not finite")
 penumbra_bad_input(top-level-array probe "the scene must be a JSON object")
 penumbra_bad_input(wrong-format run "unsupported format 'penumbra-scene/2'")
-penumbra_bad_input(no-lights sensor-grid "no 'lights'")
+penumbra_bad_input(no-lights sensor-grid "the scene has no 'lights'")
 penumbra_bad_input(empty-objects probe "'objects' is empty")
 penumbra_batch_test(NAME bad-input.missing-scene.run EXPECT_EXIT nonzero ONE_ERROR_LINE ONLY_FILES
   STDERR_REGEX "error: [^\n]*/bad/absent\\.scene\\.json: scene file not found"
@@ -79,8 +79,14 @@ function(penumbra_bad_points name reason)
 endfunction()
 penumbra_bad_points(bad-header "bad header 'x,y,z,polygon'")
 penumbra_bad_points(nan-row2 "row 2: y 'nan' is not")
-penumbra_bad_points(polygon-out-of-range-row1 "row 1: polygon_id '7'")
+penumbra_bad_points(polygon-out-of-range-row1 "row 1: polygon_id 7 is out of range")
 penumbra_bad_points(off-polygon-row2 "row 2: ")
 penumbra_bad_points(columns-row3 "row 3: expected 4 columns")
 penumbra_bad_points(empty "empty file")
 penumbra_bad_points(absent "points file not found")
+
+# Into an existing folder (the working folder itself): the staging folder made
+# inside it is gone after the refusal.
+penumbra_batch_test(NAME bad-input.into-existing-folder.run EXPECT_EXIT nonzero ONE_ERROR_LINE ONLY_FILES
+  STDERR_REGEX "error: [^\n]*/bad/non-planar\\.scene\\.json: ${box1}not planar"
+  ARGS run ${PENUMBRA_BAD}/non-planar.scene.json --out .)

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <tuple>
 #include <cmath>
 #include <map>
 #include <string>
@@ -92,14 +94,12 @@ inline void expectValidMeshes(const ShadowSolution& solution, const std::string&
   for (std::size_t r = 0; r < meshes.size(); ++r) EXPECT_TRUE(meshes[r].isValid()) << what << ": receiver " << r;
 }
 
-/// The contact (D0) edges of `mesh` as world segments: there irradiance
-/// jumps, and a corner's value is the limit from inside its face, not the
-/// value at the point.
-inline std::vector<std::pair<Vec3, Vec3>> contactSegments(const ReceiverMesh& mesh) {
+/// The edges of `mesh` made by surfaces of `type`, as world segments.
+inline std::vector<std::pair<Vec3, Vec3>> segmentsOfType(const ReceiverMesh& mesh, EventType type) {
   std::vector<std::pair<Vec3, Vec3>> segments;
   for (const MeshEdge& edge : mesh.edges())
     for (const EdgeSource& s : edge.sources)
-      if (s.type == EventType::Contact) {
+      if (s.type == type) {
         segments.emplace_back(toVec3(mesh.chart().lift(edge.a)), toVec3(mesh.chart().lift(edge.b)));
         break;
       }
@@ -115,52 +115,89 @@ inline bool onSegment(const std::vector<std::pair<Vec3, Vec3>>& segments, const 
   return false;
 }
 
+/// Tolerances of the comparison with the reference, relative to the frame's maximum.
+struct ReferenceTolerances {
+  /// Corners and face interior points in general.
+  double general = 1e-9;
+  /// Corners on EEE edges: those edges are chords of a conic (vertices exactly
+  /// on it, chords within 1e-6 of the scene size, EeeOptions::chordTolerance),
+  /// so a corner where a chord meets another edge can lie that far on the
+  /// wrong side of the true event, where the face's aspect is a hair off.
+  double onEeeChord = 1e-6;
+};
+
 struct ReferenceComparison {
-  int corners = 0;          ///< lit-triangle corners compared with the reference at the point
-  int contactCorners = 0;   ///< corners on contact edges (compared through their faces instead)
+  int corners = 0;          ///< distinct mesh vertices (per polygon) compared with the reference
+  int eeeCorners = 0;       ///< of them on EEE chords (looser tolerance)
+  int contactCorners = 0;   ///< on contact edges: one-sided limits, compared through their faces instead
   int faces = 0;            ///< faces compared at their interior point
-  double maximum = 0.0;     ///< the frame's maximum irradiance (of the reference at the corners)
+  int failures = 0;
+  double maximum = 0.0;     ///< the frame's maximum irradiance
+  double worstDeviation = 0.0;  ///< largest |mesh − reference| / maximum away from EEE chords
+  double worstOnEee = 0.0;      ///< the same on EEE chords
 };
 
 /// Every lit-triangle corner finite and equal to the reference irradiance at
-/// the point to `relativeTolerance` of the frame's maximum; corners on contact
-/// edges, whose value is a one-sided limit, are checked through their face:
-/// every face's backprojection at its interior point against the reference.
+/// the point (to the tolerances, relative to the frame's maximum); corners on
+/// contact edges, whose value is a one-sided limit, are checked through their
+/// face: every face's backprojection at its interior point against the
+/// reference. A failure names the event types of the edges through the point.
 inline ReferenceComparison expectIrradianceMatchesReference(const Scene& scene, const ShadowSolution& solution,
-                                                            double relativeTolerance, const std::string& what) {
+                                                            const ReferenceTolerances& tolerances,
+                                                            const std::string& what) {
   ReferenceComparison c;
   const ReferenceIrradiance reference(scene, solution.frame());
   const auto& meshes = solution.mesher().meshes();
-  const std::vector<LitTriangle> triangles = solution.litTriangles();
-  std::vector<std::vector<std::pair<Vec3, Vec3>>> contacts;
-  for (const ReceiverMesh& mesh : meshes) contacts.push_back(contactSegments(mesh));
-  struct Corner {
-    Vec3 p;
-    int polygonId;
-    double value;
-  };
-  std::vector<Corner> corners;
-  for (const LitTriangle& t : triangles)
+  std::vector<std::array<std::vector<std::pair<Vec3, Vec3>>, 7>> byType(meshes.size());
+  for (std::size_t r = 0; r < meshes.size(); ++r)
+    for (int t = 0; t < 7; ++t) byType[r][t] = segmentsOfType(meshes[r], static_cast<EventType>(t));
+  const double slack = 1e-12 * scene.size;
+  // The values each distinct corner takes in the faces around it.
+  std::map<std::tuple<int, double, double, double>, std::vector<double>> corners;
+  for (const LitTriangle& t : solution.litTriangles())
     for (int k = 0; k < 3; ++k) {
       EXPECT_TRUE(std::isfinite(t.irradiance[k])) << what << ": polygon " << t.polygonId << " at " << t.corners[k];
-      if (onSegment(contacts[static_cast<std::size_t>(t.polygonId)], t.corners[k], 1e-12 * scene.size)) {
-        ++c.contactCorners;
-        continue;
-      }
-      corners.push_back({t.corners[k], t.polygonId, t.irradiance[k]});
+      corners[{t.polygonId, t.corners[k].x, t.corners[k].y, t.corners[k].z}].push_back(t.irradiance[k]);
     }
-  std::vector<double> exact;
-  exact.reserve(corners.size());
-  for (const Corner& corner : corners) {
-    exact.push_back(reference.irradiance(corner.p, corner.polygonId));
-    c.maximum = std::max(c.maximum, exact.back());
+  struct Compared {
+    int polygonId;
+    Vec3 p;
+    std::vector<double> values;
+    double exact;
+    bool onEee;
+  };
+  std::vector<Compared> compared;
+  for (const auto& [key, values] : corners) {
+    const auto& [polygonId, x, y, z] = key;
+    const Vec3 p{x, y, z};
+    const auto& segments = byType[static_cast<std::size_t>(polygonId)];
+    if (onSegment(segments[static_cast<int>(EventType::Contact)], p, slack)) {
+      ++c.contactCorners;
+      continue;
+    }
+    const bool onEee = onSegment(segments[static_cast<int>(EventType::EeeLightEdge)], p, slack) ||
+                       onSegment(segments[static_cast<int>(EventType::EeeOccluders)], p, slack);
+    compared.push_back({polygonId, p, values, reference.irradiance(p, polygonId), onEee});
+    c.maximum = std::max(c.maximum, compared.back().exact);
   }
   c.maximum = std::max(c.maximum, maximumIrradiance(solution));
-  const double tolerance = relativeTolerance * c.maximum;
-  for (std::size_t i = 0; i < corners.size(); ++i) {
+  for (const Compared& k : compared) {
     ++c.corners;
-    EXPECT_NEAR(corners[i].value, exact[i], tolerance)
-        << what << ": polygon " << corners[i].polygonId << " at " << corners[i].p;
+    c.eeeCorners += k.onEee;
+    const double tolerance = (k.onEee ? tolerances.onEeeChord : tolerances.general) * c.maximum;
+    for (double value : k.values) {
+      const double deviation = std::fabs(value - k.exact) / c.maximum;
+      (k.onEee ? c.worstOnEee : c.worstDeviation) = std::max(k.onEee ? c.worstOnEee : c.worstDeviation, deviation);
+      if (std::fabs(value - k.exact) <= tolerance) continue;
+      ++c.failures;
+      std::string through;
+      for (int t = 0; t < 7; ++t)
+        if (onSegment(byType[static_cast<std::size_t>(k.polygonId)][t], k.p, slack))
+          through += " " + std::to_string(t);
+      ADD_FAILURE() << what << ": polygon " << k.polygonId << " at " << k.p << ": mesh " << value << ", reference "
+                    << k.exact << " (" << deviation << " of the maximum); edge types through the point:" << through;
+      break;
+    }
   }
   std::map<std::pair<int, int>, const SolvedFace*> solved;
   for (const SolvedFace& f : solution.faces()) solved[{f.polygonId, f.faceId}] = &f;
@@ -173,7 +210,9 @@ inline ReferenceComparison expectIrradianceMatchesReference(const Scene& scene, 
       const double value = solution.faceIrradiance(*it->second, p);
       ++c.faces;
       EXPECT_TRUE(std::isfinite(value)) << what << ": receiver " << r << " face " << face.faceId;
-      EXPECT_NEAR(value, reference.irradiance(p, static_cast<int>(r)), tolerance)
+      const double exactValue = reference.irradiance(p, static_cast<int>(r));
+      c.worstDeviation = std::max(c.worstDeviation, std::fabs(value - exactValue) / c.maximum);
+      EXPECT_NEAR(value, exactValue, tolerances.general * c.maximum)
           << what << ": receiver " << r << " face " << face.faceId << " at " << p;
     }
   return c;

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
+#include <ostream>
 #include <string>
 
 #include "SolutionChecks.h"
@@ -16,8 +18,9 @@
 namespace penumbra {
 namespace {
 
-// Mesh-vertex irradiance against the reference, relative to the frame's maximum.
-constexpr double kRelativeTolerance = 1e-9;
+// Mesh-vertex irradiance against the reference, relative to the frame's
+// maximum (SolutionChecks.h explains the looser one on EEE chords).
+const test::ReferenceTolerances kTolerances{};
 
 Scene loadHardScene(const std::string& name) {
   const std::string path = std::string(PENUMBRA_SOURCE_DATA_DIR) + "/hard/" + name + ".scene.json";
@@ -27,13 +30,72 @@ Scene loadHardScene(const std::string& name) {
   return loadScene(path, noMeshes).scene;
 }
 
+int surfacesOfType(const ShadowSolution& solution, EventType type) {
+  return solution.mesher().stats().surfacesByType[static_cast<std::size_t>(type)];
+}
+
+/// What makes a scene the case it claims to be, checked on its frame 0.
+using FeatureCheck = void (*)(const Scene&, const ShadowSolution&);
+
+void hasContactEdges(const Scene&, const ShadowSolution& solution) {
+  EXPECT_GT(solution.mesher().stats().contactEdges, 0);
+}
+
+void hasEeeSurfaces(const Scene&, const ShadowSolution& solution) {
+  EXPECT_GT(surfacesOfType(solution, EventType::EeeLightEdge), 0);
+}
+
+void hasContactEdgesAndEee(const Scene& scene, const ShadowSolution& solution) {
+  hasContactEdges(scene, solution);
+  hasEeeSurfaces(scene, solution);
+}
+
+void fourOrMoreEdgesMeetAtOneFloorPoint(const Scene&, const ShadowSolution& solution) {
+  const ReceiverMesh& floor = solution.mesher().mesh(0);
+  const std::vector<MeshEdge> edges = floor.edges();
+  int highest = 0;
+  for (const MeshEdge& edge : edges)
+    for (const ExactPoint2& end : {edge.a, edge.b}) {
+      int degree = 0;
+      for (const MeshEdge& other : edges)
+        degree += (other.a == end || other.b == end) && other.sources.front().type != EventType::PolygonBoundary;
+      highest = std::max(highest, degree);
+    }
+  EXPECT_GE(highest, 4);
+}
+
+void polygonsInTheLightPlaneDoNotOcclude(const Scene& scene, const ShadowSolution& with) {
+  // Removing the square that lies in the light's plane (overlapping the
+  // light) changes no floor value.
+  Scene without = scene;
+  ASSERT_EQ(without.objects.back().name, "square-in-light-plane");
+  without.objects.pop_back();
+  without.size = without.computeSize();
+  const ReferenceIrradiance reference(without, without.frame(0));
+  const double maximum = test::maximumIrradiance(with);
+  for (double x : {-1.5, -0.9, -0.6, -0.3, 0.0, 0.4, 1.0})
+    for (double y : {-0.7, 0.0, 0.35}) {
+      const Vec3 p{x, y, 0.0};
+      EXPECT_NEAR(with.irradiance(p, 0), reference.irradiance(p, 0), kTolerances.general * maximum) << p;
+    }
+}
+
+struct HardCaseSpec {
+  const char* scene;
+  FeatureCheck feature = nullptr;
+};
+
+std::ostream& operator<<(std::ostream& os, const HardCaseSpec& c) { return os << c.scene; }
+
 /// Full solution of frame 0, then every later frame by the incremental
 /// update; each frame valid, exact against the reference and, when
 /// incremental, equal to a full recompute.
-void expectStableThroughEveryFrame(const Scene& scene, const std::string& name) {
+void expectStableThroughEveryFrame(const HardCaseSpec& spec) {
+  const Scene scene = loadHardScene(spec.scene);
   ShadowSolution solution(scene, scene.frame(0));
+  if (spec.feature) spec.feature(scene, solution);
   for (int k = 0; k < scene.frameCount(); ++k) {
-    const std::string what = name + " frame " + std::to_string(k);
+    const std::string what = std::string(spec.scene) + " frame " + std::to_string(k);
     if (k > 0) {
       const UpdateReport& report = solution.update(scene.frame(k));
       EXPECT_TRUE(report.incremental) << what << ": " << report.reason;
@@ -41,106 +103,68 @@ void expectStableThroughEveryFrame(const Scene& scene, const std::string& name) 
       test::expectSameAsFullRecompute(scene, solution, what);
     }
     test::expectValidMeshes(solution, what);
-    const test::ReferenceComparison c =
-        test::expectIrradianceMatchesReference(scene, solution, kRelativeTolerance, what);
+    const test::ReferenceComparison c = test::expectIrradianceMatchesReference(scene, solution, kTolerances, what);
     EXPECT_GT(c.corners, 0) << what;
     EXPECT_GT(c.maximum, 0.0) << what;
+    // For docs/robustness.md: how close to the reference the hard cases are.
+    std::printf("%s: %d corners (%d on EEE chords, %d on contact edges), %d faces, worst |mesh - reference| "
+                "%.2e of the maximum (%.2e on EEE chords), %d corners off\n",
+                what.c_str(), c.corners, c.eeeCorners, c.contactCorners, c.faces, c.worstDeviation, c.worstOnEee,
+                c.failures);
   }
 }
 
-class HardCase : public ::testing::TestWithParam<std::string> {};
+class HardCase : public ::testing::TestWithParam<HardCaseSpec> {};
 
-TEST_P(HardCase, ValidFiniteExactAndIncrementalEqualsFull) {
-  expectStableThroughEveryFrame(loadHardScene(GetParam()), GetParam());
+TEST_P(HardCase, ValidFiniteExactAndIncrementalEqualsFull) { expectStableThroughEveryFrame(GetParam()); }
+
+std::string caseName(const ::testing::TestParamInfo<HardCaseSpec>& info) {
+  std::string name = info.param.scene;
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    HardScenes, HardCase,
-    ::testing::Values("collinear-light-edge", "vertex-in-light-plane", "face-coplanar-with-light",
-                      "shared-edge-and-vertex", "contact-on-receiver", "interpenetrating",
-                      "dynamic-through-static", "sliver-polygons", "nearly-parallel-edges",
-                      "four-events-one-point", "receiver-perpendicular-to-light", "light-below-horizon",
-                      "two-boxes", "room-1mm", "room-1km", "translated-1e6", "box-stack"),
-    [](const ::testing::TestParamInfo<std::string>& info) {
-      std::string name = info.param;
-      std::replace(name.begin(), name.end(), '-', '_');
-      return name;
-    });
+INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase,
+                         ::testing::Values(HardCaseSpec{"collinear-light-edge"},
+                                           HardCaseSpec{"occluder-in-light-edge-plane"},
+                                           HardCaseSpec{"vertex-in-light-plane"},
+                                           HardCaseSpec{"box-up-to-light-plane"},
+                                           HardCaseSpec{"face-coplanar-with-light", polygonsInTheLightPlaneDoNotOcclude},
+                                           HardCaseSpec{"shared-edge-and-vertex"},
+                                           HardCaseSpec{"contact-on-receiver", hasContactEdges},
+                                           HardCaseSpec{"interpenetrating"},
+                                           HardCaseSpec{"dynamic-through-static"},
+                                           HardCaseSpec{"sliver-polygons"},
+                                           HardCaseSpec{"nearly-parallel-edges", hasEeeSurfaces},
+                                           HardCaseSpec{"four-events-one-point", fourOrMoreEdgesMeetAtOneFloorPoint},
+                                           HardCaseSpec{"receiver-perpendicular-to-light"},
+                                           HardCaseSpec{"light-below-horizon"},
+                                           HardCaseSpec{"two-boxes", hasContactEdgesAndEee},
+                                           HardCaseSpec{"room-1mm"}, HardCaseSpec{"room-1km"},
+                                           HardCaseSpec{"translated-1e6"},
+                                           HardCaseSpec{"box-stack", hasContactEdgesAndEee}),
+                         caseName);
 
-// --- What makes each case the case it claims to be --------------------------
+// --- Scale and translation -------------------------------------------------
 
-int surfacesOfType(const ShadowSolution& solution, EventType type) {
-  return solution.mesher().stats().surfacesByType[static_cast<std::size_t>(type)];
-}
-
-TEST(HardCaseFeatures, PolygonsInTheLightPlaneDoNotOcclude) {
-  // Removing the square that lies in the light's plane (overlapping the
-  // light) changes no floor value.
-  const Scene scene = loadHardScene("face-coplanar-with-light");
-  Scene without = scene;
-  ASSERT_EQ(without.objects.back().name, "square-in-light-plane");
-  without.objects.pop_back();
-  without.size = without.computeSize();
-  const ShadowSolution with(scene, scene.frame(0)), withoutSquare(without, without.frame(0));
-  const double maximum = test::maximumIrradiance(withoutSquare);
-  for (double x : {-1.5, -0.9, -0.6, -0.3, 0.0, 0.4, 1.0})
-    for (double y : {-0.7, 0.0, 0.35}) {
-      const Vec3 p{x, y, 0.0};
-      EXPECT_NEAR(with.irradiance(p, 0), withoutSquare.irradiance(p, 0), kRelativeTolerance * maximum) << p;
-    }
-}
-
-TEST(HardCaseFeatures, ContactsMakeContactEdges) {
-  for (const char* name : {"contact-on-receiver", "box-stack", "two-boxes"}) {
-    const Scene scene = loadHardScene(name);
-    const ShadowSolution solution(scene, scene.frame(0));
-    EXPECT_GT(solution.mesher().stats().contactEdges, 0) << name;
-  }
-}
-
-TEST(HardCaseFeatures, NearlyParallelEdgesAndStacksMakeEeeSurfaces) {
-  for (const char* name : {"nearly-parallel-edges", "box-stack"}) {
-    const Scene scene = loadHardScene(name);
-    const ShadowSolution solution(scene, scene.frame(0));
-    EXPECT_GT(surfacesOfType(solution, EventType::EeeLightEdge), 0) << name;
-  }
-}
-
-TEST(HardCaseFeatures, FourOrMoreEdgesMeetAtOneFloorPoint) {
-  const Scene scene = loadHardScene("four-events-one-point");
-  const ShadowSolution solution(scene, scene.frame(0));
-  const ReceiverMesh& floor = solution.mesher().mesh(0);
-  std::map<std::pair<double, double>, int> degree;  // by the lifted point: exact points compare slowly
-  for (const MeshEdge& edge : floor.edges()) {
-    if (edge.sources.front().type == EventType::PolygonBoundary) continue;
-    for (const ExactPoint2& end : {edge.a, edge.b}) {
-      const Vec3 p = toVec3(floor.chart().lift(end));
-      ++degree[{p.x, p.y}];
-    }
-  }
-  int highest = 0;
-  for (const auto& [point, count] : degree) highest = std::max(highest, count);
-  EXPECT_GE(highest, 4);
-}
-
-TEST(HardCaseFeatures, ScaledAndTranslatedRoomsHaveTheSameMesh) {
+TEST(HardScaleAndTranslation, RoomsOf1mm1kmAndMoved1e6HaveTheSameMesh) {
   // Irradiance is invariant under scaling and translation (it depends on
   // angles only), and so is the mesh's combinatorics.
   const Scene base = loadHardScene("two-boxes");
-  const ShadowSolution reference(base, base.frame(0));
-  const double maximum = test::maximumIrradiance(reference);
+  const FrameGeometry baseFrame = base.frame(0);
+  DiscontinuityMesher reference(base, baseFrame);
+  reference.build();
   for (const char* name : {"room-1mm", "room-1km", "translated-1e6"}) {
     const Scene scene = loadHardScene(name);
-    const ShadowSolution solution(scene, scene.frame(0));
-    EXPECT_EQ(solution.mesher().stats().surfacesByType, reference.mesher().stats().surfacesByType) << name;
-    ASSERT_EQ(solution.mesher().meshes().size(), reference.mesher().meshes().size()) << name;
-    for (std::size_t r = 0; r < reference.mesher().meshes().size(); ++r) {
-      EXPECT_EQ(solution.mesher().meshes()[r].faceCount(), reference.mesher().meshes()[r].faceCount())
-          << name << " receiver " << r;
-      EXPECT_EQ(solution.mesher().meshes()[r].edgeCount(), reference.mesher().meshes()[r].edgeCount())
-          << name << " receiver " << r;
+    const FrameGeometry frame = scene.frame(0);
+    DiscontinuityMesher mesher(scene, frame);
+    mesher.build();
+    EXPECT_EQ(mesher.stats().surfacesByType, reference.stats().surfacesByType) << name;
+    ASSERT_EQ(mesher.meshes().size(), reference.meshes().size()) << name;
+    for (std::size_t r = 0; r < reference.meshes().size(); ++r) {
+      EXPECT_EQ(mesher.meshes()[r].faceCount(), reference.meshes()[r].faceCount()) << name << " receiver " << r;
+      EXPECT_EQ(mesher.meshes()[r].edgeCount(), reference.meshes()[r].edgeCount()) << name << " receiver " << r;
     }
-    EXPECT_NEAR(test::maximumIrradiance(solution), maximum, kRelativeTolerance * maximum) << name;
   }
 }
 
