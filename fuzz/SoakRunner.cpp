@@ -57,26 +57,26 @@ Scene soakScene(int frames, unsigned seed) {
     scene.objects.push_back(std::move(o));
   };
   addObject("floor", {rect(-2, -2, 2, 2, 0.0, true)});
-  addObject("static-box", box({0.3, -0.6, 0.0}, {0.9, 0.1, 0.5}));
-  addObject("moving-box", box({-0.2, -0.15, 0.9}, {0.1, 0.15, 1.05}));
+  addObject("static-box", box({0.3, -0.4, 0.0}, {0.6, -0.1, 0.3}));
+  addObject("moving-box", box({-0.06, -0.06, 0.9}, {0.06, 0.06, 1.0}));
   SceneObject& moving = scene.objects.back();
   moving.dynamic = true;
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  Vec3 at{0, 0, 0};
+  Vec3 at{0, 0, -0.7};  // low over the floor: a box near the light would shade every face
   double degrees = 0.0;
   for (int k = 0; k < frames; ++k) {
     RigidScaleTransform t;
     if (k > 0) {
       at += Vec3{0.04 * unit(random), 0.04 * unit(random), 0.03 * unit(random)};
-      // Stay over the floor and under the light: x, y in ±0.9, z offset in [-0.9, 0.3].
-      at = {std::clamp(at.x, -0.9, 0.9), std::clamp(at.y, -0.9, 0.9), std::clamp(at.z, -0.9, 0.3)};
+      // Stay over the floor and under the light: x, y in ±0.9, the box between z = 0 and 0.5.
+      at = {std::clamp(at.x, -0.9, 0.9), std::clamp(at.y, -0.9, 0.9), std::clamp(at.z, -0.9, -0.5)};
       degrees += 6.0 * unit(random);
     }
     t.translate = at;
     t.rotationDegrees = degrees;
     if (k % 97 == 50) t.scale = {1.0 + 0.2 * unit(random), 1.0 + 0.2 * unit(random), 1.0};
-    if (k % 211 == 105) t.translate = {0.5, -0.25, -0.4};  // resting on the static box's top (z 0.5)
+    if (k % 211 == 105) t.translate = {0.45, -0.25, -0.6};  // resting on the static box's top (z 0.3)
     moving.poses.push_back(t);
   }
   scene.size = scene.computeSize();
@@ -120,6 +120,8 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   ShadowSolution solution(scene, scene.frame(0));
   int checks = 0, notIncremental = 0;
+  // Update time by step since the last report, to see where a frame goes.
+  double staticVisibility = 0.0, dynamicSurfaces = 0.0, backprojection = 0.0, total = 0.0;
   Memory at100;
   for (int k = 1; k < frames; ++k) {
     const UpdateReport& report = solution.update(scene.frame(k));
@@ -127,6 +129,10 @@ int main(int argc, char** argv) {
       ++notIncremental;
       std::fprintf(stderr, "warning: frame %d: not incremental: %s\n", k, report.reason.c_str());
     }
+    staticVisibility += report.secondsStaticVisibility;
+    dynamicSurfaces += report.secondsDynamicSurfaces;
+    backprojection += report.secondsBackprojection;
+    total += report.secondsTotal;
     if (report.piecesOutsideVolume != 0) {
       std::fprintf(stderr, "error: penumbra-soak: frame %d: %d pieces outside the motion volume\n", k,
                    report.piecesOutsideVolume);
@@ -143,8 +149,10 @@ int main(int argc, char** argv) {
       }
       const Memory m = memory();
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::printf("frame %d: incremental == full; RSS %ld KiB (peak %ld KiB), %.1f s\n", k, m.residentKiB, m.peakKiB,
-                  seconds);
+      std::printf("frame %d: incremental == full; RSS %ld KiB (peak %ld KiB), %.1f s; updates since the last "
+                  "report %.1f s (static visibility %.1f, dynamic surfaces %.1f, backprojections %.1f)\n",
+                  k, m.residentKiB, m.peakKiB, seconds, total, staticVisibility, dynamicSurfaces, backprojection);
+      staticVisibility = dynamicSurfaces = backprojection = total = 0.0;
       std::fflush(stdout);
     }
   }
