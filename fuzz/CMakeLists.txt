@@ -11,9 +11,21 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   return()
 endif()
 
+# The loader target needs only the scene model and validation: its own small
+# library of those sources, so that it builds in a fraction of the time.
+file(GLOB PENUMBRA_SCENE_SOURCES ${PROJECT_SOURCE_DIR}/algorithms/scene/*.cpp
+  ${PROJECT_SOURCE_DIR}/algorithms/geometry/*.cpp)
+add_library(penumbra_fuzz_scene_core STATIC ${PENUMBRA_SCENE_SOURCES})
+target_include_directories(penumbra_fuzz_scene_core PUBLIC ${PROJECT_SOURCE_DIR}/algorithms)
+target_link_libraries(penumbra_fuzz_scene_core PUBLIC CGAL::CGAL nlohmann_json::nlohmann_json)
+
 foreach(target scene_loader geometry)
   add_executable(penumbra_fuzz_${target} Fuzz_${target}.cpp)
-  target_link_libraries(penumbra_fuzz_${target} PRIVATE Penumbra::algorithms)
+  if(target STREQUAL "scene_loader")
+    target_link_libraries(penumbra_fuzz_${target} PRIVATE penumbra_fuzz_scene_core)
+  else()
+    target_link_libraries(penumbra_fuzz_${target} PRIVATE Penumbra::algorithms)
+  endif()
   target_compile_options(penumbra_fuzz_${target} PRIVATE ${PENUMBRA_WARNINGS})
   target_link_options(penumbra_fuzz_${target} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(penumbra_fuzz_${target} PRIVATE

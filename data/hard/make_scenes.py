@@ -192,6 +192,14 @@ SCENES["four-events-one-point"] = scene(
 
 SCENES["receiver-perpendicular-to-light"] = scene(
     "receiver-perpendicular-to-light",
+    "A vertical wall at x = 1.2 facing -x, perpendicular to the light (the light is in front of "
+    "it, its plane clear of the light), with a box between the light and the wall.",
+    [("floor", [FLOOR]),
+     ("wall", [[[1.2, 1.0, 0.0], [1.2, -1.0, 0.0], [1.2, -1.0, 1.2], [1.2, 1.0, 1.2]]]),
+     ("box", box((0.6, -0.2, 0.4), (0.8, 0.2, 0.6)))])
+
+SCENES["wall-in-light-edge-plane"] = scene(
+    "wall-in-light-edge-plane",
     "A vertical wall in the plane x = 0.5 of a light edge, facing -x (the light is in front of it "
     "and its edge x = 0.5 lies in the wall's plane), and a second wall at x = -1.2 facing +x, with a "
     "box between.",
@@ -202,12 +210,13 @@ SCENES["receiver-perpendicular-to-light"] = scene(
 
 SCENES["light-below-horizon"] = scene(
     "light-below-horizon",
-    "A tilted receiver whose plane cuts the light in two (part of the light below its horizon), "
-    "turned about z so its horizon line is parallel to no light edge, with a box above it.",
+    "A receiver tilted 45 degrees whose plane z = 1 + y cuts the light along y = 0 (part of the "
+    "light below its horizon) while the polygon stays below z = 0.85, turned about z so its horizon "
+    "line is parallel to no light edge, with a box above it.",
     [("floor", [FLOOR]),
-     ("tilted-panel", rotated_z([[[-0.6, -0.8, 0.2], [0.6, -0.8, 0.2], [0.6, 0.3, 1.3], [-0.6, 0.3, 1.3]]],
-                                0.35, (0.0, -0.25))),
-     ("box", box((-0.15, -0.55, 0.55), (0.15, -0.35, 0.65)))])
+     ("tilted-panel", rotated_z([[[-0.6, -0.8, 0.2], [0.6, -0.8, 0.2], [0.6, -0.15, 0.85], [-0.6, -0.15, 0.85]]],
+                                0.35, (0.0, 0.0))),
+     ("box", box((-0.15, -0.45, 0.86), (0.15, -0.3, 0.92)))])
 
 SCENES["room-1mm"] = scaled_scene(scene(
     "room-1mm", "The two-box base scene scaled by 1e-3: a 4 mm floor, a 1 mm light.", BASE), 1e-3)

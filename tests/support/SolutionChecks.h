@@ -124,12 +124,19 @@ struct ReferenceTolerances {
   /// so a corner where a chord meets another edge can lie that far on the
   /// wrong side of the true event, where the face's aspect is a hair off.
   double onEeeChord = 1e-6;
+  /// Corners on contact edges: where such an edge ends the irradiance has no
+  /// limit (it depends on the direction of approach), and ShadowSolution
+  /// evaluates a corner whose aspect does not rebuild there 1e-9 of the way
+  /// towards its face's interior point, while the reference limit is taken
+  /// towards the corner's triangle.
+  double onContactEdge = 1e-7;
 };
 
 struct ReferenceComparison {
   int corners = 0;          ///< distinct mesh vertices (per polygon) compared with the reference
   int eeeCorners = 0;       ///< of them on EEE chords (looser tolerance)
-  int contactCorners = 0;   ///< on contact edges: one-sided limits, compared through their faces instead
+  int contactCorners = 0;   ///< of them on contact edges
+  int limitCorners = 0;     ///< values that match the reference's limit from inside, not its point value
   int faces = 0;            ///< faces compared at their interior point
   int failures = 0;
   double maximum = 0.0;     ///< the frame's maximum irradiance
@@ -137,11 +144,23 @@ struct ReferenceComparison {
   double worstOnEee = 0.0;      ///< the same on EEE chords
 };
 
-/// Every lit-triangle corner finite and equal to the reference irradiance at
-/// the point (to the tolerances, relative to the frame's maximum); corners on
-/// contact edges, whose value is a one-sided limit, are checked through their
-/// face: every face's backprojection at its interior point against the
-/// reference. A failure names the event types of the edges through the point.
+/// The reference's limit at p from inside the triangle towards `inside`
+/// (Richardson extrapolation of two steps a millionth of the way in): what a
+/// mesh vertex holds where irradiance jumps at p (contact, an edge resting on
+/// another polygon), and the point value wherever irradiance is continuous.
+inline double referenceLimit(const ReferenceIrradiance& reference, const Vec3& p, const Vec3& inside, int polygonId) {
+  const Vec3 step = (inside - p) * 1e-6;
+  const double far = reference.irradiance(p + step, polygonId), near = reference.irradiance(p + step * 0.5, polygonId);
+  return 2.0 * near - far;
+}
+
+/// Every lit-triangle corner finite and equal to the exact reference
+/// irradiance, to the tolerances (relative to the frame's maximum): to the
+/// reference at the point, or, where irradiance jumps at the point (a contact),
+/// to the reference's limit from inside the corner's triangle, which is what a
+/// mesh vertex holds. Then every face's backprojection at its interior point
+/// against the reference. A failure names the event types of the edges
+/// through the point.
 inline ReferenceComparison expectIrradianceMatchesReference(const Scene& scene, const ShadowSolution& solution,
                                                             const ReferenceTolerances& tolerances,
                                                             const std::string& what) {
@@ -152,50 +171,60 @@ inline ReferenceComparison expectIrradianceMatchesReference(const Scene& scene, 
   for (std::size_t r = 0; r < meshes.size(); ++r)
     for (int t = 0; t < 7; ++t) byType[r][t] = segmentsOfType(meshes[r], static_cast<EventType>(t));
   const double slack = 1e-12 * scene.size;
-  // The values each distinct corner takes in the faces around it.
-  std::map<std::tuple<int, double, double, double>, std::vector<double>> corners;
-  for (const LitTriangle& t : solution.litTriangles())
+  // Each distinct corner: the values it takes in the triangles around it, with
+  // a point inside each of those triangles.
+  std::map<std::tuple<int, double, double, double>, std::vector<std::pair<double, Vec3>>> corners;
+  for (const LitTriangle& t : solution.litTriangles()) {
+    const Vec3 centroid = (t.corners[0] + t.corners[1] + t.corners[2]) / 3.0;
     for (int k = 0; k < 3; ++k) {
       EXPECT_TRUE(std::isfinite(t.irradiance[k])) << what << ": polygon " << t.polygonId << " at " << t.corners[k];
-      corners[{t.polygonId, t.corners[k].x, t.corners[k].y, t.corners[k].z}].push_back(t.irradiance[k]);
+      corners[{t.polygonId, t.corners[k].x, t.corners[k].y, t.corners[k].z}].emplace_back(t.irradiance[k], centroid);
     }
+  }
   struct Compared {
     int polygonId;
     Vec3 p;
-    std::vector<double> values;
+    std::vector<std::pair<double, Vec3>> values;
     double exact;
-    bool onEee;
+    bool onEee, onContact;
   };
   std::vector<Compared> compared;
   for (const auto& [key, values] : corners) {
     const auto& [polygonId, x, y, z] = key;
     const Vec3 p{x, y, z};
     const auto& segments = byType[static_cast<std::size_t>(polygonId)];
-    if (onSegment(segments[static_cast<int>(EventType::Contact)], p, slack)) {
-      ++c.contactCorners;
-      continue;
-    }
+    const bool onContact = onSegment(segments[static_cast<int>(EventType::Contact)], p, slack);
     const bool onEee = onSegment(segments[static_cast<int>(EventType::EeeLightEdge)], p, slack) ||
                        onSegment(segments[static_cast<int>(EventType::EeeOccluders)], p, slack);
-    compared.push_back({polygonId, p, values, reference.irradiance(p, polygonId), onEee});
+    compared.push_back({polygonId, p, values, reference.irradiance(p, polygonId), onEee, onContact});
     c.maximum = std::max(c.maximum, compared.back().exact);
   }
   c.maximum = std::max(c.maximum, maximumIrradiance(solution));
   for (const Compared& k : compared) {
     ++c.corners;
     c.eeeCorners += k.onEee;
-    const double tolerance = (k.onEee ? tolerances.onEeeChord : tolerances.general) * c.maximum;
-    for (double value : k.values) {
-      const double deviation = std::fabs(value - k.exact) / c.maximum;
-      (k.onEee ? c.worstOnEee : c.worstDeviation) = std::max(k.onEee ? c.worstOnEee : c.worstDeviation, deviation);
-      if (std::fabs(value - k.exact) <= tolerance) continue;
+    c.contactCorners += k.onContact;
+    const double relative = std::max(k.onEee ? tolerances.onEeeChord : tolerances.general,
+                                     k.onContact ? tolerances.onContactEdge : tolerances.general);
+    const double tolerance = relative * c.maximum;
+    double& worst = k.onEee ? c.worstOnEee : c.worstDeviation;
+    for (const auto& [value, inside] : k.values) {
+      double deviation = std::fabs(value - k.exact);
+      if (deviation > tolerance) {
+        const double limit = referenceLimit(reference, k.p, inside, k.polygonId);
+        if (std::fabs(value - limit) <= tolerance) ++c.limitCorners;
+        deviation = std::min(deviation, std::fabs(value - limit));
+      }
+      worst = std::max(worst, deviation / c.maximum);
+      if (deviation <= tolerance) continue;
       ++c.failures;
       std::string through;
       for (int t = 0; t < 7; ++t)
         if (onSegment(byType[static_cast<std::size_t>(k.polygonId)][t], k.p, slack))
           through += " " + std::to_string(t);
       ADD_FAILURE() << what << ": polygon " << k.polygonId << " at " << k.p << ": mesh " << value << ", reference "
-                    << k.exact << " (" << deviation << " of the maximum); edge types through the point:" << through;
+                    << k.exact << " (" << deviation / c.maximum
+                    << " of the maximum, also from inside); edge types through the point:" << through;
       break;
     }
   }
