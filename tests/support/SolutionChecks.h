@@ -137,6 +137,7 @@ struct ReferenceComparison {
   int eeeCorners = 0;       ///< of them on EEE chords (looser tolerance)
   int contactCorners = 0;   ///< of them on contact edges
   int limitCorners = 0;     ///< values that match the reference's limit from inside, not its point value
+  int singularCorners = 0;  ///< ends of contact edges, not compared (no limit there)
   int faces = 0;            ///< faces compared at their interior point
   int failures = 0;
   double maximum = 0.0;     ///< the frame's maximum irradiance
@@ -194,6 +195,16 @@ inline ReferenceComparison expectIrradianceMatchesReference(const Scene& scene, 
     const Vec3 p{x, y, z};
     const auto& segments = byType[static_cast<std::size_t>(polygonId)];
     const bool onContact = onSegment(segments[static_cast<int>(EventType::Contact)], p, slack);
+    // Where a contact edge ends, irradiance has no limit: its value depends on
+    // the direction of approach (and, in doubles, on which side of the touching
+    // plane rounding puts the point), so neither side is the reference there.
+    bool singular = false;
+    for (const auto& [a, b] : segments[static_cast<int>(EventType::Contact)])
+      singular = singular || norm(a - p) <= slack || norm(b - p) <= slack;
+    if (singular) {
+      ++c.singularCorners;
+      continue;
+    }
     const bool onEee = onSegment(segments[static_cast<int>(EventType::EeeLightEdge)], p, slack) ||
                        onSegment(segments[static_cast<int>(EventType::EeeOccluders)], p, slack);
     compared.push_back({polygonId, p, values, reference.irradiance(p, polygonId), onEee, onContact});

@@ -119,9 +119,9 @@ void expectStableThroughEveryFrame(const HardCaseSpec& spec, bool againstReferen
     EXPECT_GT(c.corners, 0) << what;
     EXPECT_GT(c.maximum, 0.0) << what;
     // For docs/robustness.md: how close to the reference the hard cases are.
-    std::printf("%s: %d corners (%d on EEE chords, %d on contact edges, %d values matching the limit from inside), "
+    std::printf("%s: %d corners (%d on EEE chords, %d on contact edges, %d values matching the limit from inside, %d singular not compared), "
                 "%d faces, worst |mesh - reference| %.2e of the maximum (%.2e on EEE chords), %d corners off\n",
-                what.c_str(), c.corners, c.eeeCorners, c.contactCorners, c.limitCorners, c.faces, c.worstDeviation,
+                what.c_str(), c.corners, c.eeeCorners, c.contactCorners, c.limitCorners, c.singularCorners, c.faces, c.worstDeviation,
                 c.worstOnEee, c.failures);
   }
 }
