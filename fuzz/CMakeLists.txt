@@ -31,3 +31,18 @@ foreach(target scene_loader geometry)
   target_compile_definitions(penumbra_fuzz_${target} PRIVATE
     PENUMBRA_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endforeach()
+
+# Under PENUMBRA_SANITIZE, the scene layer's tests (loader, validation, probe
+# points, transforms: the bad-input tests among them) against the small scene
+# library: a sanitized run that builds in minutes, where the whole
+# penumbra_algorithms_tests takes the whole library.
+if(PENUMBRA_SANITIZE AND PENUMBRA_BUILD_TESTS)
+  file(GLOB PENUMBRA_SCENE_TESTS ${PROJECT_SOURCE_DIR}/tests/algorithms/scene/*.cpp)
+  add_executable(penumbra_sanitized_scene_tests ${PENUMBRA_SCENE_TESTS})
+  target_link_libraries(penumbra_sanitized_scene_tests PRIVATE penumbra_fuzz_scene_core GTest::gtest_main)
+  target_include_directories(penumbra_sanitized_scene_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_definitions(penumbra_sanitized_scene_tests PRIVATE
+    PENUMBRA_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    PENUMBRA_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    PENUMBRA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+endif()
