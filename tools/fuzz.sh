@@ -16,9 +16,12 @@ command -v clang++ > /dev/null || { echo "error: tools/fuzz.sh needs clang (apt-
 build=${PENUMBRA_FUZZ_BUILD_DIR:-build-fuzz}
 CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DPENUMBRA_SANITIZE=ON -DPENUMBRA_BUILD_FUZZ=ON -DPENUMBRA_BUILD_BENCHMARKS=OFF > /dev/null
-ninja -C "$build" penumbra_fuzz_scene_loader penumbra_fuzz_geometry
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# The scene layer's tests under the same sanitizers first (minutes to build).
+ninja -C "$build" penumbra_sanitized_scene_tests
+"$build/fuzz/penumbra_sanitized_scene_tests" --gtest_brief=1
+ninja -C "$build" penumbra_fuzz_scene_loader penumbra_fuzz_geometry
 
 mkdir -p "$build/findings"
 for target in scene_loader geometry; do
