@@ -1,7 +1,10 @@
 // The hard cases of data/hard/ (issue 8, item 1): degenerate and extreme
 // configurations on which every receiver arrangement must stay valid
 // (CGAL is_valid()), every value finite and equal to the exact reference
-// path, and every incremental frame equal to a full recompute.
+// path, and every incremental frame equal to a full recompute. The cases that
+// still fail against the reference (docs/robustness.md, "open") have that test
+// instantiated as DISABLED_, with the failure beside them, and run the rest of
+// the checks in OpenHardCase.
 
 #include <gtest/gtest.h>
 
