@@ -28,9 +28,6 @@ endif()
 if(PENUMBRA_BUILD_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   # Coverage feedback for libFuzzer in every library the fuzz targets link.
   add_compile_options(-fsanitize=fuzzer-no-link)
-  # clang before 16 refuses lambdas capturing structured bindings in C++17
-  # (algorithms/meshing/IncrementalUpdate.cpp); C++20 allows them.
-  set(CMAKE_CXX_STANDARD 20)
 endif()
 
 set(PENUMBRA_WARNINGS -Wall -Wextra -Wpedantic)
