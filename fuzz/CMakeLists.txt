@@ -1,13 +1,22 @@
 # Robustness tools (issue 8), outside the default build and CI:
 #   penumbra-soak            long random-motion run, any compiler (tools/soak.sh)
 #   penumbra_fuzz_scene_loader, penumbra_fuzz_geometry
-#                            libFuzzer targets, clang only (tools/fuzz.sh)
+#                            libFuzzer targets, clang 16+ only (tools/fuzz.sh)
+#   penumbra_fuzz_geometry_random
+#                            the geometry target on random inputs, other compilers
 add_executable(penumbra-soak SoakRunner.cpp)
 target_link_libraries(penumbra-soak PRIVATE Penumbra::algorithms)
 target_compile_options(penumbra-soak PRIVATE ${PENUMBRA_WARNINGS})
 
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  message(STATUS "fuzz/: the libFuzzer targets need clang (configure with CXX=clang++); soak runner only")
+  # Without libFuzzer: the geometry target driven by random inputs (no
+  # coverage guidance), so that the geometry core can be fuzzed with any compiler.
+  add_executable(penumbra_fuzz_geometry_random Fuzz_geometry.cpp RandomDriver.cpp)
+  target_link_libraries(penumbra_fuzz_geometry_random PRIVATE Penumbra::algorithms)
+  target_compile_options(penumbra_fuzz_geometry_random PRIVATE ${PENUMBRA_WARNINGS})
+  target_compile_definitions(penumbra_fuzz_geometry_random PRIVATE
+    PENUMBRA_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  message(STATUS "fuzz/: the libFuzzer targets need clang 16 or later; soak runner and random geometry driver only")
   return()
 endif()
 
