@@ -178,7 +178,8 @@ const HardCaseSpec kOpen[] = {
     // corners up to 0.66 of the maximum off.
     {"interpenetrating"},
     // The dynamic box half inside the static one (frame 1): the same missing
-    // interpenetration lines, 2e-2 off on EEE chords. Incremental == full holds.
+    // interpenetration lines, 3 corners up to 4.3e-4 off on EEE chords.
+    // Incremental == full holds in every frame.
     {"dynamic-through-static"},
     // Bars parallel to 1e-7 rad: near-degenerate EEE, corners 7e-6 (1.7e-5 on
     // EEE chords) and face interior points off.
@@ -190,7 +191,8 @@ const HardCaseSpec kOpen[] = {
     // non-emitter EV and EEE edges up to 2e-2 off, (0.15, -0.98, 0): 26.6 vs 20.7.
     {"light-below-horizon"},
     // Three stacked boxes turned against each other: floor corners on EEE
-    // edges up to 1.3e-2 off (EEE among three occluder edges is not enumerated).
+    // edges up to 1.3e-2 off, 173 corners (EEE among three occluder edges is
+    // not enumerated).
     {"box-stack", hasContactEdgesAndEee},
 };
 
