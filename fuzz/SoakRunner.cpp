@@ -160,7 +160,8 @@ int main(int argc, char** argv) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("soak: %d frames (seed %u), %d compared with a full build, all equal; %d not incremental\n", frames,
               seed, checks, notIncremental);
-  std::printf("soak: RSS at frame 100: %ld KiB (peak %ld KiB); at frame %d: %ld KiB (peak %ld KiB); %.1f s\n",
-              at100.residentKiB, at100.peakKiB, frames - 1, end.residentKiB, end.peakKiB, seconds);
+  std::printf("soak: RSS at frame %d: %ld KiB (peak %ld KiB); at frame %d: %ld KiB (peak %ld KiB); %.1f s\n",
+              std::min(100, frames - 1), at100.residentKiB, at100.peakKiB, frames - 1, end.residentKiB, end.peakKiB,
+              seconds);
   return 0;
 }
