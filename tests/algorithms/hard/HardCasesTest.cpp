@@ -1,0 +1,227 @@
+// The hard cases of data/hard/ (issue 8, item 1): degenerate and extreme
+// configurations on which every receiver arrangement must stay valid
+// (CGAL is_valid()), every value finite and equal to the exact reference
+// path, and every incremental frame equal to a full recompute. The cases that
+// still fail against the reference (docs/robustness.md, "open") have that test
+// instantiated as DISABLED_, with the failure beside them, and run the rest of
+// the checks in OpenHardCase.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <ostream>
+#include <string>
+
+#include "SolutionChecks.h"
+#include "scene/SceneError.h"
+#include "scene/SceneLoader.h"
+
+namespace penumbra {
+namespace {
+
+// Mesh-vertex irradiance against the reference, relative to the frame's
+// maximum (SolutionChecks.h explains the looser one on EEE chords).
+const test::ReferenceTolerances kTolerances{};
+
+Scene loadHardScene(const std::string& name) {
+  const std::string path = std::string(PENUMBRA_SOURCE_DATA_DIR) + "/hard/" + name + ".scene.json";
+  const MeshFileReader noMeshes = [](const std::string& mesh, std::vector<std::string>&) -> std::vector<std::vector<Vec3>> {
+    throw SceneError(mesh + ": the hard cases have inline polygons only");
+  };
+  return loadScene(path, noMeshes).scene;
+}
+
+int surfacesOfType(const ShadowSolution& solution, EventType type) {
+  return solution.mesher().stats().surfacesByType[static_cast<std::size_t>(type)];
+}
+
+/// What makes a scene the case it claims to be, checked on its frame 0.
+using FeatureCheck = void (*)(const Scene&, const ShadowSolution&);
+
+void hasContactEdges(const Scene&, const ShadowSolution& solution) {
+  EXPECT_GT(solution.mesher().stats().contactEdges, 0);
+}
+
+void hasEeeSurfaces(const Scene&, const ShadowSolution& solution) {
+  EXPECT_GT(surfacesOfType(solution, EventType::EeeLightEdge), 0);
+}
+
+void hasContactEdgesAndEee(const Scene& scene, const ShadowSolution& solution) {
+  hasContactEdges(scene, solution);
+  hasEeeSurfaces(scene, solution);
+}
+
+void fourOrMoreEdgesMeetAtOneFloorPoint(const Scene&, const ShadowSolution& solution) {
+  const ReceiverMesh& floor = solution.mesher().mesh(0);
+  const std::vector<MeshEdge> edges = floor.edges();
+  int highest = 0;
+  for (const MeshEdge& edge : edges)
+    for (const ExactPoint2& end : {edge.a, edge.b}) {
+      int degree = 0;
+      for (const MeshEdge& other : edges)
+        degree += (other.a == end || other.b == end) && other.sources.front().type != EventType::PolygonBoundary;
+      highest = std::max(highest, degree);
+    }
+  EXPECT_GE(highest, 4);
+}
+
+void polygonsInTheLightPlaneDoNotOcclude(const Scene& scene, const ShadowSolution& with) {
+  // Removing the square that lies in the light's plane (overlapping the
+  // light) changes no floor value.
+  Scene without = scene;
+  ASSERT_EQ(without.objects.back().name, "square-in-light-plane");
+  without.objects.pop_back();
+  without.size = without.computeSize();
+  const FrameGeometry frame = without.frame(0);  // the reference keeps a reference to it
+  const ReferenceIrradiance reference(without, frame);
+  const double maximum = test::maximumIrradiance(with);
+  for (double x : {-1.5, -0.9, -0.6, -0.3, 0.0, 0.4, 1.0})
+    for (double y : {-0.7, 0.0, 0.35}) {
+      const Vec3 p{x, y, 0.0};
+      EXPECT_NEAR(with.irradiance(p, 0), reference.irradiance(p, 0), kTolerances.general * maximum) << p;
+    }
+}
+
+struct HardCaseSpec {
+  const char* scene;
+  FeatureCheck feature = nullptr;
+};
+
+std::ostream& operator<<(std::ostream& os, const HardCaseSpec& c) { return os << c.scene; }
+
+/// Full solution of frame 0, then every later frame by the incremental
+/// update; each frame valid, finite and, when incremental, equal to a full
+/// recompute; with `againstReference`, every value equal to the reference.
+void expectStableThroughEveryFrame(const HardCaseSpec& spec, bool againstReference) {
+  const Scene scene = loadHardScene(spec.scene);
+  ShadowSolution solution(scene, scene.frame(0));
+  if (spec.feature) spec.feature(scene, solution);
+  for (int k = 0; k < scene.frameCount(); ++k) {
+    const std::string what = std::string(spec.scene) + " frame " + std::to_string(k);
+    if (k > 0) {
+      const UpdateReport& report = solution.update(scene.frame(k));
+      EXPECT_TRUE(report.incremental) << what << ": " << report.reason;
+      EXPECT_EQ(report.piecesOutsideVolume, 0) << what;
+      test::expectSameAsFullRecompute(scene, solution, what);
+    }
+    test::expectValidMeshes(solution, what);
+    if (!againstReference) {
+      int corners = 0;
+      for (const LitTriangle& t : solution.litTriangles())
+        for (double e : t.irradiance) {
+          ++corners;
+          EXPECT_TRUE(std::isfinite(e)) << what << ": polygon " << t.polygonId;
+        }
+      EXPECT_GT(corners, 0) << what;
+      continue;
+    }
+    const test::ReferenceComparison c = test::expectIrradianceMatchesReference(scene, solution, kTolerances, what);
+    EXPECT_GT(c.corners, 0) << what;
+    EXPECT_GT(c.maximum, 0.0) << what;
+    // For docs/robustness.md: how close to the reference the hard cases are.
+    std::printf("%s: %d corners (%d on EEE chords, %d on contact edges, %d values matching the limit from inside, %d singular not compared), "
+                "%d faces, worst |mesh - reference| %.2e of the maximum (%.2e on EEE chords), %d corners off\n",
+                what.c_str(), c.corners, c.eeeCorners, c.contactCorners, c.limitCorners, c.singularCorners, c.faces, c.worstDeviation,
+                c.worstOnEee, c.failures);
+  }
+}
+
+std::string caseName(const ::testing::TestParamInfo<HardCaseSpec>& info) {
+  std::string name = info.param.scene;
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+}
+
+// Valid, finite, exact against the reference, incremental == full.
+class HardCase : public ::testing::TestWithParam<HardCaseSpec> {};
+TEST_P(HardCase, ValidFiniteExactAndIncrementalEqualsFull) { expectStableThroughEveryFrame(GetParam(), true); }
+
+// The open cases (docs/robustness.md): what still holds without the reference.
+class OpenHardCase : public ::testing::TestWithParam<HardCaseSpec> {};
+TEST_P(OpenHardCase, ValidFiniteAndIncrementalEqualsFull) { expectStableThroughEveryFrame(GetParam(), false); }
+
+const HardCaseSpec kPassing[] = {
+    {"occluder-in-light-edge-plane"},
+    {"face-coplanar-with-light", polygonsInTheLightPlaneDoNotOcclude},
+    {"sliver-polygons"},
+    {"four-events-one-point", fourOrMoreEdgesMeetAtOneFloorPoint},
+    {"two-boxes", hasContactEdgesAndEee},
+    {"room-1mm"},
+    {"room-1km"},
+    {"translated-1e6"},
+    {"contact-on-receiver", hasContactEdges},
+    {"receiver-perpendicular-to-light"},
+};
+
+// Each fails against the reference for a reason in algorithms/events or
+// algorithms/meshing (docs/robustness.md, "Open"): the mesh lacks events, so
+// some faces hold two aspects and their corners get the wrong value.
+const HardCaseSpec kOpen[] = {
+    // Occluder edge on the line of a light edge, touching the light's corner:
+    // the floor mesh has 2 faces (the quad's shadow edges are missing);
+    // corner (1.5, -2, 0) 9.4e-3 of the maximum off.
+    {"collinear-light-edge"},
+    // Pyramid apex in the light's plane: floor corners in the umbra get the
+    // lit face's aspect, (1.5, 0.1, 0): mesh 2.87, reference 0 (2.9e-2).
+    {"vertex-in-light-plane"},
+    // A box whose top face lies in the light's plane across the light: far
+    // floor corners 2e-4..6e-2 of the maximum off ((2, 2, 0): 1.05 vs 0.71).
+    {"box-up-to-light-plane"},
+    // Two boxes sharing an edge: EEE corners (0.3, -0.333, 0) 4.7e-4 off,
+    // beyond the chord tolerance.
+    {"shared-edge-and-vertex"},
+    // Interpenetrating boxes: the lines where their faces cross each other and
+    // the floor are irradiance jumps (D0) that the mesher does not insert;
+    // corners up to 0.66 of the maximum off.
+    {"interpenetrating"},
+    // The dynamic box half inside the static one (frame 1): the same missing
+    // interpenetration lines, 3 corners up to 4.3e-4 off on EEE chords.
+    // Incremental == full holds in every frame.
+    {"dynamic-through-static"},
+    // Bars parallel to 1e-7 rad: near-degenerate EEE, corners 7e-6 (1.7e-5 on
+    // EEE chords) and face interior points off.
+    {"nearly-parallel-edges", hasEeeSurfaces},
+    // A wall in the plane of a light edge: floor corners (1.17, ±2, 0) by the
+    // wall's foot 1e-2 of the maximum off.
+    {"wall-in-light-edge-plane"},
+    // A receiver whose plane cuts the light (horizon): floor corners on
+    // non-emitter EV and EEE edges up to 2e-2 off, (0.15, -0.98, 0): 26.6 vs 20.7.
+    {"light-below-horizon"},
+    // Three stacked boxes turned against each other: floor corners on EEE
+    // edges up to 1.3e-2 off, 173 corners (EEE among three occluder edges is
+    // not enumerated).
+    {"box-stack", hasContactEdgesAndEee},
+};
+
+INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase, ::testing::ValuesIn(kPassing), caseName);
+INSTANTIATE_TEST_SUITE_P(DISABLED_OpenHardScenes, HardCase, ::testing::ValuesIn(kOpen), caseName);
+INSTANTIATE_TEST_SUITE_P(OpenHardScenes, OpenHardCase, ::testing::ValuesIn(kOpen), caseName);
+
+// --- Scale and translation -------------------------------------------------
+
+TEST(HardScaleAndTranslation, RoomsOf1mm1kmAndMoved1e6HaveTheSameMesh) {
+  // Irradiance is invariant under scaling and translation (it depends on
+  // angles only), and so is the mesh's combinatorics.
+  const Scene base = loadHardScene("two-boxes");
+  const FrameGeometry baseFrame = base.frame(0);
+  DiscontinuityMesher reference(base, baseFrame);
+  reference.build();
+  for (const char* name : {"room-1mm", "room-1km", "translated-1e6"}) {
+    const Scene scene = loadHardScene(name);
+    const FrameGeometry frame = scene.frame(0);
+    DiscontinuityMesher mesher(scene, frame);
+    mesher.build();
+    EXPECT_EQ(mesher.stats().surfacesByType, reference.stats().surfacesByType) << name;
+    ASSERT_EQ(mesher.meshes().size(), reference.meshes().size()) << name;
+    for (std::size_t r = 0; r < reference.meshes().size(); ++r) {
+      EXPECT_EQ(mesher.meshes()[r].faceCount(), reference.meshes()[r].faceCount()) << name << " receiver " << r;
+      EXPECT_EQ(mesher.meshes()[r].edgeCount(), reference.meshes()[r].edgeCount()) << name << " receiver " << r;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace penumbra

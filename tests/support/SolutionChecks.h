@@ -1,0 +1,261 @@
+#pragma once
+// Checks of a whole ShadowSolution shared by the meshing, incremental and
+// hard-case tests: valid arrangements, finite values, mesh-vertex irradiance
+// against the exact reference path, and an incremental solution against a
+// full recompute of its frame (edge for edge, face for face).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <tuple>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "irradiance/ReferenceIrradiance.h"
+#include "meshing/ShadowSolution.h"
+
+namespace penumbra::test {
+
+struct EdgeKey {
+  ExactPoint2 a, b;
+  std::vector<std::pair<int, int>> kinds;  // (event type, light), sorted
+};
+
+inline std::vector<EdgeKey> edgeKeys(const ReceiverMesh& mesh) {
+  std::vector<EdgeKey> keys;
+  for (const MeshEdge& edge : mesh.edges()) {
+    EdgeKey key{edge.a, edge.b, {}};
+    for (const EdgeSource& s : edge.sources) key.kinds.emplace_back(static_cast<int>(s.type), s.lightId);
+    std::sort(key.kinds.begin(), key.kinds.end());
+    keys.push_back(std::move(key));
+  }
+  std::sort(keys.begin(), keys.end(), [](const EdgeKey& x, const EdgeKey& y) {
+    if (x.a != y.a) return CGAL::compare_xy(x.a, y.a) == CGAL::SMALLER;
+    if (x.b != y.b) return CGAL::compare_xy(x.b, y.b) == CGAL::SMALLER;
+    return x.kinds < y.kinds;
+  });
+  return keys;
+}
+
+/// The largest irradiance of any face's backprojection at its seed point.
+inline double maximumIrradiance(const ShadowSolution& solution) {
+  double maximum = 0.0;
+  for (const SolvedFace& face : solution.faces())
+    for (const VisibleRegion& aspect : face.aspects) maximum = std::max(maximum, aspect.irradiance);
+  return maximum;
+}
+
+/// The incremental solution equals the one built from scratch for its frame.
+inline void expectSameAsFullRecompute(const Scene& scene, const ShadowSolution& incremental,
+                                      const std::string& what) {
+  const ShadowSolution full(scene, incremental.frame());
+  const double tolerance = 1e-9 * std::max(1.0, maximumIrradiance(full));
+  const auto& meshesA = incremental.mesher().meshes();
+  const auto& meshesB = full.mesher().meshes();
+  ASSERT_EQ(meshesA.size(), meshesB.size());
+  for (std::size_t r = 0; r < meshesA.size(); ++r) {
+    ASSERT_TRUE(meshesA[r].isValid()) << what << ": receiver " << r;
+    const std::vector<EdgeKey> a = edgeKeys(meshesA[r]), b = edgeKeys(meshesB[r]);
+    ASSERT_EQ(a.size(), b.size()) << what << ": edge count on receiver " << r;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_TRUE(a[i].a == b[i].a && a[i].b == b[i].b) << what << ": edge " << i << " of receiver " << r;
+      ASSERT_EQ(a[i].kinds, b[i].kinds) << what << ": event types of edge " << i << " of receiver " << r;
+    }
+    ASSERT_EQ(meshesA[r].faceCount(), meshesB[r].faceCount()) << what << ": receiver " << r;
+  }
+  // Every face's stored backprojection against the full one, inside and at its corners.
+  std::map<std::pair<int, int>, const SolvedFace*> fullFaces;
+  for (const SolvedFace& f : full.faces()) fullFaces[{f.polygonId, f.faceId}] = &f;
+  std::map<std::pair<int, int>, const SolvedFace*> incrementalFaces;
+  for (const SolvedFace& f : incremental.faces()) incrementalFaces[{f.polygonId, f.faceId}] = &f;
+  ASSERT_EQ(incrementalFaces.size(), fullFaces.size()) << what;
+  for (std::size_t r = 0; r < meshesA.size(); ++r) {
+    for (const MeshFace& face : meshesA[r].faces()) {
+      const auto it = incrementalFaces.find({static_cast<int>(r), face.faceId});
+      ASSERT_NE(it, incrementalFaces.end()) << what << ": face without backprojection on receiver " << r;
+      const int fullId = meshesB[r].locateFace(face.interiorPoint);
+      ASSERT_GE(fullId, 0) << what;
+      const SolvedFace& other = *fullFaces.at({static_cast<int>(r), fullId});
+      std::vector<Vec3> points{toVec3(meshesA[r].chart().lift(face.interiorPoint))};
+      for (const ExactPoint2& corner : face.boundary.front()) points.push_back(toVec3(meshesA[r].chart().lift(corner)));
+      for (const Vec3& p : points)
+        ASSERT_NEAR(incremental.faceIrradiance(*it->second, p), full.faceIrradiance(other, p), tolerance)
+            << what << ": receiver " << r << " face " << face.faceId;
+    }
+  }
+}
+
+/// CGAL's is_valid() on every receiver arrangement.
+inline void expectValidMeshes(const ShadowSolution& solution, const std::string& what) {
+  const auto& meshes = solution.mesher().meshes();
+  for (std::size_t r = 0; r < meshes.size(); ++r) EXPECT_TRUE(meshes[r].isValid()) << what << ": receiver " << r;
+}
+
+/// The edges of `mesh` made by surfaces of `type`, as world segments.
+inline std::vector<std::pair<Vec3, Vec3>> segmentsOfType(const ReceiverMesh& mesh, EventType type) {
+  std::vector<std::pair<Vec3, Vec3>> segments;
+  for (const MeshEdge& edge : mesh.edges())
+    for (const EdgeSource& s : edge.sources)
+      if (s.type == type) {
+        segments.emplace_back(toVec3(mesh.chart().lift(edge.a)), toVec3(mesh.chart().lift(edge.b)));
+        break;
+      }
+  return segments;
+}
+
+inline bool onSegment(const std::vector<std::pair<Vec3, Vec3>>& segments, const Vec3& p, double slack) {
+  for (const auto& [a, b] : segments) {
+    const Vec3 ab = b - a;
+    const double t = std::clamp(dot(p - a, ab) / dot(ab, ab), 0.0, 1.0);
+    if (norm(a + ab * t - p) <= slack) return true;
+  }
+  return false;
+}
+
+/// Tolerances of the comparison with the reference, relative to the frame's maximum.
+struct ReferenceTolerances {
+  /// Corners and face interior points in general.
+  double general = 1e-9;
+  /// Corners on EEE edges: those edges are chords of a conic (vertices exactly
+  /// on it, chords within 1e-6 of the scene size, EeeOptions::chordTolerance),
+  /// so a corner where a chord meets another edge can lie that far on the
+  /// wrong side of the true event, where the face's aspect is a hair off.
+  double onEeeChord = 1e-6;
+  /// Corners on contact edges: where such an edge ends the irradiance has no
+  /// limit (it depends on the direction of approach), and ShadowSolution
+  /// evaluates a corner whose aspect does not rebuild there 1e-9 of the way
+  /// towards its face's interior point, while the reference limit is taken
+  /// towards the corner's triangle.
+  double onContactEdge = 1e-7;
+};
+
+struct ReferenceComparison {
+  int corners = 0;          ///< distinct mesh vertices (per polygon) compared with the reference
+  int eeeCorners = 0;       ///< of them on EEE chords (looser tolerance)
+  int contactCorners = 0;   ///< of them on contact edges
+  int limitCorners = 0;     ///< values that match the reference's limit from inside, not its point value
+  int singularCorners = 0;  ///< ends of contact edges, not compared (no limit there)
+  int faces = 0;            ///< faces compared at their interior point
+  int failures = 0;
+  double maximum = 0.0;     ///< the frame's maximum irradiance
+  double worstDeviation = 0.0;  ///< largest |mesh − reference| / maximum away from EEE chords
+  double worstOnEee = 0.0;      ///< the same on EEE chords
+};
+
+/// The reference's limit at p from inside the triangle towards `inside`
+/// (Richardson extrapolation of two steps a millionth of the way in): what a
+/// mesh vertex holds where irradiance jumps at p (contact, an edge resting on
+/// another polygon), and the point value wherever irradiance is continuous.
+inline double referenceLimit(const ReferenceIrradiance& reference, const Vec3& p, const Vec3& inside, int polygonId) {
+  const Vec3 step = (inside - p) * 1e-6;
+  const double far = reference.irradiance(p + step, polygonId), near = reference.irradiance(p + step * 0.5, polygonId);
+  return 2.0 * near - far;
+}
+
+/// Every lit-triangle corner finite and equal to the exact reference
+/// irradiance, to the tolerances (relative to the frame's maximum): to the
+/// reference at the point, or, where irradiance jumps at the point (a contact),
+/// to the reference's limit from inside the corner's triangle, which is what a
+/// mesh vertex holds. Then every face's backprojection at its interior point
+/// against the reference. A failure names the event types of the edges
+/// through the point.
+inline ReferenceComparison expectIrradianceMatchesReference(const Scene& scene, const ShadowSolution& solution,
+                                                            const ReferenceTolerances& tolerances,
+                                                            const std::string& what) {
+  ReferenceComparison c;
+  const ReferenceIrradiance reference(scene, solution.frame());
+  const auto& meshes = solution.mesher().meshes();
+  std::vector<std::array<std::vector<std::pair<Vec3, Vec3>>, 7>> byType(meshes.size());
+  for (std::size_t r = 0; r < meshes.size(); ++r)
+    for (int t = 0; t < 7; ++t) byType[r][t] = segmentsOfType(meshes[r], static_cast<EventType>(t));
+  const double slack = 1e-12 * scene.size;
+  // Each distinct corner: the values it takes in the triangles around it, with
+  // a point inside each of those triangles.
+  std::map<std::tuple<int, double, double, double>, std::vector<std::pair<double, Vec3>>> corners;
+  for (const LitTriangle& t : solution.litTriangles()) {
+    const Vec3 centroid = (t.corners[0] + t.corners[1] + t.corners[2]) / 3.0;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_TRUE(std::isfinite(t.irradiance[k])) << what << ": polygon " << t.polygonId << " at " << t.corners[k];
+      corners[{t.polygonId, t.corners[k].x, t.corners[k].y, t.corners[k].z}].emplace_back(t.irradiance[k], centroid);
+    }
+  }
+  struct Compared {
+    int polygonId;
+    Vec3 p;
+    std::vector<std::pair<double, Vec3>> values;
+    double exact;
+    bool onEee, onContact;
+  };
+  std::vector<Compared> compared;
+  for (const auto& [key, values] : corners) {
+    const auto& [polygonId, x, y, z] = key;
+    const Vec3 p{x, y, z};
+    const auto& segments = byType[static_cast<std::size_t>(polygonId)];
+    const bool onContact = onSegment(segments[static_cast<int>(EventType::Contact)], p, slack);
+    // Where a contact edge ends, irradiance has no limit: its value depends on
+    // the direction of approach (and, in doubles, on which side of the touching
+    // plane rounding puts the point), so neither side is the reference there.
+    bool singular = false;
+    for (const auto& [a, b] : segments[static_cast<int>(EventType::Contact)])
+      singular = singular || norm(a - p) <= slack || norm(b - p) <= slack;
+    if (singular) {
+      ++c.singularCorners;
+      continue;
+    }
+    const bool onEee = onSegment(segments[static_cast<int>(EventType::EeeLightEdge)], p, slack) ||
+                       onSegment(segments[static_cast<int>(EventType::EeeOccluders)], p, slack);
+    compared.push_back({polygonId, p, values, reference.irradiance(p, polygonId), onEee, onContact});
+    c.maximum = std::max(c.maximum, compared.back().exact);
+  }
+  c.maximum = std::max(c.maximum, maximumIrradiance(solution));
+  for (const Compared& k : compared) {
+    ++c.corners;
+    c.eeeCorners += k.onEee;
+    c.contactCorners += k.onContact;
+    const double relative = std::max(k.onEee ? tolerances.onEeeChord : tolerances.general,
+                                     k.onContact ? tolerances.onContactEdge : tolerances.general);
+    const double tolerance = relative * c.maximum;
+    double& worst = k.onEee ? c.worstOnEee : c.worstDeviation;
+    for (const auto& [value, inside] : k.values) {
+      double deviation = std::fabs(value - k.exact);
+      if (deviation > tolerance) {
+        const double limit = referenceLimit(reference, k.p, inside, k.polygonId);
+        if (std::fabs(value - limit) <= tolerance) ++c.limitCorners;
+        deviation = std::min(deviation, std::fabs(value - limit));
+      }
+      worst = std::max(worst, deviation / c.maximum);
+      if (deviation <= tolerance) continue;
+      ++c.failures;
+      std::string through;
+      for (int t = 0; t < 7; ++t)
+        if (onSegment(byType[static_cast<std::size_t>(k.polygonId)][t], k.p, slack))
+          through += " " + std::to_string(t);
+      ADD_FAILURE() << what << ": polygon " << k.polygonId << " at " << k.p << ": mesh " << value << ", reference "
+                    << k.exact << " (" << deviation / c.maximum
+                    << " of the maximum, also from inside); edge types through the point:" << through;
+      break;
+    }
+  }
+  std::map<std::pair<int, int>, const SolvedFace*> solved;
+  for (const SolvedFace& f : solution.faces()) solved[{f.polygonId, f.faceId}] = &f;
+  for (std::size_t r = 0; r < meshes.size(); ++r)
+    for (const MeshFace& face : meshes[r].faces()) {
+      const auto it = solved.find({static_cast<int>(r), face.faceId});
+      EXPECT_NE(it, solved.end()) << what << ": receiver " << r << " face " << face.faceId << " not solved";
+      if (it == solved.end()) continue;
+      const Vec3 p = toVec3(meshes[r].chart().lift(face.interiorPoint));
+      const double value = solution.faceIrradiance(*it->second, p);
+      ++c.faces;
+      EXPECT_TRUE(std::isfinite(value)) << what << ": receiver " << r << " face " << face.faceId;
+      const double exactValue = reference.irradiance(p, static_cast<int>(r));
+      c.worstDeviation = std::max(c.worstDeviation, std::fabs(value - exactValue) / c.maximum);
+      EXPECT_NEAR(value, exactValue, tolerances.general * c.maximum)
+          << what << ": receiver " << r << " face " << face.faceId << " at " << p;
+    }
+  return c;
+}
+
+}  // namespace penumbra::test
