@@ -387,7 +387,10 @@ class IncrementalUpdate {
   std::vector<EeeRun> eeeRuns(const DiscontinuitySurface& surface) const {
     const EeeKey key = Impl::eeeKey(surface.lightId, surface.generators.lightEdge, surface.generators.edges[0],
                                     surface.generators.edges[1]);
-    const auto [family, intervals] = m_.eeeIntervals(key);
+    // Not a structured binding: lambdas may not capture one before C++20 (clang).
+    const auto familyAndIntervals = m_.eeeIntervals(key);
+    const EeeFamily& family = familyAndIntervals.first;
+    const auto& intervals = familyAndIntervals.second;
     const ExactAffine& lightPlane = m_.lights[surface.lightId].chart.plane();
     auto crossings = [&](const ExactFT& t, std::vector<Vec3>& out) {
       const auto line = eeeLineAt(family, lightPlane, t);
