@@ -1,5 +1,6 @@
 #include "BatchCommon.h"
 
+#include <charconv>
 #include <iostream>
 
 #include "PenumbraSceneIO.h"
@@ -29,6 +30,32 @@ void checkFrame(const Scene& scene, int k) {
     throw InputError(scene.filePath + ": frame " + std::to_string(k) +
                      " does not exist (the scene has " + std::to_string(frames) +
                      (frames == 1 ? " frame: 0)" : " frames: 0 to " + std::to_string(frames - 1) + ")"));
+}
+
+namespace {
+
+int parseFrameNumber(const std::string& text, const std::string& whole) {
+  int value = -1;
+  const char* first = text.data();
+  const char* last = first + text.size();
+  const auto [end, error] = std::from_chars(first, last, value);
+  if (text.empty() || error != std::errc() || end != last || value < 0)
+    throw InputError("--frames '" + whole + "': expected A:B with frame numbers A <= B");
+  return value;
+}
+
+}  // namespace
+
+std::pair<int, int> parseFrameRange(const Scene& scene, const std::string& text) {
+  if (text.empty()) return {0, scene.frameCount() - 1};
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) throw InputError("--frames '" + text + "': expected A:B with frame numbers A <= B");
+  const int first = parseFrameNumber(text.substr(0, colon), text);
+  const int last = parseFrameNumber(text.substr(colon + 1), text);
+  if (first > last) throw InputError("--frames '" + text + "': expected A:B with frame numbers A <= B");
+  checkFrame(scene, first);
+  checkFrame(scene, last);
+  return {first, last};
 }
 
 }  // namespace penumbra::batch

@@ -3,6 +3,7 @@
 // on standard error, frame checks, diagnostics formatting.
 
 #include <string>
+#include <utility>
 
 #include "scene/SceneLoader.h"
 
@@ -14,6 +15,10 @@ Scene loadSceneReportingWarnings(const std::string& path);
 
 /// Throws InputError naming the scene unless 0 <= k < scene.frameCount().
 void checkFrame(const Scene& scene, int k);
+
+/// The frames of `--frames A:B` (inclusive, both of the scene), or all of
+/// them when `text` is empty. Throws InputError on anything else.
+std::pair<int, int> parseFrameRange(const Scene& scene, const std::string& text);
 
 /// Prints `warning: MESSAGE` (on one line) to standard error.
 void warn(const std::string& message);

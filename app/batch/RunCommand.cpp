@@ -36,16 +36,6 @@ namespace penumbra::batch {
 
 namespace {
 
-int parseFrameNumber(const std::string& text, const std::string& whole) {
-  int value = -1;
-  const char* first = text.data();
-  const char* last = first + text.size();
-  const auto [end, error] = std::from_chars(first, last, value);
-  if (text.empty() || error != std::errc() || end != last || value < 0)
-    throw InputError("--frames '" + whole + "': expected A:B with frame numbers A <= B");
-  return value;
-}
-
 std::string frameName(int k, const char* suffix) {
   char name[64];
   std::snprintf(name, sizeof name, "frame_%04d%s", k, suffix);
@@ -162,18 +152,7 @@ int runRun(const RunOptions& options) {
   if (options.grid < 1) throw InputError("--grid must be a positive number of voxels per axis");
 
   const Scene scene = loadSceneReportingWarnings(options.scene);
-  int first = 0, last = scene.frameCount() - 1;
-  if (!options.frames.empty()) {
-    const auto colon = options.frames.find(':');
-    if (colon == std::string::npos)
-      throw InputError("--frames '" + options.frames + "': expected A:B with frame numbers A <= B");
-    first = parseFrameNumber(options.frames.substr(0, colon), options.frames);
-    last = parseFrameNumber(options.frames.substr(colon + 1), options.frames);
-    if (first > last)
-      throw InputError("--frames '" + options.frames + "': expected A:B with frame numbers A <= B");
-    checkFrame(scene, first);
-    checkFrame(scene, last);
-  }
+  const auto [first, last] = parseFrameRange(scene, options.frames);
   if (options.mode != "incremental" && options.mode != "full")
     throw InputError("--mode '" + options.mode + "': expected incremental or full");
 

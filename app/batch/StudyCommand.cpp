@@ -17,6 +17,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 #include <vtkChartXY.h>
@@ -35,15 +36,6 @@
 namespace penumbra::batch {
 
 namespace {
-
-int parseFrame(const std::string& text, const std::string& whole) {
-  int value = -1;
-  const char* end = text.data() + text.size();
-  const auto [stop, error] = std::from_chars(text.data(), end, value);
-  if (text.empty() || error != std::errc() || stop != end || value < 0)
-    throw InputError("--frames '" + whole + "': expected A:B with frame numbers A <= B");
-  return value;
-}
 
 std::string number(double v) {
   if (!std::isfinite(v)) return "";
@@ -108,17 +100,7 @@ int runStudy(const StudyOptions& options) {
   const Scene scene = loadSceneReportingWarnings(options.scene);
 
   study::AccuracyStudyOptions s;
-  if (!options.frames.empty()) {
-    const auto colon = options.frames.find(':');
-    if (colon == std::string::npos)
-      throw InputError("--frames '" + options.frames + "': expected A:B with frame numbers A <= B");
-    s.firstFrame = parseFrame(options.frames.substr(0, colon), options.frames);
-    s.lastFrame = parseFrame(options.frames.substr(colon + 1), options.frames);
-    if (s.firstFrame > s.lastFrame)
-      throw InputError("--frames '" + options.frames + "': expected A:B with frame numbers A <= B");
-    checkFrame(scene, s.firstFrame);
-    checkFrame(scene, s.lastFrame);
-  }
+  if (!options.frames.empty()) std::tie(s.firstFrame, s.lastFrame) = parseFrameRange(scene, options.frames);
   s.probePoints = options.points;
   s.boundaryPoints = options.boundaryPoints >= 0 ? options.boundaryPoints : options.points;
   s.vertexPoints = options.vertexPoints >= 0 ? options.vertexPoints : options.points;
