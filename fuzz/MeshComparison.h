@@ -9,31 +9,13 @@
 #include <utility>
 #include <vector>
 
+#include "../tests/support/MeshEdgeKeys.h"
 #include "meshing/ShadowSolution.h"
 
 namespace penumbra::robustness {
 
-struct EdgeKey {
-  ExactPoint2 a, b;
-  std::vector<std::pair<int, int>> kinds;  // (event type, light), sorted
-};
-
-/// The edges of a mesh in a canonical order (exact lexicographic).
-inline std::vector<EdgeKey> edgeKeys(const ReceiverMesh& mesh) {
-  std::vector<EdgeKey> keys;
-  for (const MeshEdge& edge : mesh.edges()) {
-    EdgeKey key{edge.a, edge.b, {}};
-    for (const EdgeSource& s : edge.sources) key.kinds.emplace_back(static_cast<int>(s.type), s.lightId);
-    std::sort(key.kinds.begin(), key.kinds.end());
-    keys.push_back(std::move(key));
-  }
-  std::sort(keys.begin(), keys.end(), [](const EdgeKey& x, const EdgeKey& y) {
-    if (x.a != y.a) return CGAL::compare_xy(x.a, y.a) == CGAL::SMALLER;
-    if (x.b != y.b) return CGAL::compare_xy(x.b, y.b) == CGAL::SMALLER;
-    return x.kinds < y.kinds;
-  });
-  return keys;
-}
+using test::EdgeKey;
+using test::edgeKeys;
 
 /// Empty when `incremental` equals a full build of its frame; else what differs.
 inline std::string compareWithFull(const Scene& scene, const ShadowSolution& incremental) {

@@ -11,30 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "MeshEdgeKeys.h"
 #include "meshing/ShadowSolution.h"
 
 namespace penumbra::test {
-
-struct EdgeKey {
-  ExactPoint2 a, b;
-  std::vector<std::pair<int, int>> kinds;  // (event type, light), sorted
-};
-
-inline std::vector<EdgeKey> edgeKeys(const ReceiverMesh& mesh) {
-  std::vector<EdgeKey> keys;
-  for (const MeshEdge& edge : mesh.edges()) {
-    EdgeKey key{edge.a, edge.b, {}};
-    for (const EdgeSource& s : edge.sources) key.kinds.emplace_back(static_cast<int>(s.type), s.lightId);
-    std::sort(key.kinds.begin(), key.kinds.end());
-    keys.push_back(std::move(key));
-  }
-  std::sort(keys.begin(), keys.end(), [](const EdgeKey& x, const EdgeKey& y) {
-    if (x.a != y.a) return CGAL::compare_xy(x.a, y.a) == CGAL::SMALLER;
-    if (x.b != y.b) return CGAL::compare_xy(x.b, y.b) == CGAL::SMALLER;
-    return x.kinds < y.kinds;
-  });
-  return keys;
-}
 
 /// Whether the mesh holds only its polygon's boundary (event type 0).
 inline bool boundaryOnly(const ReceiverMesh& mesh) {
@@ -53,13 +33,6 @@ inline void expectSameEdges(const ReceiverMesh& a, const ReceiverMesh& b, const 
     ASSERT_EQ(ka[i].kinds, kb[i].kinds) << what << ": event types of edge " << i;
   }
   ASSERT_EQ(a.faceCount(), b.faceCount()) << what;
-}
-
-inline double maximumIrradiance(const ShadowSolution& solution) {
-  double maximum = 0.0;
-  for (const SolvedFace& face : solution.faces())
-    for (const VisibleRegion& aspect : face.aspects) maximum = std::max(maximum, aspect.irradiance);
-  return maximum;
 }
 
 /// Irradiance of every face of `a` (on the receivers `which` accepts) at its

@@ -14,41 +14,12 @@
 #include <string>
 #include <vector>
 
+#include "MeshEdgeKeys.h"
 #include "irradiance/ReferenceIrradiance.h"
 #include "meshing/ShadowSolution.h"
 
 namespace penumbra::test {
 
-struct EdgeKey {
-  ExactPoint2 a, b;
-  std::vector<std::pair<int, int>> kinds;  // (event type, light), sorted
-};
-
-inline std::vector<EdgeKey> edgeKeys(const ReceiverMesh& mesh) {
-  std::vector<EdgeKey> keys;
-  for (const MeshEdge& edge : mesh.edges()) {
-    EdgeKey key{edge.a, edge.b, {}};
-    for (const EdgeSource& s : edge.sources) key.kinds.emplace_back(static_cast<int>(s.type), s.lightId);
-    std::sort(key.kinds.begin(), key.kinds.end());
-    keys.push_back(std::move(key));
-  }
-  std::sort(keys.begin(), keys.end(), [](const EdgeKey& x, const EdgeKey& y) {
-    if (x.a != y.a) return CGAL::compare_xy(x.a, y.a) == CGAL::SMALLER;
-    if (x.b != y.b) return CGAL::compare_xy(x.b, y.b) == CGAL::SMALLER;
-    return x.kinds < y.kinds;
-  });
-  return keys;
-}
-
-/// The largest irradiance of any face's backprojection at its seed point.
-inline double maximumIrradiance(const ShadowSolution& solution) {
-  double maximum = 0.0;
-  for (const SolvedFace& face : solution.faces())
-    for (const VisibleRegion& aspect : face.aspects) maximum = std::max(maximum, aspect.irradiance);
-  return maximum;
-}
-
-/// The incremental solution equals the one built from scratch for its frame.
 inline void expectSameAsFullRecompute(const Scene& scene, const ShadowSolution& incremental,
                                       const std::string& what) {
   const ShadowSolution full(scene, incremental.frame());
