@@ -25,25 +25,12 @@ using namespace penumbra;
 
 using bench::loadInline;
 
-/// The scene with every dynamic object held at its first pose (one static frame).
-Scene heldStill(Scene scene) {
-  const FrameGeometry posed = scene.frame(0);
-  for (SceneObject& object : scene.objects) {
-    object.transform = RigidScaleTransform{};
-    object.dynamic = false;
-    object.poses.clear();
-  }
-  for (const ScenePolygon& polygon : posed.polygons)
-    scene.objects[polygon.objectIndex].polygons[polygon.indexInObject] = polygon.vertices;
-  return scene;
-}
-
 enum class Config { AnalysisOff, AnalysisOn, StaticOff, StaticOn, FloorAndDesk, BoundariesOnly };
 
 void BM_SceneAnalysis(benchmark::State& state, const std::string& sceneFile, Config config) {
   const Scene fromFile = loadInline(sceneFile);
   const bool still = config != Config::AnalysisOff && config != Config::AnalysisOn;
-  const Scene scene = still ? heldStill(fromFile) : fromFile;
+  const Scene scene = still ? fromFile.heldAt(0) : fromFile;
   const FrameGeometry frame = scene.frame(0);
   MesherOptions options;
   options.sceneAnalysis = config != Config::AnalysisOff && config != Config::StaticOff;

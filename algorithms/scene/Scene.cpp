@@ -116,6 +116,19 @@ int Scene::frameCount() const {
   return static_cast<int>(frames);
 }
 
+Scene Scene::heldAt(int k) const {
+  const FrameGeometry posed = frame(k);
+  Scene held = *this;
+  for (SceneObject& object : held.objects) {
+    object.transform = RigidScaleTransform{};
+    object.dynamic = false;
+    object.poses.clear();
+  }
+  for (const ScenePolygon& polygon : posed.polygons)
+    held.objects[polygon.objectIndex].polygons[polygon.indexInObject] = polygon.vertices;
+  return held;
+}
+
 FrameGeometry Scene::frame(int k) const {
   if (k < 0) throw std::out_of_range("Scene::frame: negative frame " + std::to_string(k));
   FrameGeometry geometry;

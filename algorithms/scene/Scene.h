@@ -81,6 +81,9 @@ struct Scene {
   /// World geometry of frame k (dynamic objects at pose min(k, poses-1)).
   /// Throws std::out_of_range for k < 0.
   FrameGeometry frame(int k) const;
+  /// This scene with every object held at its pose of frame k: one static
+  /// frame, no dynamic objects (what a frame needs when nothing will move).
+  Scene heldAt(int k) const;
   /// The contract's scene size, computed from the geometry (the loader
   /// stores it in `size`).
   double computeSize() const;

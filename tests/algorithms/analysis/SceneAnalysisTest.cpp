@@ -200,15 +200,7 @@ TEST(SceneAnalysis, SkipsChangeNothingOnRandomScenes) {
 // same seed points) except on unseen receivers, whose zero is checked
 // against the reference at their corners.
 TEST(SceneAnalysis, SkipsChangeNothingOnTheDefaultSceneMesh) {
-  Scene scene = loadInline(std::string(PENUMBRA_SOURCE_DATA_DIR) + "/office-145.scene.json");
-  const FrameGeometry posed = scene.frame(0);
-  for (SceneObject& object : scene.objects) {
-    object.transform = RigidScaleTransform{};
-    object.dynamic = false;
-    object.poses.clear();
-  }
-  for (const ScenePolygon& polygon : posed.polygons)
-    scene.objects[polygon.objectIndex].polygons[polygon.indexInObject] = polygon.vertices;
+  const Scene scene = loadInline(std::string(PENUMBRA_SOURCE_DATA_DIR) + "/office-145.scene.json").heldAt(0);
   const FrameGeometry frame = scene.frame(0);
   DiscontinuityMesher skipping(scene, frame, withAnalysis(true));
   skipping.build();
