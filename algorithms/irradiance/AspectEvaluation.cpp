@@ -139,4 +139,16 @@ std::optional<double> evaluateAspectChecked(const VisibleRegion& aspect, const L
   return value;
 }
 
+std::optional<VisibleRegion> moveAspect(const VisibleRegion& aspect, const Light& light, const Vec3& x,
+                                        const Vec3& normal) {
+  if (!(signedPlaneDistance(x, polygonPlane(light.polygon)) > 0)) return std::nullopt;
+  const std::optional<double> value = evaluateAspectChecked(aspect, light, x, normal);
+  if (!value) return std::nullopt;
+  VisibleRegion moved = aspect;
+  const auto loops = rebuildAspect(aspect, light, x, normal);
+  for (std::size_t l = 0; l < loops.size(); ++l) moved.loops[l].vertices = loops[l];
+  moved.irradiance = *value;
+  return moved;
+}
+
 }  // namespace penumbra

@@ -4,8 +4,10 @@
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_set_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
+#include <CGAL/convex_hull_2.h>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <sstream>
 
@@ -16,7 +18,6 @@
 #include "scene/PolygonPlane.h"
 
 namespace penumbra {
-
 namespace {
 
 using Polygon2 = CGAL::Polygon_2<ExactKernel>;
@@ -52,11 +53,47 @@ struct PreparedLight {
   std::vector<bool> polygonInPlane;  // contract: such polygons do not occlude this light
 };
 
-struct OccluderTriangle {
+/// What the clipping handles as one: a whole polygon when it is exactly
+/// planar and strictly convex (most are: one shadow instead of one per
+/// triangle, and no diagonal in the boolean), else one of its triangles.
+struct OccluderPiece {
   int polygonId = 0;
-  Vec3 a, b, c;
+  std::vector<Vec3> corners;
   Box3 bounds;
 };
+
+/// A closed convex object (a box, a prism): where it lies wholly between a
+/// point's level and the light, its shadow is the convex hull of its
+/// projected vertices, one polygon instead of one per front face (whose
+/// shared edges are degenerate overlaps the boolean resolves exactly, at a
+/// cost).
+struct ConvexSolid {
+  int objectIndex = -1;
+  std::vector<int> polygons;
+  std::vector<Vec3> vertices;  // each once
+  Box3 bounds;
+};
+
+/// Exact: every vertex in the plane of the first three, every vertex
+/// strictly on one side of every edge's line.
+bool planarAndStrictlyConvex(const std::vector<Vec3>& vertices) {
+  using FilteredPoint = FilteredKernel::Point_3;
+  std::vector<FilteredPoint> v;
+  for (const Vec3& q : vertices) v.push_back(toFiltered(q));
+  const std::size_t n = v.size();
+  if (n < 3 || CGAL::collinear(v[0], v[1], v[2])) return false;
+  for (std::size_t i = 3; i < n; ++i)
+    if (CGAL::orientation(v[0], v[1], v[2], v[i]) != CGAL::COPLANAR) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const FilteredPoint& a = v[i];
+    const FilteredPoint& b = v[(i + 1) % n];
+    const FilteredPoint& r = v[(i + 2) % n];
+    if (CGAL::collinear(a, b, r)) return false;
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i && j != (i + 1) % n && CGAL::coplanar_orientation(a, b, r, v[j]) != CGAL::POSITIVE) return false;
+  }
+  return true;
+}
 
 /// A vertex of the horizon-clipped light polygon C and the edge leaving it.
 struct ClippedLightVertex {
@@ -162,19 +199,27 @@ struct ReferenceIrradiance::Impl {
   const Scene& scene;
   const FrameGeometry& frame;
   std::vector<PreparedLight> lights;
-  std::vector<OccluderTriangle> triangles;
+  std::vector<OccluderPiece> pieces;
+  std::vector<std::size_t> firstPiece;  // polygon id → its pieces [first[id], first[id + 1])
+  std::vector<ConvexSolid> solids;
 
   Impl(const Scene& s, const FrameGeometry& f) : scene(s), frame(f) {
     for (const ScenePolygon& polygon : frame.polygons) {
-      for (const auto& t : triangulatePolygon(polygon.vertices, polygon.normal)) {
-        OccluderTriangle tri{polygon.id, polygon.vertices[t[0]], polygon.vertices[t[1]],
-                             polygon.vertices[t[2]], {}};
-        tri.bounds.add(tri.a);
-        tri.bounds.add(tri.b);
-        tri.bounds.add(tri.c);
-        triangles.push_back(tri);
+      firstPiece.push_back(pieces.size());
+      auto addPiece = [&](std::vector<Vec3> corners) {
+        OccluderPiece piece{polygon.id, std::move(corners), {}};
+        for (const Vec3& q : piece.corners) piece.bounds.add(q);
+        pieces.push_back(std::move(piece));
+      };
+      if (planarAndStrictlyConvex(polygon.vertices)) {
+        addPiece(polygon.vertices);
+        continue;
       }
+      for (const auto& t : triangulatePolygon(polygon.vertices, polygon.normal))
+        addPiece({polygon.vertices[t[0]], polygon.vertices[t[1]], polygon.vertices[t[2]]});
     }
+    firstPiece.push_back(pieces.size());
+    findConvexSolids();
     const double inPlaneTolerance = 1e-9 * scene.size;
     for (const Light& light : scene.lights) {
       PreparedLight prepared;
@@ -199,6 +244,53 @@ struct ReferenceIrradiance::Impl {
   }
 
   VisibleRegion compute(const Vec3& p, int receiverId, int lightIndex, bool withLabels) const;
+
+  /// The objects that are closed convex polyhedra, decided exactly: every
+  /// polygon planar and strictly convex (one piece), every edge shared by
+  /// exactly two polygons, every vertex on one side of every polygon's plane.
+  void findConvexSolids() {
+    std::vector<std::vector<int>> byObject(scene.objects.size());
+    for (const ScenePolygon& polygon : frame.polygons) byObject.at(polygon.objectIndex).push_back(polygon.id);
+    using FilteredPoint = FilteredKernel::Point_3;
+    for (std::size_t o = 0; o < byObject.size(); ++o) {
+      const std::vector<int>& ids = byObject[o];
+      if (ids.size() < 4) continue;
+      bool usable = true;
+      std::map<std::pair<Vec3, Vec3>, int> edgeUses;
+      ConvexSolid solid;
+      solid.objectIndex = static_cast<int>(o);
+      solid.polygons = ids;
+      for (int id : ids) {
+        usable = usable && firstPiece[id + 1] == firstPiece[id] + 1 &&
+                 pieces[firstPiece[id]].corners.size() == frame.polygons[id].vertices.size();
+        const auto& v = frame.polygons[id].vertices;
+        for (std::size_t i = 0; i < v.size(); ++i) {
+          const Vec3& a = v[i];
+          const Vec3& b = v[(i + 1) % v.size()];
+          ++edgeUses[a < b ? std::make_pair(a, b) : std::make_pair(b, a)];
+          solid.vertices.push_back(a);
+        }
+      }
+      for (const auto& [edge, uses] : edgeUses) usable = usable && uses == 2;
+      if (!usable) continue;
+      std::sort(solid.vertices.begin(), solid.vertices.end());
+      solid.vertices.erase(std::unique(solid.vertices.begin(), solid.vertices.end()), solid.vertices.end());
+      for (int id : ids) {
+        const auto& v = frame.polygons[id].vertices;
+        const FilteredPoint a = toFiltered(v[0]), b = toFiltered(v[1]), c = toFiltered(v[2]);
+        bool positive = false, negative = false;
+        for (const Vec3& q : solid.vertices) {
+          const CGAL::Orientation side = CGAL::orientation(a, b, c, toFiltered(q));
+          positive = positive || side == CGAL::POSITIVE;
+          negative = negative || side == CGAL::NEGATIVE;
+        }
+        usable = usable && !(positive && negative);
+      }
+      if (!usable) continue;
+      for (const Vec3& q : solid.vertices) solid.bounds.add(q);
+      solids.push_back(std::move(solid));
+    }
+  }
 };
 
 VisibleRegion ReferenceIrradiance::Impl::compute(const Vec3& p, int receiverId, int lightIndex,
@@ -265,47 +357,129 @@ VisibleRegion ReferenceIrradiance::Impl::compute(const Vec3& p, int receiverId, 
   const double margin = 1e-9 * (scene.size + norm(p));
   shaftBounds.lo -= Vec3{margin, margin, margin};
   shaftBounds.hi += Vec3{margin, margin, margin};
+  // The shaft's sides in doubles, to cull pieces wholly outside one of
+  // them before the exact clipping (most of those the box lets through). The
+  // margin is nine orders of magnitude above the rounding of these planes,
+  // so a culled piece provably misses the exact shaft; a side too thin to
+  // orient reliably in doubles is not used.
+  struct CullPlane {
+    Vec3 normal;
+    double margin;  // per unit of |v - p| + scene size
+  };
+  std::vector<CullPlane> cullPlanes;
+  {
+    std::vector<Vec3> corners;
+    for (auto it = lightPolygon.vertices_begin(); it != lightPolygon.vertices_end(); ++it)
+      corners.push_back(toVec3(light.chart.lift(*it)));
+    const std::size_t n = corners.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec3 normal = cross(corners[i] - p, corners[(i + 1) % n] - p);
+      const Vec3 third = corners[(i + 2) % n] - p;
+      const double side = dot(normal, third);
+      if (!(std::fabs(side) > 1e-6 * norm(normal) * norm(third))) continue;
+      if (side < 0) normal = normal * -1.0;
+      cullPlanes.push_back({normal, 1e-9 * norm(normal)});
+    }
+  }
+  auto outsideShaft = [&](const std::vector<Vec3>& corners) {
+    for (const CullPlane& plane : cullPlanes) {
+      bool outside = true;
+      for (const Vec3& v : corners)
+        outside = outside && dot(plane.normal, v - p) < -plane.margin * (norm(v - p) + scene.size);
+      if (outside) return true;
+    }
+    return false;
+  };
 
   const double behindTolerance = 1e-12 * scene.size;
-  std::vector<bool> behindReceiver(frame.polygons.size(), false);
-  for (const ScenePolygon& polygon : frame.polygons) {
-    if (!polygon.bounds.overlaps(shaftBounds)) continue;
-    bool behind = true;
-    for (const Vec3& v : polygon.vertices) behind = behind && dot(receiver.normal, v - receiver.centroid) <= behindTolerance;
-    behindReceiver[polygon.id] = behind;
-  }
+  auto behindReceiver = [&](int polygonId) {
+    for (const Vec3& v : frame.polygons[static_cast<std::size_t>(polygonId)].vertices)
+      if (dot(receiver.normal, v - receiver.centroid) > behindTolerance) return false;
+    return true;
+  };
   std::vector<Polygon2> shadows;
   std::vector<int> occluderIds;
   using FilteredPoint = FilteredKernel::Point_3;
   const FilteredPoint filteredApex = toFiltered(p);
-  for (const OccluderTriangle& tri : triangles) {
+  auto clipPolygon = [&](int polygonId) {
     // The receiver never hides its own points, even where rounding puts p a
     // hair behind its plane; nor does a polygon lying wholly behind the
     // receiver's plane (a neighbour across a convex edge): the shaft is in
     // front of that plane, and only rounding could make such a polygon cut it.
-    if (tri.polygonId == receiverId || behindReceiver[tri.polygonId]) continue;
-    if (light.polygonInPlane[tri.polygonId] || !tri.bounds.overlaps(shaftBounds)) continue;
-    // A triangle whose plane holds the apex is seen edge-on: the open segment
-    // from p to a light point meets it in no more than a point.
-    if (CGAL::orientation(toFiltered(tri.a), toFiltered(tri.b), toFiltered(tri.c), filteredApex) ==
-        CGAL::COPLANAR)
+    if (polygonId == receiverId || light.polygonInPlane[polygonId]) return;
+    if (!frame.polygons[static_cast<std::size_t>(polygonId)].bounds.overlaps(shaftBounds) || behindReceiver(polygonId))
+      return;
+    for (std::size_t t = firstPiece[polygonId]; t < firstPiece[polygonId + 1]; ++t) {
+      const OccluderPiece& occluder = pieces[t];
+      if (!occluder.bounds.overlaps(shaftBounds) || outsideShaft(occluder.corners)) continue;
+      // A piece whose plane holds the apex is seen edge-on: the open segment
+      // from p to a light point meets it in no more than a point.
+      const auto& c = occluder.corners;
+      if (CGAL::orientation(toFiltered(c[0]), toFiltered(c[1]), toFiltered(c[2]), filteredApex) == CGAL::COPLANAR)
+        continue;
+      std::vector<ExactPoint3> piece;
+      std::vector<ExactFT> heights;
+      bool betweenApexAndLight = true;
+      for (const Vec3& q : c) {
+        piece.push_back(toExact(q));
+        heights.push_back(light.chart.plane()(piece.back()));
+        betweenApexAndLight = betweenApexAndLight && CGAL::sign(heights.back()) == CGAL::POSITIVE &&
+                              heights.back() < apexHeight;
+      }
+      // A piece wholly between the apex's level and the light projects
+      // whole: its shadow beyond the light changes nothing in light − ∪
+      // shadows, so the shaft's sides need not clip it (the exact clipping
+      // is most of the cost). Others are clipped to the shaft first.
+      if (!betweenApexAndLight) {
+        for (const ExactAffine& halfSpace : shaft) {
+          piece = clipConvex(piece, halfSpace);
+          if (piece.size() < 3) break;
+        }
+        if (piece.size() < 3) continue;
+        heights.clear();
+        for (const ExactPoint3& q : piece) heights.push_back(light.chart.plane()(q));
+      }
+      std::vector<ExactPoint2> projected;
+      for (std::size_t i = 0; i < piece.size(); ++i) {
+        const ExactFT t = apexHeight / (apexHeight - heights[i]);
+        projected.push_back(light.chart.toChart(lerp(apex, piece[i], t)));
+      }
+      Polygon2 shadow = cleanConvexPolygon(projected);
+      if (shadow.size() < 3) continue;
+      shadows.push_back(std::move(shadow));
+      if (occluderIds.empty() || occluderIds.back() != occluder.polygonId) occluderIds.push_back(occluder.polygonId);
+    }
+  };
+  std::vector<char> handled(frame.polygons.size(), 0);
+  for (const ConvexSolid& solid : solids) {
+    if (solid.objectIndex == receiver.objectIndex) continue;
+    if (!solid.bounds.overlaps(shaftBounds) || outsideShaft(solid.vertices)) {
+      for (int id : solid.polygons) handled[id] = 1;  // wholly outside the shaft
       continue;
-    std::vector<ExactPoint3> piece{toExact(tri.a), toExact(tri.b), toExact(tri.c)};
-    for (const ExactAffine& halfSpace : shaft) {
-      piece = clipConvex(piece, halfSpace);
-      if (piece.size() < 3) break;
     }
-    if (piece.size() < 3) continue;
-    std::vector<ExactPoint2> projected;
-    for (const ExactPoint3& q : piece) {
-      const ExactFT t = apexHeight / (apexHeight - light.chart.plane()(q));
-      projected.push_back(light.chart.toChart(lerp(apex, q, t)));
+    std::vector<ExactPoint3> corners;
+    std::vector<ExactFT> heights;
+    bool betweenApexAndLight = true;
+    for (const Vec3& q : solid.vertices) {
+      corners.push_back(toExact(q));
+      heights.push_back(light.chart.plane()(corners.back()));
+      betweenApexAndLight = betweenApexAndLight && CGAL::sign(heights.back()) == CGAL::POSITIVE &&
+                            heights.back() < apexHeight;
+      if (!betweenApexAndLight) break;
     }
-    Polygon2 shadow = cleanConvexPolygon(projected);
+    if (!betweenApexAndLight) continue;  // clipped polygon by polygon below
+    for (int id : solid.polygons) handled[id] = 1;
+    std::vector<ExactPoint2> projected, hull;
+    for (std::size_t i = 0; i < corners.size(); ++i)
+      projected.push_back(light.chart.toChart(lerp(apex, corners[i], apexHeight / (apexHeight - heights[i]))));
+    CGAL::convex_hull_2(projected.begin(), projected.end(), std::back_inserter(hull));
+    Polygon2 shadow = cleanConvexPolygon(hull);
     if (shadow.size() < 3) continue;
     shadows.push_back(std::move(shadow));
-    if (occluderIds.empty() || occluderIds.back() != tri.polygonId) occluderIds.push_back(tri.polygonId);
+    occluderIds.insert(occluderIds.end(), solid.polygons.begin(), solid.polygons.end());
   }
+  for (const ScenePolygon& polygon : frame.polygons)
+    if (!handled[polygon.id]) clipPolygon(polygon.id);
 
   PolygonSet2 visible(lightPolygon);
   if (!shadows.empty()) {

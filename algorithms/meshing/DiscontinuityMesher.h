@@ -30,6 +30,18 @@
 
 namespace penumbra {
 
+/// How ShadowSolution gives each face its backprojection.
+enum class BackprojectionMethod {
+  /// Seed one face, propagate across the mesh by the events on its edges
+  /// (meshing/BackprojectionPropagation.h): the cost per face follows the
+  /// occluders around the face, not the scene.
+  Propagate,
+  /// The whole reference clipping at every face's interior point: the slow
+  /// path, independent of the mesh's completeness (used for checks, and for
+  /// boundariesOnly, whose faces are not complete).
+  Seed,
+};
+
 struct MesherOptions {
   /// Voxels per axis of the regular grid (the paper uses 15×15×15).
   std::array<int, 3> gridResolution{15, 15, 15};
@@ -43,6 +55,8 @@ struct MesherOptions {
   /// is set (interactive editing moves objects the file does not: the app
   /// sets it). Without them update() recomputes a moved frame from scratch.
   bool keepForEditing = false;
+  /// Backprojections of the faces (ShadowSolution). Default: Propagate.
+  BackprojectionMethod backprojection = BackprojectionMethod::Propagate;
 
   // --- Asking for less (issue 9). The default is the complete exact result. ---
   /// Skip what the scene analysis (analysis/SceneAnalysis.h) proves empty:

@@ -1,6 +1,8 @@
 #include "meshing/ShadowSolution.h"
 
+#include <algorithm>
 #include <chrono>
+#include <functional>
 #include <limits>
 #include <set>
 #include <map>
@@ -34,6 +36,7 @@ struct ShadowSolution::Impl {
   std::vector<SolvedFace> faces;
   std::map<std::pair<int, int>, std::size_t> faceIndex;  // (polygon, mesh face id) → faces
   double secondsBackprojection = 0.0;
+  BackprojectionCounts counts;  // of the last build or update
   UpdateReport lastUpdate;
 
   Impl(const Scene& s, const FrameGeometry& f, MesherOptions o)
@@ -44,36 +47,56 @@ struct ShadowSolution::Impl {
     // Progress: the mesh is the first half of the work, the backprojections the second.
     std::size_t total = 0, done = 0;
     for (const ReceiverMesh& mesh : mesher.meshes()) total += mesh.faceCount();
-    for (const ReceiverMesh& mesh : mesher.meshes())
-      for (const MeshFace& face : mesh.faces()) {
-        if (options.progress && done % 32 == 0 &&
-            !options.progress(0.5 + 0.5 * static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(1, total))))
-          throw OperationCancelled("backprojections: cancelled");
-        faces.push_back(solve(mesh, face));
-        ++done;
-      }
+    solveAll([&](std::size_t faceCount) {
+      done += faceCount;
+      if (options.progress &&
+          !options.progress(0.5 + 0.5 * static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(1, total))))
+        throw OperationCancelled("backprojections: cancelled");
+    });
     if (options.progress && !options.progress(1.0)) throw OperationCancelled("backprojections: cancelled");
-    reindex();
-    mesher.clearModifiedFaces();
     secondsBackprojection = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
-  /// A face's backprojection: seeded by the reference at an interior point.
-  SolvedFace solve(const ReceiverMesh& mesh, const MeshFace& face) const {
-    SolvedFace solved;
-    solved.polygonId = mesh.polygonId();
-    solved.faceId = face.faceId;
-    const Vec3 seed = toVec3(mesh.chart().lift(face.interiorPoint));
+  /// Seeding everywhere: asked for, or the faces are not complete.
+  bool seedEveryFace() const {
+    return options.backprojection == BackprojectionMethod::Seed || options.boundariesOnly;
+  }
+
+  BackprojectionPropagation propagation() const {
+    return BackprojectionPropagation(scene, frame, *reference);
+  }
+
+  /// Which lights a receiver's faces need: unseen (proven: nothing of the
+  /// light reaches it) or not asked for get an empty aspect, zero.
+  std::vector<bool> lightsToSolve(int polygonId) const {
+    std::vector<bool> solve(scene.lights.size());
     for (int l = 0; l < static_cast<int>(scene.lights.size()); ++l) {
-      // Unseen (proven: nothing of the light reaches the face) or not asked for: empty, zero.
-      const ReceiverLighting lighting = mesher.analysis().lighting(l, mesh.polygonId());
-      if (lighting == ReceiverLighting::NotAsked || lighting == ReceiverLighting::Unseen) {
-        solved.aspects.emplace_back().lightIndex = l;
-        continue;
-      }
-      solved.aspects.push_back(reference->visibleRegion(seed, mesh.polygonId(), l));
+      const ReceiverLighting lighting = mesher.analysis().lighting(l, polygonId);
+      solve[l] = lighting != ReceiverLighting::NotAsked && lighting != ReceiverLighting::Unseen;
     }
-    return solved;
+    return solve;
+  }
+
+  /// Every face of every receiver from scratch (a full build).
+  void solveAll(const std::function<void(std::size_t)>& meshDone) {
+    faces.clear();
+    counts = {};
+    const BackprojectionPropagation solver = propagation();
+    for (const ReceiverMesh& mesh : mesher.meshes()) {
+      const std::vector<MeshFace> meshFaces = mesh.faces();
+      const std::vector<bool> lights = lightsToSolve(mesh.polygonId());
+      if (seedEveryFace()) {
+        for (const MeshFace& face : meshFaces) faces.push_back(solver.seed(mesh, face, lights, counts));
+      } else {
+        std::vector<int> wanted;
+        for (const MeshFace& face : meshFaces) wanted.push_back(face.faceId);
+        for (SolvedFace& face : solver.propagate(mesh, meshFaces, wanted, [](int) { return nullptr; }, lights, counts))
+          faces.push_back(std::move(face));
+      }
+      meshDone(meshFaces.size());
+    }
+    reindex();
+    mesher.clearModifiedFaces();
   }
 
   void reindex() {
@@ -106,31 +129,52 @@ struct ShadowSolution::Impl {
     std::vector<SolvedFace> added;
     int reevaluated = 0;
     std::set<int> relit(report.editedReceivers.begin(), report.editedReceivers.end());
+    counts = {};
+    const BackprojectionPropagation solver = propagation();
     for (int r : receivers) {
       const ReceiverMesh& mesh = mesher.mesh(r);
       const std::vector<int> modifiedList = mesh.modifiedFaces();
       const std::set<int> modified(modifiedList.begin(), modifiedList.end());
+      const std::vector<MeshFace> meshFaces = mesh.faces();
       std::set<int> alive;
-      for (const MeshFace& face : mesh.faces()) {
+      std::vector<int> fresh;
+      for (const MeshFace& face : meshFaces) {
         alive.insert(face.faceId);
         const auto it = rebuilt.count(r) ? faceIndex.end() : faceIndex.find({r, face.faceId});
-        bool fresh = it == faceIndex.end() || modified.count(face.faceId);
-        if (!fresh) {
+        bool isFresh = it == faceIndex.end() || modified.count(face.faceId);
+        if (!isFresh) {
           // The whole face, not one point of it: a face partly inside a
           // volume may have changed there (its seed point may lie there).
           Box3 box;
           for (const auto& loop : face.boundary)
             for (const ExactPoint2& q : loop) box.add(toVec3(mesh.chart().lift(q)));
-          for (const MotionVolume& volume : report.motionVolumes) fresh = fresh || mayIntersect(volume, box, margin);
+          for (const MotionVolume& volume : report.motionVolumes)
+            isFresh = isFresh || mayIntersect(volume, box, margin);
           // Inside a volume: changed only if a moved object (old or new
           // pose) enters the shaft between the face and a light.
-          if (fresh) fresh = shaftMeetsMovedObject(box, report);
+          if (isFresh) isFresh = shaftMeetsMovedObject(box, report);
         }
-        if (!fresh) continue;
+        if (!isFresh) continue;
         if (it != faceIndex.end()) drop[it->second] = 1;
-        added.push_back(solve(mesh, face));
+        fresh.push_back(face.faceId);
+      }
+      if (!fresh.empty()) {
+        const std::vector<bool> lights = lightsToSolve(r);
+        if (seedEveryFace()) {
+          const std::set<int> freshSet(fresh.begin(), fresh.end());
+          for (const MeshFace& face : meshFaces)
+            if (freshSet.count(face.faceId)) added.push_back(solver.seed(mesh, face, lights, counts));
+        } else {
+          // From the faces that keep theirs (valid in this frame).
+          const auto known = [&](int faceId) -> const SolvedFace* {
+            const auto it = faceIndex.find({r, faceId});
+            return it == faceIndex.end() || drop[it->second] || rebuilt.count(r) ? nullptr : &faces[it->second];
+          };
+          for (SolvedFace& face : solver.propagate(mesh, meshFaces, fresh, known, lights, counts))
+            added.push_back(std::move(face));
+        }
         relit.insert(r);
-        ++reevaluated;
+        reevaluated += static_cast<int>(fresh.size());
       }
       // Faces gone from the mesh (merged, split, or the whole mesh rebuilt).
       for (auto it = faceIndex.lower_bound({r, std::numeric_limits<int>::min()});
@@ -209,11 +253,7 @@ const UpdateReport& ShadowSolution::update(const FrameGeometry& next) {
   if (s.lastUpdate.incremental) {
     s.updateFaces(s.lastUpdate);
   } else {
-    s.faces.clear();
-    for (const ReceiverMesh& mesh : s.mesher.meshes())
-      for (const MeshFace& face : mesh.faces()) s.faces.push_back(s.solve(mesh, face));
-    s.reindex();
-    s.mesher.clearModifiedFaces();
+    s.solveAll([](std::size_t) {});
     s.lastUpdate.relitReceivers = s.lastUpdate.editedReceivers;
     s.lastUpdate.facesReevaluated = static_cast<int>(s.faces.size());
     s.lastUpdate.facesTotal = static_cast<int>(s.faces.size());
@@ -228,6 +268,7 @@ const FrameGeometry& ShadowSolution::frame() const { return impl_->frame; }
 const DiscontinuityMesher& ShadowSolution::mesher() const { return impl_->mesher; }
 const std::vector<SolvedFace>& ShadowSolution::faces() const { return impl_->faces; }
 double ShadowSolution::secondsBackprojection() const { return impl_->secondsBackprojection; }
+const BackprojectionCounts& ShadowSolution::backprojectionCounts() const { return impl_->counts; }
 
 double ShadowSolution::faceIrradiance(const SolvedFace& face, const Vec3& p) const { return impl_->evaluate(face, p); }
 double ShadowSolution::faceIrradiance(const SolvedFace& face, const Vec3& p, const Vec3& inside) const {

@@ -4,28 +4,22 @@
 // of each light), and irradiance anywhere on a face comes from rebuilding
 // that backprojection at the point (irradiance/AspectEvaluation.h).
 //
-// How a face gets its backprojection: the reference clipping at one interior
-// point of the face. (Drettakis–Fiume propagation of the backprojection
-// across mesh edges by the event each edge carries is not written yet; the
-// per-face seed keeps the result exact meanwhile, at a cost per face that
-// grows with the occluders in the face's shaft.)
+// How a face gets its backprojection: propagated across the mesh from one
+// seeded face by the events on the edges (meshing/BackprojectionPropagation.h,
+// Drettakis–Fiume), or, with BackprojectionMethod::Seed, the reference
+// clipping at one interior point of every face.
 
 #include <array>
 #include <memory>
 #include <vector>
 
 #include "irradiance/ReferenceIrradiance.h"
+#include "meshing/BackprojectionPropagation.h"
 #include "mesh/FaceTriangulation.h"
 #include "meshing/DiscontinuityMesher.h"
 #include "meshing/UpdateReport.h"
 
 namespace penumbra {
-
-struct SolvedFace {
-  int polygonId = -1;
-  int faceId = -1;                   ///< the receiver mesh's own face id
-  std::vector<VisibleRegion> aspects;  ///< one per light
-};
 
 /// A triangle of the output mesh with exact irradiance at its corners,
 /// evaluated from its face's backprojection (limits from inside the face).
@@ -73,6 +67,8 @@ class ShadowSolution {
   std::vector<LitTriangle> litTriangles() const;
 
   double secondsBackprojection() const;
+  /// How the last build or update got its faces' backprojections.
+  const BackprojectionCounts& backprojectionCounts() const;
 
   /// Evaluations so far that could not use the face's backprojection at the
   /// point itself: corners evaluated a hair inside their face (singular

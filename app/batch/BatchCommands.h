@@ -27,6 +27,7 @@ struct RunOptions {
   std::vector<int> lights;     ///< light indices; empty: all
   std::vector<int> receivers;  ///< PolygonIds; empty: all
   bool boundariesOnly = false; ///< preview: maximal umbra/penumbra boundaries only
+  bool seedBackprojections = false; ///< the whole reference clipping per face, no propagation
   bool noSceneAnalysis = false; ///< cast everything (same result, slower; for comparisons)
 };
 

@@ -18,7 +18,8 @@ class BatchPipeline {
  public:
   /// `lights`, `receivers`: comma-separated subsets ("" for all); see vtkPenumbraSurfaceIndex.
   BatchPipeline(const std::string& scenePath, int gridResolution, double tolerance, const std::string& lights = "",
-                const std::string& receivers = "", bool boundariesOnly = false, bool sceneAnalysis = true);
+                const std::string& receivers = "", bool boundariesOnly = false, bool sceneAnalysis = true,
+                bool seedBackprojections = false);
   ~BatchPipeline();
 
   /// The mesh and backprojections of frame k (from scratch when asked, else

@@ -106,6 +106,7 @@ nlohmann::ordered_json analysisJson(const DiscontinuityMesher& mesher, const Run
   nlohmann::ordered_json j;
   j["enabled"] = !options.noSceneAnalysis;
   j["boundaries_only"] = options.boundariesOnly;
+  j["seed_backprojections"] = options.seedBackprojections;
   j["lights_asked"] = options.lights;
   j["receivers_asked"] = a.receiversAsked();
   j["incremental_structures"] = m.incrementalStructures;
@@ -175,7 +176,8 @@ int runRun(const RunOptions& options) {
       throw InputError("--receivers: " + std::to_string(r) + " is not a PolygonId (the scene has " +
                        std::to_string(scene.polygonCount()) + " polygons)");
   BatchPipeline pipeline(options.scene, options.grid, options.tolerance, joined(options.lights),
-                         joined(options.receivers), options.boundariesOnly, !options.noSceneAnalysis);
+                         joined(options.receivers), options.boundariesOnly, !options.noSceneAnalysis,
+                         options.seedBackprojections);
   vtkPenumbraShadowState* state = pipeline.state();
   for (int k = first; k <= last; ++k) {
     const auto start = std::chrono::steady_clock::now();
@@ -231,6 +233,10 @@ int runRun(const RunOptions& options) {
                           {"backprojection", wentIncremental ? update.secondsBackprojection
                                                              : solution.secondsBackprojection()},
                           {"refinement", lit.stats.seconds}};
+    const BackprojectionCounts& b = solution.backprojectionCounts();
+    f["backprojection"] = {{"method", options.seedBackprojections || options.boundariesOnly ? "seed" : "propagate"},
+                           {"clipped", b.clipped},
+                           {"carried", b.carried}};
     const RefinementStats& r = lit.stats;
     f["refinement"] = {{"tolerance", options.tolerance},
                        {"maximum_irradiance", r.maximumIrradiance},

@@ -78,6 +78,10 @@ int main(int argc, char** argv) {
                        "Quick preview: only the maximal umbra/penumbra boundaries (extremal EV surfaces), "
                        "light-plane traces and contacts; no non-emitter EV, EEE or horizon events, so "
                        "irradiance inside penumbrae is not exact (default: the complete mesh)");
+  runCommand->add_flag("--seed-backprojections", run.seedBackprojections,
+                       "Give every face its backprojection by the whole reference clipping at its "
+                       "interior point instead of propagating across the mesh from one seeded face "
+                       "(slower; for comparisons)");
   runCommand->add_flag("--no-scene-analysis", run.noSceneAnalysis,
                        "Cast everything, even what the scene analysis proves empty (same result, "
                        "slower; for comparisons)");

@@ -29,7 +29,8 @@ namespace
 std::string OptionsKey(const penumbra::MesherOptions& o)
 {
   std::ostringstream key;
-  key << o.sceneAnalysis << o.boundariesOnly << o.keepForEditing << " lights";
+  key << o.sceneAnalysis << o.boundariesOnly << o.keepForEditing
+      << (o.backprojection == penumbra::BackprojectionMethod::Seed) << " lights";
   for (int l : o.lights)
   {
     key << ' ' << l;
@@ -120,6 +121,8 @@ penumbra::MesherOptions vtkPenumbraShadowState::RequestedOptions() const
   options.sceneAnalysis = this->SceneAnalysis;
   options.boundariesOnly = this->BoundariesOnly;
   options.keepForEditing = this->KeepIncrementalStructures;
+  options.backprojection = this->SeedBackprojections ? penumbra::BackprojectionMethod::Seed
+                                                     : penumbra::BackprojectionMethod::Propagate;
   options.lights = parseIndexList(this->LightSubset, "LightSubset");
   options.receivers = parseIndexList(this->ReceiverSubset, "ReceiverSubset");
   return options;
@@ -320,6 +323,10 @@ void vtkPenumbraShadowState::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "GridResolution: " << this->GridResolution[0] << " " << this->GridResolution[1]
      << " " << this->GridResolution[2] << "\n";
+  os << indent << "SceneAnalysis: " << this->SceneAnalysis << "\n";
+  os << indent << "BoundariesOnly: " << this->BoundariesOnly << "\n";
+  os << indent << "KeepIncrementalStructures: " << this->KeepIncrementalStructures << "\n";
+  os << indent << "SeedBackprojections: " << this->SeedBackprojections << "\n";
   os << indent << "Frame: " << this->GetFrame() << "\n";
   os << indent << "NumberOfFullBuilds: " << this->NumberOfFullBuilds << "\n";
   os << indent << "NumberOfUpdates: " << this->NumberOfUpdates << "\n";

@@ -93,6 +93,7 @@ int vtkPenumbraSurfaceIndex::RequestData(
   this->ShadowState->SetSceneAnalysis(this->SceneAnalysis);
   this->ShadowState->SetBoundariesOnly(this->BoundariesOnly);
   this->ShadowState->SetKeepIncrementalStructures(this->KeepIncrementalStructures);
+  this->ShadowState->SetSeedBackprojections(this->SeedBackprojections);
   this->ShadowState->SetLightSubset(this->LightSubset);
   this->ShadowState->SetReceiverSubset(this->ReceiverSubset);
   this->UpdateProgress(0.05);
@@ -139,6 +140,10 @@ void vtkPenumbraSurfaceIndex::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "GridResolution: " << this->GridResolution[0] << " " << this->GridResolution[1]
      << " " << this->GridResolution[2] << "\n";
+  os << indent << "SceneAnalysis: " << this->SceneAnalysis << "\n";
+  os << indent << "BoundariesOnly: " << this->BoundariesOnly << "\n";
+  os << indent << "KeepIncrementalStructures: " << this->KeepIncrementalStructures << "\n";
+  os << indent << "SeedBackprojections: " << this->SeedBackprojections << "\n";
   os << indent << "ShadowState:\n";
   this->ShadowState->PrintSelf(os, indent.GetNextIndent());
 }

@@ -69,6 +69,9 @@ public:
    * editing; the app sets it). LightSubset / ReceiverSubset (default empty:
    * all): comma-separated light indices / PolygonIds; other lights add
    * nothing, other receivers keep their boundary and irradiance 0.
+   * SeedBackprojections (default off): every face's backprojection by the
+   * whole reference clipping instead of propagation across the mesh (the slow
+   * path, independent of the mesh's completeness; to compare).
    * Passed to the shadow state; a change rebuilds the solution from scratch.
    */
   vtkSetMacro(SceneAnalysis, bool);
@@ -77,6 +80,8 @@ public:
   vtkGetMacro(BoundariesOnly, bool);
   vtkSetMacro(KeepIncrementalStructures, bool);
   vtkGetMacro(KeepIncrementalStructures, bool);
+  vtkSetMacro(SeedBackprojections, bool);
+  vtkGetMacro(SeedBackprojections, bool);
   vtkSetStringMacro(LightSubset);
   vtkGetStringMacro(LightSubset);
   vtkSetStringMacro(ReceiverSubset);
@@ -110,6 +115,7 @@ protected:
   bool SceneAnalysis = true;
   bool BoundariesOnly = false;
   bool KeepIncrementalStructures = false;
+  bool SeedBackprojections = false;
   char* LightSubset = nullptr;
   char* ReceiverSubset = nullptr;
   vtkPenumbraShadowState* ShadowState;

@@ -131,6 +131,34 @@ TEST(ReferenceIrradiance, HalfPlaneOccluderHidesExactlyHalf) {
   EXPECT_EQ(edgeCrossings, 2);
 }
 
+// The clipping's shortcuts (whole convex polygons projected without the
+// shaft's sides, triangles for the others, pieces crossing the point's level
+// clipped) against the same half-plane answer: a non-convex occluder whose
+// edge in the plane x = 0 hides half the light, one far wider than the
+// light, and a tilted quad that reaches below the point's level.
+TEST(ReferenceIrradiance, EveryKindOfOccluderPieceHidesTheSameHalf) {
+  const std::vector<std::vector<std::vector<Vec3>>> occluders = {
+      // An L (non-convex: triangulated), its long edge on x = 0.
+      {{{-3, -3, 0.5}, {0, -3, 0.5}, {0, 3, 0.5}, {-1, 3, 0.5}, {-1, -1, 0.5}, {-3, -1, 0.5}}},
+      // A quad far wider than the light, projected whole.
+      {test::horizontalRect(-300, -300, 0, 300, 0.2, true)},
+      // A tilted quad reaching from z = 0.9 at x = 0 down to below the floor.
+      {{{0, -3, 0.9}, {-2, -3, -0.2}, {-2, 3, -0.2}, {0, 3, 0.9}}},
+  };
+  for (std::size_t k = 0; k < occluders.size(); ++k) {
+    SceneBuilder b = lightOverFloor();
+    b.object(occluders[k]);
+    const Scene scene = b.build();
+    const FrameGeometry frame = scene.frame(0);
+    const ReferenceIrradiance reference(scene, frame);
+    for (double y : {0.0, 0.3, -0.7}) {
+      const double unoccluded = 100.0 * unoccludedPolygonFactor({0, y, 0}, {0, 0, 1}, scene.lights[0].polygon);
+      EXPECT_NEAR(reference.irradiance({0, y, 0}, 0), 0.5 * unoccluded, 1e-12 * unoccluded)
+          << "occluder " << k << " y " << y;
+    }
+  }
+}
+
 TEST(ReferenceIrradiance, LargerOccluderBlocksEverything) {
   SceneBuilder b = lightOverFloor();
   b.object({test::horizontalRect(-1, -1, 1, 1, 0.5, true)});

@@ -1,0 +1,135 @@
+#include "meshing/BackprojectionPropagation.h"
+
+#include <deque>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "irradiance/AspectEvaluation.h"
+
+namespace penumbra {
+
+BackprojectionCounts& BackprojectionCounts::operator+=(const BackprojectionCounts& o) {
+  clipped += o.clipped;
+  carried += o.carried;
+  return *this;
+}
+
+BackprojectionPropagation::BackprojectionPropagation(const Scene& scene, const FrameGeometry& frame,
+                                                     const ReferenceIrradiance& reference)
+    : scene_(scene), frame_(frame), reference_(reference) {}
+
+SolvedFace BackprojectionPropagation::seed(const ReceiverMesh& mesh, const MeshFace& face,
+                                           const std::vector<bool>& solveLight, BackprojectionCounts& counts) const {
+  SolvedFace solved;
+  solved.polygonId = mesh.polygonId();
+  solved.faceId = face.faceId;
+  const Vec3 point = toVec3(mesh.chart().lift(face.interiorPoint));
+  for (int l = 0; l < static_cast<int>(scene_.lights.size()); ++l) {
+    if (!solveLight[l]) {
+      solved.aspects.emplace_back().lightIndex = l;
+      continue;
+    }
+    solved.aspects.push_back(reference_.visibleRegion(point, mesh.polygonId(), l));
+    ++counts.clipped;
+  }
+  return solved;
+}
+
+namespace {
+
+/// Whether an edge's sources hold an event of light l (contacts, with no
+/// light, change what every light sees).
+bool hasEventOfLight(const std::vector<EdgeSource>& sources, int l) {
+  for (const EdgeSource& source : sources)
+    if (source.surfaceId >= 0 && (source.lightId < 0 || source.lightId == l)) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<SolvedFace> BackprojectionPropagation::propagate(
+    const ReceiverMesh& mesh, const std::vector<MeshFace>& faces, const std::vector<int>& wanted,
+    const std::function<const SolvedFace*(int faceId)>& known, const std::vector<bool>& solveLight,
+    BackprojectionCounts& counts) const {
+  std::map<int, const MeshFace*> faceById;
+  for (const MeshFace& face : faces) faceById[face.faceId] = &face;
+  const std::vector<MeshEdge> edges = mesh.edges();
+  std::map<int, std::vector<std::pair<int, const MeshEdge*>>> adjacent;  // face → (neighbour, edge)
+  for (const MeshEdge& edge : edges) {
+    if (edge.leftFaceId < 0 || edge.rightFaceId < 0 || edge.leftFaceId == edge.rightFaceId) continue;
+    adjacent[edge.leftFaceId].emplace_back(edge.rightFaceId, &edge);
+    adjacent[edge.rightFaceId].emplace_back(edge.leftFaceId, &edge);
+  }
+  const std::set<int> wantedSet(wanted.begin(), wanted.end());
+  std::map<int, SolvedFace> solved;
+  auto solvedFace = [&](int faceId) -> const SolvedFace* {
+    if (const auto it = solved.find(faceId); it != solved.end()) return &it->second;
+    return wantedSet.count(faceId) ? nullptr : known(faceId);
+  };
+  const Vec3& normal = frame_.polygons.at(static_cast<std::size_t>(mesh.polygonId())).normal;
+
+  auto solveFromNeighbours = [&](const MeshFace& face) {
+    // Per solved neighbour, the edges between them (a face can meet another along several).
+    std::map<const SolvedFace*, std::vector<const MeshEdge*>> between;
+    for (const auto& [neighbour, edge] : adjacent[face.faceId])
+      if (const SolvedFace* other = solvedFace(neighbour)) between[other].push_back(edge);
+    SolvedFace result;
+    result.polygonId = mesh.polygonId();
+    result.faceId = face.faceId;
+    const Vec3 point = toVec3(mesh.chart().lift(face.interiorPoint));
+    for (int l = 0; l < static_cast<int>(scene_.lights.size()); ++l) {
+      if (!solveLight[l]) {
+        result.aspects.emplace_back().lightIndex = l;
+        continue;
+      }
+      std::optional<VisibleRegion> aspect;
+      for (const auto& [other, sharedEdges] : between) {
+        bool event = false;
+        for (const MeshEdge* edge : sharedEdges) event = event || hasEventOfLight(edge->sources, l);
+        if (!event) aspect = moveAspect(other->aspects[l], scene_.lights[l], point, normal);
+        if (aspect) break;
+      }
+      if (aspect) {
+        ++counts.carried;
+        result.aspects.push_back(std::move(*aspect));
+      } else {
+        ++counts.clipped;
+        result.aspects.push_back(reference_.visibleRegion(point, mesh.polygonId(), l));
+      }
+    }
+    return result;
+  };
+
+  // Breadth first from the faces next to a solved one; a part with none is seeded.
+  std::deque<int> queue;
+  for (int faceId : wanted)
+    for (const auto& [neighbour, edge] : adjacent[faceId])
+      if (solvedFace(neighbour)) {
+        queue.push_back(faceId);
+        break;
+      }
+  std::size_t nextSeed = 0;
+  while (solved.size() < wantedSet.size()) {
+    int faceId;
+    if (!queue.empty()) {
+      faceId = queue.front();
+      queue.pop_front();
+      if (solved.count(faceId)) continue;
+      solved.emplace(faceId, solveFromNeighbours(*faceById.at(faceId)));
+    } else {
+      while (solved.count(wanted[nextSeed])) ++nextSeed;
+      faceId = wanted[nextSeed];
+      solved.emplace(faceId, seed(mesh, *faceById.at(faceId), solveLight, counts));
+    }
+    for (const auto& [neighbour, edge] : adjacent[faceId])
+      if (wantedSet.count(neighbour) && !solved.count(neighbour)) queue.push_back(neighbour);
+  }
+
+  std::vector<SolvedFace> out;
+  out.reserve(wanted.size());
+  for (int faceId : wanted) out.push_back(std::move(solved.at(faceId)));
+  return out;
+}
+
+}  // namespace penumbra

@@ -1,0 +1,128 @@
+// Backprojections carried across the mesh (meshing/BackprojectionPropagation.h)
+// against the whole reference clipping at every face: the same labelled
+// aspect and the same irradiance, in full builds and after incremental
+// updates.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <string>
+
+#include "SceneBuilders.h"
+#include "meshing/ShadowSolution.h"
+
+namespace penumbra {
+namespace {
+
+using test::SceneBuilder;
+
+struct Comparison {
+  int aspects = 0;
+  int keyDifferences = 0;
+  int valueDifferences = 0;
+  std::string examples;
+};
+
+/// Every face's backprojections against the whole clipping at its interior point.
+Comparison compareWithWholeClipping(const Scene& scene, const ShadowSolution& solution) {
+  const ReferenceIrradiance reference(scene, solution.frame());
+  std::map<std::pair<int, int>, Vec3> points;
+  for (const ReceiverMesh& mesh : solution.mesher().meshes())
+    for (const MeshFace& face : mesh.faces())
+      points[{mesh.polygonId(), face.faceId}] = toVec3(mesh.chart().lift(face.interiorPoint));
+  double maximum = 0.0;
+  for (const SolvedFace& face : solution.faces())
+    for (const VisibleRegion& aspect : face.aspects) maximum = std::max(maximum, aspect.irradiance);
+  Comparison c;
+  for (const SolvedFace& face : solution.faces()) {
+    const Vec3 p = points.at({face.polygonId, face.faceId});
+    for (const VisibleRegion& aspect : face.aspects) {
+      const VisibleRegion whole = reference.visibleRegion(p, face.polygonId, aspect.lightIndex);
+      ++c.aspects;
+      const bool sameKey = whole.aspectKey() == aspect.aspectKey();
+      const bool sameValue = std::fabs(whole.irradiance - aspect.irradiance) <= 1e-9 * maximum;
+      c.keyDifferences += !sameKey;
+      c.valueDifferences += !sameValue;
+      if ((!sameKey || !sameValue) && c.examples.size() < 2000)
+        c.examples += "polygon " + std::to_string(face.polygonId) + " face " + std::to_string(face.faceId) +
+                      " light " + std::to_string(aspect.lightIndex) + ": propagated " +
+                      std::to_string(aspect.irradiance) + ", whole clipping " + std::to_string(whole.irradiance) + "\n";
+    }
+  }
+  return c;
+}
+
+// Two lights over a floor with two boxes, one resting on the floor: edges of
+// either light, contacts, overlapping shadows.
+Scene twoLightsTwoBoxes() {
+  SceneBuilder b;
+  b.light(test::horizontalRect(-1.2, -0.3, -0.6, 0.3, 2.0, false), 50.0);
+  b.light(test::horizontalRect(0.5, -0.4, 1.1, 0.2, 2.2, false), 80.0);
+  b.object({test::horizontalRect(-3, -3, 3, 3, 0.0, true)});
+  b.object(test::boxFaces({-0.5, -0.4, 0.0}, {0.1, 0.3, 0.5}));
+  b.object(test::boxFaces({0.0, -0.2, 0.8}, {0.4, 0.5, 1.0}));
+  return b.build();
+}
+
+TEST(BackprojectionPropagation, EqualsTheWholeClippingOnEveryFaceWithTwoLights) {
+  const Scene scene = twoLightsTwoBoxes();
+  const ShadowSolution solution(scene, scene.frame(0));
+  const BackprojectionCounts& counts = solution.backprojectionCounts();
+  EXPECT_GT(counts.carried, 100) << "edges of one light leave the other light's backprojection as it is";
+  EXPECT_GT(counts.clipped, 100);
+  const Comparison c = compareWithWholeClipping(scene, solution);
+  EXPECT_GT(c.aspects, 200);
+  EXPECT_EQ(c.keyDifferences, 0) << c.examples;
+  EXPECT_EQ(c.valueDifferences, 0) << c.examples;
+}
+
+TEST(BackprojectionPropagation, SameCornerValuesAsSeedingEveryFace) {
+  const Scene scene = twoLightsTwoBoxes();
+  MesherOptions seeded;
+  seeded.backprojection = BackprojectionMethod::Seed;
+  const ShadowSolution propagated(scene, scene.frame(0)), reference(scene, scene.frame(0), seeded);
+  EXPECT_EQ(reference.backprojectionCounts().carried, 0);
+  EXPECT_GT(propagated.backprojectionCounts().carried, 0);
+  const auto a = propagated.litTriangles(), b = reference.litTriangles();
+  ASSERT_EQ(a.size(), b.size());
+  double maximum = 0.0, worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      maximum = std::max(maximum, b[i].irradiance[k]);
+      worst = std::max(worst, std::fabs(a[i].irradiance[k] - b[i].irradiance[k]));
+    }
+  EXPECT_GT(maximum, 0.0);
+  EXPECT_LE(worst, 1e-9 * maximum);
+}
+
+TEST(BackprojectionPropagation, EqualsTheWholeClippingAfterIncrementalUpdates) {
+  SceneBuilder b;
+  b.light(test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 2.0, false), 100.0);
+  b.light(test::horizontalRect(1.0, 0.8, 1.4, 1.2, 1.8, false), 40.0);
+  b.object({test::horizontalRect(-3, -3, 3, 3, 0.0, true)});
+  b.object(test::boxFaces({-0.6, -0.6, 0.0}, {-0.1, 0.2, 0.4}));
+  b.object(test::boxFaces({-0.2, -0.2, 0.6}, {0.2, 0.2, 0.9}));
+  Scene scene = b.build();
+  std::vector<RigidScaleTransform> poses(4);
+  poses[1].translate = {0.3, 0.1, 0.0};
+  poses[2].translate = {0.5, -0.2, 0.3};
+  poses[3].translate = {0.9, 0.4, 0.1};
+  poses[3].rotationAxis = {0, 0, 1};
+  poses[3].rotationDegrees = 25;
+  scene.objects[2].dynamic = true;
+  scene.objects[2].poses = poses;
+  scene.size = scene.computeSize();
+  ShadowSolution solution(scene, scene.frame(0));
+  for (int k = 1; k < 4; ++k) {
+    const UpdateReport& report = solution.update(scene.frame(k));
+    ASSERT_TRUE(report.incremental) << "frame " << k;
+    EXPECT_GT(solution.backprojectionCounts().carried, 0) << "frame " << k;
+    const Comparison c = compareWithWholeClipping(scene, solution);
+    EXPECT_EQ(c.keyDifferences, 0) << "frame " << k << "\n" << c.examples;
+    EXPECT_EQ(c.valueDifferences, 0) << "frame " << k << "\n" << c.examples;
+  }
+}
+
+}  // namespace
+}  // namespace penumbra
