@@ -19,21 +19,35 @@ BackprojectionPropagation::BackprojectionPropagation(const Scene& scene, const F
                                                      const ReferenceIrradiance& reference)
     : scene_(scene), frame_(frame), reference_(reference) {}
 
-SolvedFace BackprojectionPropagation::seed(const ReceiverMesh& mesh, const MeshFace& face,
-                                           const std::vector<bool>& solveLight, BackprojectionCounts& counts) const {
+namespace {
+
+/// A face's backprojections, one per light: `solve(l, point)` for the
+/// lights `solveLight` asks for, empty (zero) for the others.
+template <typename SolveLight>
+SolvedFace solveFace(const ReceiverMesh& mesh, const MeshFace& face, const std::vector<bool>& solveLight,
+                     const SolveLight& solve) {
   SolvedFace solved;
   solved.polygonId = mesh.polygonId();
   solved.faceId = face.faceId;
   const Vec3 point = toVec3(mesh.chart().lift(face.interiorPoint));
-  for (int l = 0; l < static_cast<int>(scene_.lights.size()); ++l) {
-    if (!solveLight[l]) {
+  for (int l = 0; l < static_cast<int>(solveLight.size()); ++l) {
+    if (solveLight[l]) {
+      solved.aspects.push_back(solve(l, point));
+    } else {
       solved.aspects.emplace_back().lightIndex = l;
-      continue;
     }
-    solved.aspects.push_back(reference_.visibleRegion(point, mesh.polygonId(), l));
-    ++counts.clipped;
   }
   return solved;
+}
+
+}  // namespace
+
+SolvedFace BackprojectionPropagation::seed(const ReceiverMesh& mesh, const MeshFace& face,
+                                           const std::vector<bool>& solveLight, BackprojectionCounts& counts) const {
+  return solveFace(mesh, face, solveLight, [&](int l, const Vec3& point) {
+    ++counts.clipped;
+    return reference_.visibleRegion(point, mesh.polygonId(), l);
+  });
 }
 
 namespace {
@@ -74,31 +88,19 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
     std::map<const SolvedFace*, std::vector<const MeshEdge*>> between;
     for (const auto& [neighbour, edge] : adjacent[face.faceId])
       if (const SolvedFace* other = solvedFace(neighbour)) between[other].push_back(edge);
-    SolvedFace result;
-    result.polygonId = mesh.polygonId();
-    result.faceId = face.faceId;
-    const Vec3 point = toVec3(mesh.chart().lift(face.interiorPoint));
-    for (int l = 0; l < static_cast<int>(scene_.lights.size()); ++l) {
-      if (!solveLight[l]) {
-        result.aspects.emplace_back().lightIndex = l;
-        continue;
-      }
-      std::optional<VisibleRegion> aspect;
+    return solveFace(mesh, face, solveLight, [&](int l, const Vec3& point) {
       for (const auto& [other, sharedEdges] : between) {
         bool event = false;
         for (const MeshEdge* edge : sharedEdges) event = event || hasEventOfLight(edge->sources, l);
-        if (!event) aspect = moveAspect(other->aspects[l], scene_.lights[l], point, normal);
-        if (aspect) break;
+        if (event) continue;
+        if (std::optional<VisibleRegion> aspect = moveAspect(other->aspects[l], scene_.lights[l], point, normal)) {
+          ++counts.carried;
+          return std::move(*aspect);
+        }
       }
-      if (aspect) {
-        ++counts.carried;
-        result.aspects.push_back(std::move(*aspect));
-      } else {
-        ++counts.clipped;
-        result.aspects.push_back(reference_.visibleRegion(point, mesh.polygonId(), l));
-      }
-    }
-    return result;
+      ++counts.clipped;
+      return reference_.visibleRegion(point, mesh.polygonId(), l);
+    });
   };
 
   // Breadth first from the faces next to a solved one; a part with none is seeded.
