@@ -754,9 +754,16 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
     bool anyZero = false;
     for (const ExactFT& value : side) anyZero = anyZero || CGAL::sign(value) == CGAL::ZERO;
     if (!anyZero && (!anyPositive || !anyNegative)) continue;  // the plane misses the light
-    bool inFront = true;  // only faces wholly in front of the light see it edge-on
-    for (const ExactPoint3& q : face) inFront = inFront && CGAL::sign(light.chart.plane()(q)) == CGAL::POSITIVE;
-    if (!inFront) continue;
+    // Only faces in front of the light see it edge-on: none of their
+    // vertices behind its plane, and not all of them on it (a face may touch
+    // the light's plane along an edge or at a vertex, even a light vertex).
+    bool behind = false, front = false;
+    for (const ExactPoint3& q : face) {
+      const CGAL::Sign s = CGAL::sign(light.chart.plane()(q));
+      behind = behind || s == CGAL::NEGATIVE;
+      front = front || s == CGAL::POSITIVE;
+    }
+    if (behind || !front) continue;
     std::vector<ExactPoint3> chordEnds;  // where the face's plane meets the light's boundary
     for (int k = 0; k < n; ++k) {
       const int k1 = (k + 1) % n;
@@ -780,8 +787,10 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
       // The face's extreme vertices as seen from the apex bound the pencil.
       const PlaneChart chart(f);
       const ExactPoint2 o = chart.toChart(apex);
-      std::size_t right = 0, left = 0;
-      for (std::size_t i = 1; i < face.size(); ++i) {
+      // (The apex may be a vertex of the face: a light vertex on it.)
+      std::size_t right = face[0] == apex ? 1 : 0, left = right;
+      for (std::size_t i = right + 1; i < face.size(); ++i) {
+        if (face[i] == apex) continue;
         if (CGAL::orientation(o, chart.toChart(face[right]), chart.toChart(face[i])) == CGAL::RIGHT_TURN) right = i;
         if (CGAL::orientation(o, chart.toChart(face[left]), chart.toChart(face[i])) == CGAL::LEFT_TURN) left = i;
       }
@@ -801,6 +810,9 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
     // of the face, over the chord.
     if (chordEnds.size() < 2 || chordEnds.front() == chordEnds.back()) continue;
     for (std::size_t i = 0; i < face.size(); ++i) {
+      // A vertex on the chord's line (a face touching the light's plane
+      // there) has no pencil: its lines stay in the light's plane.
+      if (CGAL::collinear(face[i], chordEnds.front(), chordEnds.back())) continue;
       DiscontinuitySurface surface;
       surface.lightId = lightId;
       surface.type = EventType::EeeLightEdge;

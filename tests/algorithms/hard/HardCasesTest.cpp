@@ -154,19 +154,16 @@ const HardCaseSpec kPassing[] = {
     {"translated-1e6"},
     {"contact-on-receiver", hasContactEdges},
     {"receiver-perpendicular-to-light"},
+    // Faces touching the light's plane (an edge on a light edge's line, a
+    // vertex on the plane) get their face-plane events (castFacePlaneSurfaces).
+    {"collinear-light-edge"},
+    {"vertex-in-light-plane"},
 };
 
 // Each fails against the reference for a reason in algorithms/events or
 // algorithms/meshing (docs/robustness.md, "Open"): the mesh lacks events, so
 // some faces hold two aspects and their corners get the wrong value.
 const HardCaseSpec kOpen[] = {
-    // Occluder edge on the line of a light edge, touching the light's corner:
-    // the floor mesh has 2 faces (the quad's shadow edges are missing);
-    // corner (1.5, -2, 0) 9.4e-3 of the maximum off.
-    {"collinear-light-edge"},
-    // Pyramid apex in the light's plane: floor corners in the umbra get the
-    // lit face's aspect, (1.5, 0.1, 0): mesh 2.87, reference 0 (2.9e-2).
-    {"vertex-in-light-plane"},
     // A box whose top face lies in the light's plane across the light: far
     // floor corners 2e-4..6e-2 of the maximum off ((2, 2, 0): 1.05 vs 0.71).
     {"box-up-to-light-plane"},
