@@ -379,12 +379,35 @@ std::optional<PlaneChart> pencilChart(const Pencil& pencil) {
 
 namespace {
 
+/// The cut of a triangle of a polygon by the plane (as cutConvex with
+/// crossingOnly), and also, when the plane holds a diagonal of the polygon's
+/// triangulation with the polygon crossing it (the corners on either side of
+/// the diagonal on either side of the plane), that diagonal: it then lies
+/// inside the polygon, and a line meeting it passes through the polygon.
+/// Of the diagonal's two triangles the one whose far corner is on the
+/// plane's positive side reports it.
+std::optional<std::pair<ExactPoint3, ExactPoint3>> cutTriangle(const ExactTriangle& triangle,
+                                                               const ExactAffine& plane) {
+  if (auto cut = cutConvex({triangle.a, triangle.b, triangle.c}, plane, true)) return cut;
+  const std::array<const ExactPoint3*, 3> corner{&triangle.a, &triangle.b, &triangle.c};
+  for (int i = 0; i < 3; ++i) {
+    if (!triangle.across[i]) continue;
+    const ExactPoint3& p = *corner[i];
+    const ExactPoint3& q = *corner[(i + 1) % 3];
+    const ExactPoint3& far = *corner[(i + 2) % 3];
+    if (CGAL::sign(plane(p)) != CGAL::ZERO || CGAL::sign(plane(q)) != CGAL::ZERO) continue;
+    if (CGAL::sign(plane(far)) == CGAL::POSITIVE && CGAL::sign(plane(*triangle.across[i])) == CGAL::NEGATIVE)
+      return std::make_pair(p, q);
+  }
+  return std::nullopt;
+}
+
 std::vector<SurfaceIntersection> intersectInChart(const PencilPlane& plane,
                                                   const std::vector<const ExactTriangle*>& triangles) {
   std::vector<SurfaceIntersection> intersections;
   const PlaneChart& chart = plane.chart();
   for (const ExactTriangle* triangle : triangles) {
-    const auto cut = cutConvex({triangle->a, triangle->b, triangle->c}, chart.plane(), true);
+    const auto cut = cutTriangle(*triangle, chart.plane());
     if (!cut) continue;
     const ExactPoint2 a = chart.toChart(cut->first), b = chart.toChart(cut->second);
     if (!plane.meetsCone(a, b)) continue;  // off every pencil line: cannot matter

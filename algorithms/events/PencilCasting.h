@@ -28,6 +28,11 @@ struct ExactTriangle {
   int index = -1;  ///< within the polygon's triangulation
   ExactPoint3 a, b, c;
   Vec3 da, db, dc;  ///< the same corners as the input doubles, for conservative culling
+  /// For each edge (ab, bc, ca) that is a diagonal of the polygon's
+  /// triangulation, the far corner of the polygon's triangle on its other
+  /// side; none on the polygon's boundary. A plane holding a diagonal cuts
+  /// the polygon along it when the two corners lie on either side of it.
+  std::array<std::optional<ExactPoint3>, 3> across{};
 };
 
 struct Pencil {

@@ -113,10 +113,24 @@ void DiscontinuityMesher::Impl::placePolygon(const ScenePolygon& polygon) {
   std::vector<ExactTriangle>& list = triangles[polygon.id];
   list.clear();
   int index = 0;
-  for (const auto& t : triangulatePolygon(polygon.vertices, polygon.normal))
+  const std::vector<std::array<int, 3>> corners = triangulatePolygon(polygon.vertices, polygon.normal);
+  for (const auto& t : corners)
     list.push_back({polygon.id, index++, toExact(polygon.vertices[t[0]]), toExact(polygon.vertices[t[1]]),
                     toExact(polygon.vertices[t[2]]), polygon.vertices[t[0]], polygon.vertices[t[1]],
                     polygon.vertices[t[2]]});
+  // Diagonals: an edge of two triangles, (i, j) in one and (j, i) in the other.
+  for (std::size_t s = 0; s < corners.size(); ++s)
+    for (int i = 0; i < 3; ++i) {
+      const int p = corners[s][i], q = corners[s][(i + 1) % 3];
+      for (std::size_t o = 0; o < corners.size() && !list[s].across[i]; ++o) {
+        if (o == s) continue;
+        for (int j = 0; j < 3; ++j)
+          if (corners[o][j] == q && corners[o][(j + 1) % 3] == p) {
+            list[s].across[i] = toExact(polygon.vertices[corners[o][(j + 2) % 3]]);
+            break;
+          }
+      }
+    }
   grid.removePolygon(polygon.id);
   grid.insertPolygon(polygon.id, polygon.vertices);
   polygonConvex[polygon.id] = list.size() + 2 == polygon.vertices.size() && isConvex(polygon);
@@ -785,25 +799,43 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
       for (int i = 0; i < topology.polygonSize(polygon.id); ++i)
         surface.generators.edges.push_back(topology.polygonEdge(polygon.id, i));
       // The face's extreme vertices as seen from the apex bound the pencil.
+      // The apex may lie on the face (a face touching the light's plane): at
+      // a vertex (a light vertex on it), or inside an edge, where the face
+      // spans half the plane around it: two pencils, split at a vertex off
+      // that edge.
       const PlaneChart chart(f);
       const ExactPoint2 o = chart.toChart(apex);
-      // (The apex may be a vertex of the face: a light vertex on it.)
-      std::size_t right = face[0] == apex ? 1 : 0, left = right;
-      for (std::size_t i = right + 1; i < face.size(); ++i) {
-        if (face[i] == apex) continue;
-        if (CGAL::orientation(o, chart.toChart(face[right]), chart.toChart(face[i])) == CGAL::RIGHT_TURN) right = i;
-        if (CGAL::orientation(o, chart.toChart(face[left]), chart.toChart(face[i])) == CGAL::LEFT_TURN) left = i;
-      }
       chordEnds.push_back(apex);
-      if (right == left) continue;
-      Pencil pencil;
-      pencil.apex = apex;
-      pencil.from = face[right];
-      pencil.to = face[left];
-      pencil.light = Pencil::Light::AtApex;
-      pencil.inPlaneFace = face;
-      const Vec3 a = toVec3(apex), from = toVec3(face[right]), to = toVec3(face[left]);
-      cast(std::move(surface), pencil, {{a, farAlong(a, from, reach), farAlong(a, to, reach)}});
+      std::vector<std::pair<std::size_t, std::size_t>> fans;
+      for (std::size_t i = 0; i < face.size() && fans.empty(); ++i) {
+        const std::size_t j = (i + 1) % face.size();
+        if (face[i] == apex || face[j] == apex || !CGAL::collinear(face[i], face[j], apex) ||
+            !CGAL::collinear_are_strictly_ordered_along_line(face[i], apex, face[j]))
+          continue;
+        std::size_t w = (j + 1) % face.size();
+        while (CGAL::collinear(face[i], face[j], face[w])) w = (w + 1) % face.size();
+        fans = {{i, w}, {w, j}};
+      }
+      if (fans.empty()) {
+        std::size_t right = face[0] == apex ? 1 : 0, left = right;
+        for (std::size_t i = right + 1; i < face.size(); ++i) {
+          if (face[i] == apex) continue;
+          if (CGAL::orientation(o, chart.toChart(face[right]), chart.toChart(face[i])) == CGAL::RIGHT_TURN) right = i;
+          if (CGAL::orientation(o, chart.toChart(face[left]), chart.toChart(face[i])) == CGAL::LEFT_TURN) left = i;
+        }
+        if (right == left) continue;
+        fans = {{right, left}};
+      }
+      for (const auto& [right, left] : fans) {
+        Pencil pencil;
+        pencil.apex = apex;
+        pencil.from = face[right];
+        pencil.to = face[left];
+        pencil.light = Pencil::Light::AtApex;
+        pencil.inPlaneFace = face;
+        const Vec3 a = toVec3(apex), from = toVec3(face[right]), to = toVec3(face[left]);
+        cast(surface, pencil, {{a, farAlong(a, from, reach), farAlong(a, to, reach)}});
+      }
     }
     // The lines from the light's chord in this plane through the face fill
     // the event between the two pencils above: a pencil through each vertex

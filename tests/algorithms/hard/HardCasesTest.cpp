@@ -158,15 +158,16 @@ const HardCaseSpec kPassing[] = {
     // vertex on the plane) get their face-plane events (castFacePlaneSurfaces).
     {"collinear-light-edge"},
     {"vertex-in-light-plane"},
+    // Side faces whose top edges cross the light: face-plane pencils from a
+    // light point inside a face's edge; pencil planes through a diagonal of
+    // the floor's triangulation meet the floor along it.
+    {"box-up-to-light-plane"},
 };
 
 // Each fails against the reference for a reason in algorithms/events or
 // algorithms/meshing (docs/robustness.md, "Open"): the mesh lacks events, so
 // some faces hold two aspects and their corners get the wrong value.
 const HardCaseSpec kOpen[] = {
-    // A box whose top face lies in the light's plane across the light: far
-    // floor corners 2e-4..6e-2 of the maximum off ((2, 2, 0): 1.05 vs 0.71).
-    {"box-up-to-light-plane"},
     // Two boxes sharing an edge: EEE corners (0.3, -0.333, 0) 4.7e-4 off,
     // beyond the chord tolerance.
     {"shared-edge-and-vertex"},
