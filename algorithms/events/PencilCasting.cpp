@@ -246,6 +246,47 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
     ts.push_back(piece.t0);
     ts.push_back(piece.t1);
   }
+  // Where the cuts of two polygons cross (interpenetrating objects), or a
+  // cut crosses the light's or the parameter segment (a polygon through the
+  // generator edge or the light), the order of the hits along the lines
+  // swaps without any piece ending.
+  {
+    struct Span {
+      double lo[2], hi[2];
+    };
+    std::vector<Span> spans;
+    for (const ConePiece& piece : pieces) {
+      Span span;
+      for (int axis = 0; axis < 2; ++axis) {
+        const CGAL::Interval_nt<> a = CGAL::to_interval(piece.p0[axis]), b = CGAL::to_interval(piece.p1[axis]);
+        span.lo[axis] = std::min(a.inf(), b.inf());
+        span.hi[axis] = std::max(a.sup(), b.sup());
+      }
+      spans.push_back(span);
+    }
+    const ExactSegment2 parameterSegment(plane.parameterPoint(0), plane.parameterPoint(1));
+    auto addCrossing = [&](const ExactSegment2& a, const ExactSegment2& b) {
+      if (!CGAL::do_intersect(a, b)) return;
+      const auto meeting = CGAL::intersection(a, b);
+      const Point2* q = meeting ? boost::get<Point2>(&*meeting) : nullptr;
+      if (!q) return;  // overlapping collinear cuts: their order does not swap
+      const ExactFT t = plane.parameterOf(*q);
+      if (CGAL::sign(t) == CGAL::POSITIVE && t < 1) ts.push_back(t);
+    };
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      if (pieces[i].source >= 0) addCrossing(ExactSegment2(pieces[i].p0, pieces[i].p1), parameterSegment);
+      for (std::size_t j = i + 1; j < pieces.size(); ++j) {
+        if (pieces[i].source >= 0 && pieces[j].source >= 0 &&
+            intersections[pieces[i].source].polygonId == intersections[pieces[j].source].polygonId)
+          continue;
+        if (spans[i].hi[0] < spans[j].lo[0] || spans[j].hi[0] < spans[i].lo[0] || spans[i].hi[1] < spans[j].lo[1] ||
+            spans[j].hi[1] < spans[i].lo[1])
+          continue;
+        if (pieces[i].t1 < pieces[j].t0 || pieces[j].t1 < pieces[i].t0) continue;
+        addCrossing(ExactSegment2(pieces[i].p0, pieces[i].p1), ExactSegment2(pieces[j].p0, pieces[j].p1));
+      }
+    }
+  }
   // Where a line through an in-plane face passes one of its vertices, the
   // chord's ends move to other edges of the face: what lies beyond the
   // chord's exit can change there without any piece ending.
@@ -377,17 +418,7 @@ std::optional<PlaneChart> pencilChart(const Pencil& pencil) {
 
 }  // namespace
 
-namespace {
-
-/// The cut of a triangle of a polygon by the plane (as cutConvex with
-/// crossingOnly), and also, when the plane holds a diagonal of the polygon's
-/// triangulation with the polygon crossing it (the corners on either side of
-/// the diagonal on either side of the plane), that diagonal: it then lies
-/// inside the polygon, and a line meeting it passes through the polygon.
-/// Of the diagonal's two triangles the one whose far corner is on the
-/// plane's positive side reports it.
-std::optional<std::pair<ExactPoint3, ExactPoint3>> cutTriangle(const ExactTriangle& triangle,
-                                                               const ExactAffine& plane) {
+std::optional<std::pair<ExactPoint3, ExactPoint3>> cutTriangle(const ExactTriangle& triangle, const ExactAffine& plane) {
   if (auto cut = cutConvex({triangle.a, triangle.b, triangle.c}, plane, true)) return cut;
   const std::array<const ExactPoint3*, 3> corner{&triangle.a, &triangle.b, &triangle.c};
   for (int i = 0; i < 3; ++i) {
@@ -401,6 +432,8 @@ std::optional<std::pair<ExactPoint3, ExactPoint3>> cutTriangle(const ExactTriang
   }
   return std::nullopt;
 }
+
+namespace {
 
 std::vector<SurfaceIntersection> intersectInChart(const PencilPlane& plane,
                                                   const std::vector<const ExactTriangle*>& triangles) {

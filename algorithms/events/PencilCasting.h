@@ -18,6 +18,7 @@
 
 #include "events/DiscontinuitySurface.h"
 #include "geometry/Kernel.h"
+#include "geometry/PlaneChart.h"
 
 namespace penumbra {
 
@@ -78,6 +79,14 @@ struct PencilCastResult {
 /// Whether any of `cuts` (intersections in the pencil's chart, as
 /// intersectPencil gives them) enters the frontier (closed).
 bool cutsMeetFrontier(const PencilFrontier& frontier, const std::vector<SurfaceIntersection>& cuts);
+
+/// The segment in which a plane cuts a triangle of a polygon, when the
+/// polygon crosses the plane there: the triangle has corners strictly on
+/// both sides, or the plane holds a diagonal of the polygon's triangulation
+/// with the triangles on its two sides on the plane's two sides (then the
+/// triangle whose far corner is on the positive side reports the diagonal).
+/// A triangle that only touches the plane gives nothing.
+std::optional<std::pair<ExactPoint3, ExactPoint3>> cutTriangle(const ExactTriangle& triangle, const ExactAffine& plane);
 
 /// Casts the pencil against `blockers`. A receiver piece is reported only on a
 /// triangle whose front faces the line's light point.

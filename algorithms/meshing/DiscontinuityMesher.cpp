@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include <CGAL/Polygon_2_algorithms.h>
+
 #include "events/EeeCasting.h"
 #include "events/Tangency.h"
 #include "geometry/PolygonTriangulation.h"
+#include "mesh/SegmentClipping.h"
 #include "meshing/DiscontinuityMesherImpl.h"
 #include "scene/PolygonPlane.h"
 #include "scene/SceneError.h"
@@ -768,16 +771,36 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
     bool anyZero = false;
     for (const ExactFT& value : side) anyZero = anyZero || CGAL::sign(value) == CGAL::ZERO;
     if (!anyZero && (!anyPositive || !anyNegative)) continue;  // the plane misses the light
-    // Only faces in front of the light see it edge-on: none of their
-    // vertices behind its plane, and not all of them on it (a face may touch
-    // the light's plane along an edge or at a vertex, even a light vertex).
-    bool behind = false, front = false;
-    for (const ExactPoint3& q : face) {
-      const CGAL::Sign s = CGAL::sign(light.chart.plane()(q));
-      behind = behind || s == CGAL::NEGATIVE;
-      front = front || s == CGAL::POSITIVE;
+    // Only the face's part in front of the light sees it edge-on: the face
+    // clipped to the light's closed front side (it may touch the light's
+    // plane along an edge or at a vertex, even a light vertex, or cross it,
+    // holding part of the light's chord). `faceVertex`: the topology vertex
+    // of each corner, -1 for a corner made by the clipping.
+    std::vector<int> faceVertex;
+    for (int i = 0; i < topology.polygonSize(polygon.id); ++i) faceVertex.push_back(topology.polygonVertex(polygon.id, i));
+    {
+      const ExactAffine& g = light.chart.plane();
+      std::vector<ExactPoint3> clipped;
+      std::vector<int> clippedVertex;
+      bool front = false;
+      for (std::size_t i = 0; i < face.size(); ++i) {
+        const std::size_t j = (i + 1) % face.size();
+        const ExactFT gi = g(face[i]), gj = g(face[j]);
+        const CGAL::Sign si = CGAL::sign(gi), sj = CGAL::sign(gj);
+        front = front || si == CGAL::POSITIVE;
+        if (si != CGAL::NEGATIVE) {
+          clipped.push_back(face[i]);
+          clippedVertex.push_back(faceVertex[i]);
+        }
+        if (si * sj == CGAL::NEGATIVE) {
+          clipped.push_back(lerp(face[i], face[j], gi / (gi - gj)));
+          clippedVertex.push_back(-1);
+        }
+      }
+      if (!front) continue;
+      face = std::move(clipped);
+      faceVertex = std::move(clippedVertex);
     }
-    if (behind || !front) continue;
     std::vector<ExactPoint3> chordEnds;  // where the face's plane meets the light's boundary
     for (int k = 0; k < n; ++k) {
       const int k1 = (k + 1) % n;
@@ -844,13 +867,14 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
     for (std::size_t i = 0; i < face.size(); ++i) {
       // A vertex on the chord's line (a face touching the light's plane
       // there) has no pencil: its lines stay in the light's plane.
-      if (CGAL::collinear(face[i], chordEnds.front(), chordEnds.back())) continue;
+      // (So is every corner the clipping made.)
+      if (faceVertex[i] < 0 || CGAL::collinear(face[i], chordEnds.front(), chordEnds.back())) continue;
       DiscontinuitySurface surface;
       surface.lightId = lightId;
       surface.type = EventType::EeeLightEdge;
       for (int j = 0; j < topology.polygonSize(polygon.id); ++j)
         surface.generators.edges.push_back(topology.polygonEdge(polygon.id, j));
-      surface.generators.vertices = {topology.polygonVertex(polygon.id, static_cast<int>(i))};
+      surface.generators.vertices = {faceVertex[i]};
       Pencil pencil;
       pencil.apex = face[i];
       pencil.from = chordEnds.front();
@@ -1099,6 +1123,50 @@ void DiscontinuityMesher::Impl::addContactEdges() {
         registerSurface(std::move(surface), grid.voxelsOfPolygon(receiver.id), std::nullopt);
       }
     }
+    addCrossingEdges(receiverId);
+  }
+}
+
+void DiscontinuityMesher::Impl::addCrossingEdges(int receiverId) {
+  // Where another polygon passes through the receiver (interpenetrating
+  // objects, an object sunk into the floor), the receiver's points on its
+  // two sides see the light past it from either side: irradiance jumps
+  // (D0) along the crossing. The receiver's plane is its chart's, the one
+  // its mesh points lie on.
+  const ScenePolygon& receiver = frame.polygons[receiverId];
+  const ReceiverMesh& mesh = meshes[receiverId];
+  const PlaneChart& chart = mesh.chart();
+  std::vector<int> corners;
+  for (int i = 0; i < topology.polygonSize(receiverId); ++i) corners.push_back(topology.polygonVertex(receiverId, i));
+  std::sort(corners.begin(), corners.end());
+  const std::vector<ExactPoint2>& outline = mesh.outline();
+  for (int polygonId : grid.polygonsNear(grid.voxelsOfPolygon(receiverId))) {
+    if (polygonId == receiverId) continue;
+    if (!scope.wantsAny({frame.polygons[polygonId].objectIndex, receiver.objectIndex})) continue;
+    // Polygons meeting the receiver at a corner or along an edge of its
+    // object: they meet it on its outline, and the receiver's plane (its
+    // chart's, from doubles) may hold their shared corners only nearly.
+    bool adjacent = false;
+    for (int i = 0; i < topology.polygonSize(polygonId) && !adjacent; ++i)
+      adjacent = std::binary_search(corners.begin(), corners.end(), topology.polygonVertex(polygonId, i));
+    if (adjacent) continue;
+    DiscontinuitySurface surface;
+    for (const ExactTriangle& t : triangles[polygonId]) {
+      const auto cut = cutTriangle(t, chart.plane());
+      if (!cut) continue;
+      for (const ExactSegment2& piece : clipSegmentToPolygon(chart.toChart(cut->first), chart.toChart(cut->second), outline)) {
+        // Only where it passes through the receiver, not along its outline.
+        const ExactPoint2 middle = CGAL::midpoint(piece.source(), piece.target());
+        if (CGAL::bounded_side_2(outline.begin(), outline.end(), middle, ExactKernel()) != CGAL::ON_BOUNDED_SIDE) continue;
+        surface.pieces.push_back({receiverId, chart.lift(piece.source()), chart.lift(piece.target())});
+      }
+    }
+    if (surface.pieces.empty()) continue;
+    surface.type = EventType::Contact;
+    surface.receiverPlane = receiverId;
+    for (int i = 0; i < topology.polygonSize(polygonId); ++i)
+      surface.generators.edges.push_back(topology.polygonEdge(polygonId, i));
+    registerSurface(std::move(surface), grid.voxelsOfPolygon(receiverId), std::nullopt);
   }
 }
 

@@ -286,8 +286,13 @@ struct DiscontinuityMesher::Impl {
   /// behind the emitter and gets nothing from it (the whole light edge-on).
   void addLightPlaneTraces(int lightId);
 
-  /// D0: an occluder edge lying on a receiver, with a face rising to its front.
+  /// D0: an occluder edge lying on a receiver, with a face rising to its
+  /// front; and the crossings of polygons passing through a receiver
+  /// (addCrossingEdges).
   void addContactEdges();
+  /// D0: where another polygon crosses the receiver (interpenetration), as
+  /// one Contact surface per crossing polygon, its edges the generators.
+  void addCrossingEdges(int receiverId);
 
   /// Reports progress (options.progress) at `fraction` of a full build;
   /// throws OperationCancelled when asked to stop. No-op in an update.

@@ -162,6 +162,9 @@ const HardCaseSpec kPassing[] = {
     // light point inside a face's edge; pencil planes through a diagonal of
     // the floor's triangulation meet the floor along it.
     {"box-up-to-light-plane"},
+    // A wall crossing the light's plane, holding a light edge: its front part
+    // gets the face-plane events.
+    {"wall-in-light-edge-plane"},
 };
 
 // Each fails against the reference for a reason in algorithms/events or
@@ -182,9 +185,6 @@ const HardCaseSpec kOpen[] = {
     // Bars parallel to 1e-7 rad: near-degenerate EEE, corners 7e-6 (1.7e-5 on
     // EEE chords) and face interior points off.
     {"nearly-parallel-edges", hasEeeSurfaces},
-    // A wall in the plane of a light edge: floor corners (1.17, ±2, 0) by the
-    // wall's foot 1e-2 of the maximum off.
-    {"wall-in-light-edge-plane"},
     // A receiver whose plane cuts the light (horizon): floor corners on
     // non-emitter EV and EEE edges up to 2e-2 off, (0.15, -0.98, 0): 26.6 vs 20.7.
     {"light-below-horizon"},
