@@ -275,6 +275,10 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
     };
     for (std::size_t i = 0; i < pieces.size(); ++i) {
       if (pieces[i].source >= 0) addCrossing(ExactSegment2(pieces[i].p0, pieces[i].p1), parameterSegment);
+      // An in-plane face's outline: a cut crossing it enters or leaves the chord.
+      if (pieces[i].source >= 0)
+        for (std::size_t k = 0; k < face.size(); ++k)
+          addCrossing(ExactSegment2(pieces[i].p0, pieces[i].p1), ExactSegment2(face[k], face[(k + 1) % face.size()]));
       for (std::size_t j = i + 1; j < pieces.size(); ++j) {
         if (pieces[i].source >= 0 && pieces[j].source >= 0 &&
             intersections[pieces[i].source].polygonId == intersections[pieces[j].source].polygonId)
@@ -360,8 +364,11 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
     }
     const ExactFT& light = *lightPosition;
     const bool forward = last > light;  // receivers lie at s beyond `last`, away from the light
+    // The in-plane face's neighbours touch the line at the chord's ends; a
+    // polygon crossing the line inside the chord passes through the face
+    // (interpenetration) and blocks it like any other.
     auto isGenerator = [&](const ExactFT& s) {
-      if (chord && s >= chord->first && s <= chord->second) return true;
+      if (chord && (s == chord->first || s == chord->second)) return true;
       return std::find(generators.begin(), generators.end(), s) != generators.end();
     };
     if (chord) result.frontier.everywhere = true;

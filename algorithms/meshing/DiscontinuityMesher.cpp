@@ -631,6 +631,45 @@ std::vector<ExactFT> DiscontinuityMesher::Impl::eeeBreaks(const ExactPoint3& l0,
   return ts;
 }
 
+std::vector<ExactFT> DiscontinuityMesher::Impl::eeePierceBreaks(const ExactPoint3& l0, const ExactPoint3& l1, int e1,
+                                                                int e2) const {
+  std::vector<ExactFT> ts;
+  auto position = [&](int v) { return toExact(topology.vertices()[v].position); };
+  for (const auto& [e, other] : {std::make_pair(e1, e2), std::make_pair(e2, e1)}) {
+    const TopologyEdge& edge = topology.edges()[e];
+    const TopologyEdge& o = topology.edges()[other];
+    const ExactPoint3 a = position(edge.v0), b = position(edge.v1), oa = position(o.v0), ob = position(o.v1);
+    Box3 box;
+    box.add(topology.vertices()[edge.v0].position);
+    box.add(topology.vertices()[edge.v1].position);
+    for (int polygonId : grid.polygonsNear(voxelsOfBox(box))) {
+      if (!frame.polygons[polygonId].bounds.overlaps(box)) continue;
+      bool adjacent = false;  // a face at the edge's corners meets it there, it does not pierce it
+      for (int i = 0; i < topology.polygonSize(polygonId) && !adjacent; ++i) {
+        const int v = topology.polygonVertex(polygonId, i);
+        adjacent = v == edge.v0 || v == edge.v1;
+      }
+      if (adjacent) continue;
+      for (const ExactTriangle& t : triangles[polygonId]) {
+        const CGAL::Orientation sa = CGAL::orientation(t.a, t.b, t.c, a), sb = CGAL::orientation(t.a, t.b, t.c, b);
+        if (sa == CGAL::COPLANAR || sb == CGAL::COPLANAR || sa == sb) continue;  // only a crossing pierces
+        const ExactAffine f = affineOf(ExactPlane3(t.a, t.b, t.c));
+        const ExactFT fa = f(a), fb = f(b);
+        const ExactPoint3 p = lerp(a, b, fa / (fa - fb));
+        if (!ExactKernel::Triangle_3(t.a, t.b, t.c).has_on(p)) continue;
+        const ExactPlane3 plane(p, oa, ob);  // the lines through p meeting the other edge
+        if (plane.is_degenerate()) continue;
+        const ExactFT f0 = plane.a() * l0.x() + plane.b() * l0.y() + plane.c() * l0.z() + plane.d();
+        const ExactFT f1 = plane.a() * l1.x() + plane.b() * l1.y() + plane.c() * l1.z() + plane.d();
+        if (CGAL::sign(f0) * CGAL::sign(f1) == CGAL::NEGATIVE) ts.push_back(f0 / (f0 - f1));
+      }
+    }
+  }
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  return ts;
+}
+
 std::pair<EeeFamily, std::vector<std::pair<ExactFT, ExactFT>>> DiscontinuityMesher::Impl::eeeIntervals(
     const EeeKey& key) const {
   const int lightId = key[0], k = key[1], e1 = key[2], e2 = key[3];
@@ -643,6 +682,13 @@ std::pair<EeeFamily, std::vector<std::pair<ExactFT, ExactFT>>> DiscontinuityMesh
                    toExact(topology.vertices()[edge1.v1].position), toExact(topology.vertices()[edge2.v0].position),
                    toExact(topology.vertices()[edge2.v1].position)};
   std::vector<ExactFT> ts = eeeBreaks(l0, l1, e1, e2);
+  // Where the line passes a point at which E1 or E2 pierces another polygon
+  // (interpenetration), what it meets beyond can change at once: the
+  // intervals end there, so that the polyline ends exactly on that line.
+  const std::vector<ExactFT> pierced = eeePierceBreaks(l0, l1, e1, e2);
+  ts.insert(ts.end(), pierced.begin(), pierced.end());
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
   ts.insert(ts.begin(), ExactFT(0));
   ts.push_back(ExactFT(1));
   std::vector<std::pair<ExactFT, ExactFT>> intervals;
@@ -652,7 +698,9 @@ std::pair<EeeFamily, std::vector<std::pair<ExactFT, ExactFT>>> DiscontinuityMesh
     if (!line || !eeeLineValid(*line)) continue;
     const ExactPoint3 eye = lerp(l0, l1, mid);
     if (!planeTangentAtEdge(topology, frame, e1, eye) || !planeTangentAtEdge(topology, frame, e2, eye)) continue;
-    if (!intervals.empty() && intervals.back().second == ts[i]) intervals.back().second = ts[i + 1];
+    if (!intervals.empty() && intervals.back().second == ts[i] &&
+        !std::binary_search(pierced.begin(), pierced.end(), ts[i]))
+      intervals.back().second = ts[i + 1];
     else intervals.emplace_back(ts[i], ts[i + 1]);
   }
   return {std::move(family), std::move(intervals)};
@@ -1150,6 +1198,22 @@ void DiscontinuityMesher::Impl::addCrossingEdges(int receiverId) {
     for (int i = 0; i < topology.polygonSize(polygonId) && !adjacent; ++i)
       adjacent = std::binary_search(corners.begin(), corners.end(), topology.polygonVertex(polygonId, i));
     if (adjacent) continue;
+    // The receiver must reach across the polygon's plane too (its own
+    // corners, not its chart): a polygon merely touching it along its
+    // outline (a slab resting on the floor) does not pass through it.
+    if (triangles[polygonId].empty() || triangles[receiverId].empty()) continue;
+    auto straddles = [&](const ExactTriangle& plane, const std::vector<Vec3>& corners3) {
+      bool above = false, below = false;
+      for (const Vec3& q : corners3) {
+        const CGAL::Orientation o = CGAL::orientation(plane.a, plane.b, plane.c, toExact(q));
+        above = above || o == CGAL::POSITIVE;
+        below = below || o == CGAL::NEGATIVE;
+      }
+      return above && below;
+    };
+    if (!straddles(triangles[polygonId].front(), receiver.vertices) ||
+        !straddles(triangles[receiverId].front(), frame.polygons[polygonId].vertices))
+      continue;
     DiscontinuitySurface surface;
     for (const ExactTriangle& t : triangles[polygonId]) {
       const auto cut = cutTriangle(t, chart.plane());

@@ -206,6 +206,9 @@ struct DiscontinuityMesher::Impl {
   /// Where along the light edge the family can change: the line passes an
   /// end of E1 or E2, or the light point crosses a plane of their faces.
   std::vector<ExactFT> eeeBreaks(const ExactPoint3& l0, const ExactPoint3& l1, int e1, int e2) const;
+  /// Where along the light edge the line passes a point at which E1 or E2
+  /// pierces another polygon (interpenetrating objects), sorted.
+  std::vector<ExactFT> eeePierceBreaks(const ExactPoint3& l0, const ExactPoint3& l1, int e1, int e2) const;
 
   /// One EEE family with a light edge, cast against the grid's blockers:
   /// its pieces and the voxels of its region; nothing when no part of the

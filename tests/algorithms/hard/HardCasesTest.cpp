@@ -165,6 +165,9 @@ const HardCaseSpec kPassing[] = {
     // A wall crossing the light's plane, holding a light edge: its front part
     // gets the face-plane events.
     {"wall-in-light-edge-plane"},
+    // Interpenetrating boxes: the lines where their faces cross each other and
+    // the floor are inserted as contact (D0) edges.
+    {"interpenetrating", hasContactEdges},
 };
 
 // Each fails against the reference for a reason in algorithms/events or
@@ -174,10 +177,6 @@ const HardCaseSpec kOpen[] = {
     // Two boxes sharing an edge: EEE corners (0.3, -0.333, 0) 4.7e-4 off,
     // beyond the chord tolerance.
     {"shared-edge-and-vertex"},
-    // Interpenetrating boxes: the lines where their faces cross each other and
-    // the floor are irradiance jumps (D0) that the mesher does not insert;
-    // corners up to 0.66 of the maximum off.
-    {"interpenetrating"},
     // The dynamic box half inside the static one (frame 1): the same missing
     // interpenetration lines, 3 corners up to 4.3e-4 off on EEE chords.
     // Incremental == full holds in every frame.
