@@ -154,12 +154,14 @@ SCENES["interpenetrating"] = scene(
 
 SCENES["dynamic-through-static"] = scene(
     "dynamic-through-static",
-    "A dynamic box passes through a static box over four frames: approaching, half inside, "
-    "through the middle, out the other side.",
+    "A dynamic box passes through a static box over five frames: approaching, its face on the "
+    "static box's face (coplanar to within rounding: x = -0.45 + 0.3), half inside, through the "
+    "middle, out the other side.",
     [("floor", [FLOOR]),
      ("static-box", box((-0.15, -0.15, 0.3), (0.15, 0.15, 0.5))),
      ("moving-box", {"polygons": box((-0.6, -0.1, 0.35), (-0.45, 0.05, 0.45)), "dynamic": True,
-                     "poses": [translation(0, 0, 0), translation(0.3, 0, 0), translation(0.55, 0.02, 0),
+                     "poses": [translation(0, 0, 0), translation(0.3, 0, 0), translation(0.375, 0, 0),
+                               translation(0.55, 0.02, 0),
                                translation(0.9, 0.0, 0.01)]})])
 
 SCENES["sliver-polygons"] = scene(

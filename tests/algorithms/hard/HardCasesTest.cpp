@@ -177,8 +177,12 @@ const HardCaseSpec kOpen[] = {
     // Two boxes sharing an edge: EEE corners (0.3, -0.333, 0) 4.7e-4 off,
     // beyond the chord tolerance.
     {"shared-edge-and-vertex"},
-    // The dynamic box half inside the static one (frame 1): the same missing
-    // interpenetration lines, 3 corners up to 4.3e-4 off on EEE chords.
+    // Frame 1: the dynamic box's face x = -0.45 + 0.3 lies 2.8e-17 from the
+    // static box's face x = -0.15 (touching to within rounding, no contact
+    // in exact terms): the events of its edges on that face lie within an
+    // ulp of the touching rectangle, and 3 of its corners (distinct exact
+    // vertices that round to one double point) are up to 4.3e-4 off. The
+    // other frames pass, frame 2 (half inside: crossing edges) included.
     // Incremental == full holds in every frame.
     {"dynamic-through-static"},
     // Bars parallel to 1e-7 rad: near-degenerate EEE, corners 7e-6 (1.7e-5 on
