@@ -169,11 +169,34 @@ std::vector<const ExactTriangle*> DiscontinuityMesher::Impl::blockersIn(const st
 }
 
 void DiscontinuityMesher::Impl::cast(DiscontinuitySurface surface, const Pencil& given,
-                                     const std::vector<std::vector<Vec3>>& region) {
+                                     const std::vector<std::vector<Vec3>>& region, int ownPolygon) {
   Pencil pencil = given;
   pencil.reach = reach;
   const std::vector<int> voxels = voxelsOfRegion(region);
-  PencilCastResult result = castPencil(pencil, blockersIn(voxels, surface.lightId));
+  std::vector<const ExactTriangle*> blockers = blockersIn(voxels, surface.lightId);
+  if (ownPolygon >= 0)
+    blockers.erase(std::remove_if(blockers.begin(), blockers.end(),
+                                  [&](const ExactTriangle* t) { return t->polygonId == ownPolygon; }),
+                   blockers.end());
+  if (pencil.inPlaneFace.empty()) {
+    // The generators' own convex faces meet the lines only at the generator
+    // (a plane polygon, by the contract): left out, so that the second
+    // triangle of a face whose corners are coplanar only to within rounding
+    // cannot block a sliver of the pencil (as the EEE casts do).
+    std::vector<int> own;
+    for (int v : surface.generators.vertices)
+      for (int polygonId : topology.vertices()[v].polygons) own.push_back(polygonId);
+    for (int e : surface.generators.edges)
+      for (int polygonId : topology.edges()[e].polygons) own.push_back(polygonId);
+    std::sort(own.begin(), own.end());
+    blockers.erase(std::remove_if(blockers.begin(), blockers.end(),
+                                  [&](const ExactTriangle* t) {
+                                    return polygonConvex[t->polygonId] &&
+                                           std::binary_search(own.begin(), own.end(), t->polygonId);
+                                  }),
+                   blockers.end());
+  }
+  PencilCastResult result = castPencil(pencil, blockers);
   ++stats.surfacesCast;
   surface.intersections = std::move(result.intersections);
   surface.pieces = std::move(result.pieces);
@@ -804,132 +827,152 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
       ++stats.skips.featuresOfSilentPolygons;
       continue;
     }
-    std::vector<ExactPoint3> face;
-    for (const Vec3& v : polygon.vertices) face.push_back(toExact(v));
-    if (!exactlyPlanarConvex(face)) continue;
-    const ExactPlane3 plane(face[0], face[1], face[2]);
-    const ExactAffine f = affineOf(plane);
-    std::vector<ExactFT> side;
-    for (const ExactPoint3& v : light.exactVertices) side.push_back(f(v));
-    bool anyPositive = false, anyNegative = false;
-    for (const ExactFT& value : side) {
-      anyPositive = anyPositive || CGAL::sign(value) == CGAL::POSITIVE;
-      anyNegative = anyNegative || CGAL::sign(value) == CGAL::NEGATIVE;
+    // The face, or for a convex polygon whose corners are coplanar only to
+    // within rounding, each corner's triangle (previous, corner, next): seen
+    // from a point of its plane the corner's two edges line up, which is
+    // where the polygon turns edge-on for them.
+    std::vector<ExactPoint3> whole;
+    std::vector<int> wholeVertex;
+    for (int i = 0; i < topology.polygonSize(polygon.id); ++i) {
+      whole.push_back(toExact(polygon.vertices[i]));
+      wholeVertex.push_back(topology.polygonVertex(polygon.id, i));
     }
-    bool anyZero = false;
-    for (const ExactFT& value : side) anyZero = anyZero || CGAL::sign(value) == CGAL::ZERO;
-    if (!anyZero && (!anyPositive || !anyNegative)) continue;  // the plane misses the light
-    // Only the face's part in front of the light sees it edge-on: the face
-    // clipped to the light's closed front side (it may touch the light's
-    // plane along an edge or at a vertex, even a light vertex, or cross it,
-    // holding part of the light's chord). `faceVertex`: the topology vertex
-    // of each corner, -1 for a corner made by the clipping.
-    std::vector<int> faceVertex;
-    for (int i = 0; i < topology.polygonSize(polygon.id); ++i) faceVertex.push_back(topology.polygonVertex(polygon.id, i));
-    {
-      const ExactAffine& g = light.chart.plane();
-      std::vector<ExactPoint3> clipped;
-      std::vector<int> clippedVertex;
-      bool front = false;
-      for (std::size_t i = 0; i < face.size(); ++i) {
-        const std::size_t j = (i + 1) % face.size();
-        const ExactFT gi = g(face[i]), gj = g(face[j]);
-        const CGAL::Sign si = CGAL::sign(gi), sj = CGAL::sign(gj);
-        front = front || si == CGAL::POSITIVE;
-        if (si != CGAL::NEGATIVE) {
-          clipped.push_back(face[i]);
-          clippedVertex.push_back(faceVertex[i]);
-        }
-        if (si * sj == CGAL::NEGATIVE) {
-          clipped.push_back(lerp(face[i], face[j], gi / (gi - gj)));
-          clippedVertex.push_back(-1);
-        }
+    std::vector<std::pair<std::vector<ExactPoint3>, std::vector<int>>> candidates;
+    if (exactlyPlanarConvex(whole)) {
+      candidates.emplace_back(whole, wholeVertex);
+    } else if (polygonConvex[polygon.id]) {
+      const std::size_t m = whole.size();
+      for (std::size_t i = 0; i < m; ++i) {
+        const std::size_t h = (i + m - 1) % m, j = (i + 1) % m;
+        if (CGAL::collinear(whole[h], whole[i], whole[j])) continue;
+        candidates.push_back({{whole[h], whole[i], whole[j]}, {wholeVertex[h], wholeVertex[i], wholeVertex[j]}});
       }
-      if (!front) continue;
-      face = std::move(clipped);
-      faceVertex = std::move(clippedVertex);
     }
-    std::vector<ExactPoint3> chordEnds;  // where the face's plane meets the light's boundary
-    for (int k = 0; k < n; ++k) {
-      const int k1 = (k + 1) % n;
-      const CGAL::Sign s0 = CGAL::sign(side[k]), s1 = CGAL::sign(side[k1]);
-      ExactPoint3 apex;
-      DiscontinuitySurface surface;
-      surface.lightId = lightId;
-      if (s0 == CGAL::ZERO) {  // a light vertex in the face's plane
-        apex = light.exactVertices[k];
-        surface.type = EventType::EvLightVertex;
-        surface.generators.lightVertex = k;
-      } else if (s0 * s1 == CGAL::NEGATIVE) {
-        apex = lerp(light.exactVertices[k], light.exactVertices[k1], side[k] / (side[k] - side[k1]));
-        surface.type = EventType::EeeLightEdge;
-        surface.generators.lightEdge = k;
-      } else {
-        continue;
+    for (const auto& [candidateFace, candidateVertex] : candidates) {
+      std::vector<ExactPoint3> face = candidateFace;
+      const ExactPlane3 plane(face[0], face[1], face[2]);
+      const ExactAffine f = affineOf(plane);
+      std::vector<ExactFT> side;
+      for (const ExactPoint3& v : light.exactVertices) side.push_back(f(v));
+      bool anyPositive = false, anyNegative = false;
+      for (const ExactFT& value : side) {
+        anyPositive = anyPositive || CGAL::sign(value) == CGAL::POSITIVE;
+        anyNegative = anyNegative || CGAL::sign(value) == CGAL::NEGATIVE;
       }
-      for (int i = 0; i < topology.polygonSize(polygon.id); ++i)
-        surface.generators.edges.push_back(topology.polygonEdge(polygon.id, i));
-      // The face's extreme vertices as seen from the apex bound the pencil.
-      // The apex may lie on the face (a face touching the light's plane): at
-      // a vertex (a light vertex on it), or inside an edge, where the face
-      // spans half the plane around it: two pencils, split at a vertex off
-      // that edge.
-      const PlaneChart chart(f);
-      const ExactPoint2 o = chart.toChart(apex);
-      chordEnds.push_back(apex);
-      std::vector<std::pair<std::size_t, std::size_t>> fans;
-      for (std::size_t i = 0; i < face.size() && fans.empty(); ++i) {
-        const std::size_t j = (i + 1) % face.size();
-        if (face[i] == apex || face[j] == apex || !CGAL::collinear(face[i], face[j], apex) ||
-            !CGAL::collinear_are_strictly_ordered_along_line(face[i], apex, face[j]))
+      bool anyZero = false;
+      for (const ExactFT& value : side) anyZero = anyZero || CGAL::sign(value) == CGAL::ZERO;
+      if (!anyZero && (!anyPositive || !anyNegative)) continue;  // the plane misses the light
+      // Only the face's part in front of the light sees it edge-on: the face
+      // clipped to the light's closed front side (it may touch the light's
+      // plane along an edge or at a vertex, even a light vertex, or cross it,
+      // holding part of the light's chord). `faceVertex`: the topology vertex
+      // of each corner, -1 for a corner made by the clipping.
+      std::vector<int> faceVertex = candidateVertex;
+      {
+        const ExactAffine& g = light.chart.plane();
+        std::vector<ExactPoint3> clipped;
+        std::vector<int> clippedVertex;
+        bool front = false;
+        for (std::size_t i = 0; i < face.size(); ++i) {
+          const std::size_t j = (i + 1) % face.size();
+          const ExactFT gi = g(face[i]), gj = g(face[j]);
+          const CGAL::Sign si = CGAL::sign(gi), sj = CGAL::sign(gj);
+          front = front || si == CGAL::POSITIVE;
+          if (si != CGAL::NEGATIVE) {
+            clipped.push_back(face[i]);
+            clippedVertex.push_back(faceVertex[i]);
+          }
+          if (si * sj == CGAL::NEGATIVE) {
+            clipped.push_back(lerp(face[i], face[j], gi / (gi - gj)));
+            clippedVertex.push_back(-1);
+          }
+        }
+        if (!front) continue;
+        face = std::move(clipped);
+        faceVertex = std::move(clippedVertex);
+      }
+      std::vector<ExactPoint3> chordEnds;  // where the face's plane meets the light's boundary
+      for (int k = 0; k < n; ++k) {
+        const int k1 = (k + 1) % n;
+        const CGAL::Sign s0 = CGAL::sign(side[k]), s1 = CGAL::sign(side[k1]);
+        ExactPoint3 apex;
+        DiscontinuitySurface surface;
+        surface.lightId = lightId;
+        if (s0 == CGAL::ZERO) {  // a light vertex in the face's plane
+          apex = light.exactVertices[k];
+          surface.type = EventType::EvLightVertex;
+          surface.generators.lightVertex = k;
+        } else if (s0 * s1 == CGAL::NEGATIVE) {
+          apex = lerp(light.exactVertices[k], light.exactVertices[k1], side[k] / (side[k] - side[k1]));
+          surface.type = EventType::EeeLightEdge;
+          surface.generators.lightEdge = k;
+        } else {
           continue;
-        std::size_t w = (j + 1) % face.size();
-        while (CGAL::collinear(face[i], face[j], face[w])) w = (w + 1) % face.size();
-        fans = {{i, w}, {w, j}};
-      }
-      if (fans.empty()) {
-        std::size_t right = face[0] == apex ? 1 : 0, left = right;
-        for (std::size_t i = right + 1; i < face.size(); ++i) {
-          if (face[i] == apex) continue;
-          if (CGAL::orientation(o, chart.toChart(face[right]), chart.toChart(face[i])) == CGAL::RIGHT_TURN) right = i;
-          if (CGAL::orientation(o, chart.toChart(face[left]), chart.toChart(face[i])) == CGAL::LEFT_TURN) left = i;
         }
-        if (right == left) continue;
-        fans = {{right, left}};
+        for (int i = 0; i < topology.polygonSize(polygon.id); ++i)
+          surface.generators.edges.push_back(topology.polygonEdge(polygon.id, i));
+        // The face's extreme vertices as seen from the apex bound the pencil.
+        // The apex may lie on the face (a face touching the light's plane): at
+        // a vertex (a light vertex on it), or inside an edge, where the face
+        // spans half the plane around it: two pencils, split at a vertex off
+        // that edge.
+        const PlaneChart chart(f);
+        const ExactPoint2 o = chart.toChart(apex);
+        chordEnds.push_back(apex);
+        std::vector<std::pair<std::size_t, std::size_t>> fans;
+        for (std::size_t i = 0; i < face.size() && fans.empty(); ++i) {
+          const std::size_t j = (i + 1) % face.size();
+          if (face[i] == apex || face[j] == apex || !CGAL::collinear(face[i], face[j], apex) ||
+              !CGAL::collinear_are_strictly_ordered_along_line(face[i], apex, face[j]))
+            continue;
+          std::size_t w = (j + 1) % face.size();
+          while (CGAL::collinear(face[i], face[j], face[w])) w = (w + 1) % face.size();
+          fans = {{i, w}, {w, j}};
+        }
+        if (fans.empty()) {
+          std::size_t right = face[0] == apex ? 1 : 0, left = right;
+          for (std::size_t i = right + 1; i < face.size(); ++i) {
+            if (face[i] == apex) continue;
+            if (CGAL::orientation(o, chart.toChart(face[right]), chart.toChart(face[i])) == CGAL::RIGHT_TURN) right = i;
+            if (CGAL::orientation(o, chart.toChart(face[left]), chart.toChart(face[i])) == CGAL::LEFT_TURN) left = i;
+          }
+          if (right == left) continue;
+          fans = {{right, left}};
+        }
+        for (const auto& [right, left] : fans) {
+          Pencil pencil;
+          pencil.apex = apex;
+          pencil.from = face[right];
+          pencil.to = face[left];
+          pencil.light = Pencil::Light::AtApex;
+          pencil.inPlaneFace = face;
+          const Vec3 a = toVec3(apex), from = toVec3(face[right]), to = toVec3(face[left]);
+          cast(surface, pencil, {{a, farAlong(a, from, reach), farAlong(a, to, reach)}}, polygon.id);
+        }
       }
-      for (const auto& [right, left] : fans) {
+      // The lines from the light's chord in this plane through the face fill
+      // the event between the two pencils above: a pencil through each vertex
+      // of the face, over the chord.
+      if (chordEnds.size() < 2 || chordEnds.front() == chordEnds.back()) continue;
+      for (std::size_t i = 0; i < face.size(); ++i) {
+        // A vertex on the chord's line (a face touching the light's plane
+        // there) has no pencil: its lines stay in the light's plane.
+        // (So is every corner the clipping made.)
+        if (faceVertex[i] < 0 || CGAL::collinear(face[i], chordEnds.front(), chordEnds.back())) continue;
+        DiscontinuitySurface surface;
+        surface.lightId = lightId;
+        surface.type = EventType::EeeLightEdge;
+        for (int j = 0; j < topology.polygonSize(polygon.id); ++j)
+          surface.generators.edges.push_back(topology.polygonEdge(polygon.id, j));
+        surface.generators.vertices = {faceVertex[i]};
         Pencil pencil;
-        pencil.apex = apex;
-        pencil.from = face[right];
-        pencil.to = face[left];
-        pencil.light = Pencil::Light::AtApex;
-        pencil.inPlaneFace = face;
-        const Vec3 a = toVec3(apex), from = toVec3(face[right]), to = toVec3(face[left]);
-        cast(surface, pencil, {{a, farAlong(a, from, reach), farAlong(a, to, reach)}});
+        pencil.apex = face[i];
+        pencil.from = chordEnds.front();
+        pencil.to = chordEnds.back();
+        pencil.light = Pencil::Light::AtParameter;
+        const Vec3 p = toVec3(face[i]), v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
+        cast(std::move(surface), pencil, {{v0, v1, p}, {p, farAlong(v0, p, reach), farAlong(v1, p, reach)}}, polygon.id);
       }
-    }
-    // The lines from the light's chord in this plane through the face fill
-    // the event between the two pencils above: a pencil through each vertex
-    // of the face, over the chord.
-    if (chordEnds.size() < 2 || chordEnds.front() == chordEnds.back()) continue;
-    for (std::size_t i = 0; i < face.size(); ++i) {
-      // A vertex on the chord's line (a face touching the light's plane
-      // there) has no pencil: its lines stay in the light's plane.
-      // (So is every corner the clipping made.)
-      if (faceVertex[i] < 0 || CGAL::collinear(face[i], chordEnds.front(), chordEnds.back())) continue;
-      DiscontinuitySurface surface;
-      surface.lightId = lightId;
-      surface.type = EventType::EeeLightEdge;
-      for (int j = 0; j < topology.polygonSize(polygon.id); ++j)
-        surface.generators.edges.push_back(topology.polygonEdge(polygon.id, j));
-      surface.generators.vertices = {faceVertex[i]};
-      Pencil pencil;
-      pencil.apex = face[i];
-      pencil.from = chordEnds.front();
-      pencil.to = chordEnds.back();
-      pencil.light = Pencil::Light::AtParameter;
-      const Vec3 p = toVec3(face[i]), v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
-      cast(std::move(surface), pencil, {{v0, v1, p}, {p, farAlong(v0, p, reach), farAlong(v1, p, reach)}});
     }
   }
 }

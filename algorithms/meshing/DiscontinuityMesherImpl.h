@@ -154,7 +154,9 @@ struct DiscontinuityMesher::Impl {
   void queuePieces(const DiscontinuitySurface& surface);
 
   /// Casts one pencil: blockers from the grid voxels its region crosses.
-  void cast(DiscontinuitySurface surface, const Pencil& pencil, const std::vector<std::vector<Vec3>>& region);
+  /// `ownPolygon`: a face-plane surface's polygon, never a blocker (it is edge-on).
+  void cast(DiscontinuitySurface surface, const Pencil& pencil, const std::vector<std::vector<Vec3>>& region,
+            int ownPolygon = -1);
   std::vector<int> voxelsOfRegion(const std::vector<std::vector<Vec3>>& region) const;
   std::vector<const ExactTriangle*> blockersIn(const std::vector<int>& voxels, int lightId) const;
 

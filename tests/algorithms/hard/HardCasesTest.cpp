@@ -168,6 +168,10 @@ const HardCaseSpec kPassing[] = {
     // Interpenetrating boxes: the lines where their faces cross each other and
     // the floor are inserted as contact (D0) edges.
     {"interpenetrating", hasContactEdges},
+    // A receiver whose plane cuts the light (horizon), turned about z so its
+    // corners are coplanar only to within rounding: face-plane events per
+    // corner triangle; a face's own other triangle blocks no EV pencil.
+    {"light-below-horizon"},
 };
 
 // Each fails against the reference for a reason in algorithms/events or
@@ -188,9 +192,6 @@ const HardCaseSpec kOpen[] = {
     // Bars parallel to 1e-7 rad: near-degenerate EEE, corners 7e-6 (1.7e-5 on
     // EEE chords) and face interior points off.
     {"nearly-parallel-edges", hasEeeSurfaces},
-    // A receiver whose plane cuts the light (horizon): floor corners on
-    // non-emitter EV and EEE edges up to 2e-2 off, (0.15, -0.98, 0): 26.6 vs 20.7.
-    {"light-below-horizon"},
     // Three stacked boxes turned against each other: floor corners on EEE
     // edges up to 1.3e-2 off, 173 corners (EEE among three occluder edges is
     // not enumerated).
