@@ -178,8 +178,10 @@ const HardCaseSpec kPassing[] = {
 // algorithms/meshing (docs/robustness.md, "Open"): the mesh lacks events, so
 // some faces hold two aspects and their corners get the wrong value.
 const HardCaseSpec kOpen[] = {
-    // Two boxes sharing an edge: EEE corners (0.3, -0.333, 0) 4.7e-4 off,
-    // beyond the chord tolerance.
+    // Two boxes sharing an edge, a third touching one at a vertex: 102
+    // corners on the polyline of one EEE family (light edge 3, box-b's top
+    // edge x = 0.3, box-c's vertical edge) up to 3.4e-4 off, beside a face
+    // narrower than the chord tolerance; no face has two aspects.
     {"shared-edge-and-vertex"},
     // Frame 1: the dynamic box's face x = -0.45 + 0.3 lies 2.8e-17 from the
     // static box's face x = -0.15 (touching to within rounding, no contact
@@ -192,9 +194,11 @@ const HardCaseSpec kOpen[] = {
     // Bars parallel to 1e-7 rad: near-degenerate EEE, corners 7e-6 (1.7e-5 on
     // EEE chords) and face interior points off.
     {"nearly-parallel-edges", hasEeeSurfaces},
-    // Three stacked boxes turned against each other: floor corners on EEE
-    // edges up to 1.3e-2 off, 173 corners (EEE among three occluder edges is
-    // not enumerated).
+    // Three stacked boxes turned against each other: 45 corners up to 1.3e-2
+    // off (on EEE edges). Floor faces hold two aspects where a box's bottom
+    // edge crosses the top edge of the box below (a point Q in z = 0.08):
+    // the EEE family of those two edges and a third edge, the pencil
+    // through Q, is not enumerated.
     {"box-stack", hasContactEdgesAndEee},
 };
 
