@@ -537,6 +537,97 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
   }
 }
 
+void DiscontinuityMesher::Impl::castCrossingPointSurfaces(int lightId) {
+  // Where two occluder edges of different objects cross (a box's bottom edge
+  // over the top edge of the box it rests on), their projections cross at
+  // the image of that point Q from everywhere: Q is a corner of the union's
+  // outline no polygon has. The EEE family of the two edges and a third
+  // edge E2 degenerates to the pencil through Q over E2 (type 5).
+  if (!castsFor(lightId) || options.boundariesOnly) return;
+  const LightFrame& light = lights[lightId];
+  auto position = [&](int v) { return toExact(topology.vertices()[v].position); };
+  for (int e0 = 0; e0 < topology.edgeCount(); ++e0) {
+    const TopologyEdge& edge0 = topology.edges()[e0];
+    if (edge0.polygons.empty() || light.polygonInPlane[edge0.polygons.front()]) continue;
+    Box3 box;
+    box.add(topology.vertices()[edge0.v0].position);
+    box.add(topology.vertices()[edge0.v1].position);
+    const ExactPoint3 a0 = position(edge0.v0), b0 = position(edge0.v1);
+    for (int e1 : edgesNear(voxelsOfBox(box))) {
+      if (e1 <= e0) continue;
+      const TopologyEdge& edge1 = topology.edges()[e1];
+      if (edge1.object == edge0.object || edge1.polygons.empty() || light.polygonInPlane[edge1.polygons.front()])
+        continue;
+      const ExactPoint3 a1 = position(edge1.v0), b1 = position(edge1.v1);
+      if (CGAL::orientation(a0, b0, a1, b1) != CGAL::COPLANAR) continue;
+      const ExactKernel::Vector_3 d0 = b0 - a0, d1 = b1 - a1, n = CGAL::cross_product(d0, d1);
+      if (n == CGAL::NULL_VECTOR) continue;  // parallel
+      const ExactFT nn = n * n;
+      const ExactFT s0 = CGAL::cross_product(a1 - a0, d1) * n / nn;
+      const ExactFT s1 = CGAL::cross_product(a1 - a0, d0) * n / nn;
+      // Crossing inside both (an end on the other edge is a vertex's event).
+      if (CGAL::sign(s0) != CGAL::POSITIVE || !(s0 < 1) || CGAL::sign(s1) != CGAL::POSITIVE || !(s1 < 1)) continue;
+      const ExactPoint3 q = a0 + d0 * s0;
+      if (CGAL::sign(light.chart.plane()(q)) != CGAL::POSITIVE) continue;
+      if (silentFeature(lightId, edge0.polygons) || silentFeature(lightId, edge1.polygons)) continue;
+      const Vec3 qd = toVec3(q);
+      for (int e2 = 0; e2 < topology.edgeCount(); ++e2) {
+        if (e2 == e0 || e2 == e1) continue;
+        const TopologyEdge& edge2 = topology.edges()[e2];
+        if (!scope.wantsAny({edge0.object, edge1.object, edge2.object})) continue;
+        if (edge2.polygons.empty() || light.polygonInPlane[edge2.polygons.front()]) continue;
+        if (silentFeature(lightId, edge2.polygons)) continue;
+        ExactPoint3 a = position(edge2.v0), b = position(edge2.v1);
+        const ExactFT fa = light.chart.plane()(a), fb = light.chart.plane()(b);
+        if (CGAL::sign(fa) != CGAL::POSITIVE && CGAL::sign(fb) != CGAL::POSITIVE) continue;
+        if (CGAL::collinear(q, a, b)) continue;
+        const ExactPlane3 plane(q, a, b);
+        bool above = false, below = false;
+        for (const ExactPoint3& v : light.exactVertices) {
+          const CGAL::Oriented_side side = plane.oriented_side(v);
+          above = above || side == CGAL::ON_POSITIVE_SIDE;
+          below = below || side == CGAL::ON_NEGATIVE_SIDE;
+        }
+        if (!above || !below) continue;  // the plane must cut the light
+        if (!planeTangentAtEdge(topology, frame, e2, q)) continue;
+        clipToFront(a, b, fa, fb);
+        // Along E2, Q is an outline corner where both crossing edges are
+        // outline edges seen from the point: that changes only where the
+        // point crosses a plane of their faces.
+        std::vector<ExactFT> ts{ExactFT(0), ExactFT(1)};
+        for (int e : {e0, e1})
+          for (int polygonId : topology.edges()[e].polygons) {
+            const auto& corners = triangles[polygonId];
+            if (corners.empty()) continue;
+            const ExactAffine f = affineOf(ExactPlane3(corners.front().a, corners.front().b, corners.front().c));
+            const ExactFT ga = f(a), gb = f(b);
+            if (CGAL::sign(ga) * CGAL::sign(gb) == CGAL::NEGATIVE) ts.push_back(ga / (ga - gb));
+          }
+        std::sort(ts.begin(), ts.end());
+        ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+        for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+          const ExactPoint3 eye = lerp(a, b, (ts[i] + ts[i + 1]) / 2);
+          if (!planeTangentAtEdge(topology, frame, e0, eye) || !planeTangentAtEdge(topology, frame, e1, eye)) continue;
+          DiscontinuitySurface surface;
+          surface.type = EventType::EeeOccluders;
+          surface.lightId = lightId;
+          surface.generators.edges = {e0, e1, e2};
+          Pencil pencil;
+          pencil.apex = q;
+          pencil.from = lerp(a, b, ts[i]);
+          pencil.to = lerp(a, b, ts[i + 1]);
+          pencil.light = Pencil::Light::Crossing;
+          pencil.lightPolygon = light.exactVertices;
+          const Vec3 start = toVec3(pencil.from), end = toVec3(pencil.to);
+          cast(std::move(surface), pencil,
+               {{qd, farAlong(qd, start, reach), farAlong(qd, end, reach)},
+                {qd, farAlong(qd, qd + (qd - start), reach), farAlong(qd, qd + (qd - end), reach)}});
+        }
+      }
+    }
+  }
+}
+
 EeeKey DiscontinuityMesher::Impl::eeeKey(int light, int lightEdge, int e1, int e2) {
   return {light, lightEdge, std::min(e1, e2), std::max(e1, e2)};
 }
@@ -1297,6 +1388,7 @@ void DiscontinuityMesher::Impl::castAllFamilies() {
     at(2);
     castFacePlaneSurfaces(l);
     castNonEmitterSurfaces(l, eee);
+    castCrossingPointSurfaces(l);
     at(3);
     collectVeeCandidates(l, eee);
     castEeeSurfaces(l, eee);

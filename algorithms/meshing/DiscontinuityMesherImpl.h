@@ -193,6 +193,11 @@ struct DiscontinuityMesher::Impl {
   void castNonEmitterSurfaces(int lightId, std::set<EeeKey>& eee);
   void castNonEmitter(int lightId, int w, int e, std::set<EeeKey>& eee);
 
+  /// Where two occluder edges of different objects cross at a point Q (one
+  /// resting across the other), the pencils through Q over a third edge whose
+  /// lines cross the light: the degenerate EEE family of the three edges.
+  void castCrossingPointSurfaces(int lightId);
+
   static EeeKey eeeKey(int light, int lightEdge, int e1, int e2);
 
 

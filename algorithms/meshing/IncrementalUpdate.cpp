@@ -627,6 +627,7 @@ class IncrementalUpdate {
       m_.castFacePlaneSurfaces(l);
       m_.collectEevTriplesOfStaticPairs(l, report_.movedBoxes);
       m_.castNonEmitterSurfaces(l, eee);
+      m_.castCrossingPointSurfaces(l);
       checkForEEE(l, eee);
       m_.castEeeSurfaces(l, eee);
       m_.castEeeTripleSurfaces(l);

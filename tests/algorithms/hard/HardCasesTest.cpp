@@ -194,11 +194,12 @@ const HardCaseSpec kOpen[] = {
     // Bars parallel to 1e-7 rad: near-degenerate EEE, corners 7e-6 (1.7e-5 on
     // EEE chords) and face interior points off.
     {"nearly-parallel-edges", hasEeeSurfaces},
-    // Three stacked boxes turned against each other: 45 corners up to 1.3e-2
-    // off (on EEE edges). Floor faces hold two aspects where a box's bottom
-    // edge crosses the top edge of the box below (a point Q in z = 0.08):
-    // the EEE family of those two edges and a third edge, the pencil
-    // through Q, is not enumerated.
+    // Three stacked boxes turned against each other: 28 corners up to 1.3e-2
+    // off (on EEE edges). The floor is complete (castCrossingPointSurfaces:
+    // pencils through the points where a box's bottom edge crosses the top
+    // edge of the box below); 8 faces on the middle box's sides, whose
+    // planes cut the light, still hold two aspects (a horizon event: the
+    // top box's edge image passing a horizon end).
     {"box-stack", hasContactEdgesAndEee},
 };
 
