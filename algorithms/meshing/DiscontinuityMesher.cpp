@@ -1110,9 +1110,20 @@ std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int li
   voxels = voxelsOfBox(*region);
   // (After `voxels`: an update finds the stored lines there and drops them.)
   if (!wantsHorizon(lightId, receiver.id)) return {};
+  // The receiver's corners: a face of its object along one of its edges
+  // meets its plane only on that edge, and an edge from one of its corners
+  // leaves it there; the chart's plane (from doubles) may cut them all the
+  // same, a hair off the outline.
+  std::vector<int> corners;
+  for (int i = 0; i < topology.polygonSize(receiver.id); ++i) corners.push_back(topology.polygonVertex(receiver.id, i));
+  std::sort(corners.begin(), corners.end());
+  auto isCorner = [&](int v) { return std::binary_search(corners.begin(), corners.end(), v); };
   for (int polygonId : grid.polygonsNear(voxels)) {
     if (polygonId == receiver.id || light.polygonInPlane[polygonId]) continue;
+    int shared = 0;
+    for (int i = 0; i < topology.polygonSize(polygonId); ++i) shared += isCorner(topology.polygonVertex(polygonId, i));
     for (const ExactTriangle& t : triangles[polygonId]) {
+      if (shared >= 2) break;  // a neighbour along an edge: no trace
       const ExactFT fa = f(t.a), fb = f(t.b), fc = f(t.c);
       const std::array<const ExactPoint3*, 3> p{&t.a, &t.b, &t.c};
       const std::array<const ExactFT*, 3> v{&fa, &fb, &fc};
@@ -1134,6 +1145,7 @@ std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int li
     for (int i = 0; i < topology.polygonSize(polygonId); ++i) {
       const int e = topology.polygonEdge(polygonId, i);
       if (!edgesSeen.insert(e).second) continue;
+      if (isCorner(topology.edges()[e].v0) || isCorner(topology.edges()[e].v1)) continue;
       const ExactPoint3 a = toExact(topology.vertices()[topology.edges()[e].v0].position);
       const ExactPoint3 b = toExact(topology.vertices()[topology.edges()[e].v1].position);
       const ExactFT fa = f(a), fb = f(b);

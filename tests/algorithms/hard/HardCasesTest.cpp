@@ -194,12 +194,12 @@ const HardCaseSpec kOpen[] = {
     // Bars parallel to 1e-7 rad: near-degenerate EEE, corners 7e-6 (1.7e-5 on
     // EEE chords) and face interior points off.
     {"nearly-parallel-edges", hasEeeSurfaces},
-    // Three stacked boxes turned against each other: 28 corners up to 1.3e-2
-    // off (on EEE edges). The floor is complete (castCrossingPointSurfaces:
-    // pencils through the points where a box's bottom edge crosses the top
-    // edge of the box below); 8 faces on the middle box's sides, whose
-    // planes cut the light, still hold two aspects (a horizon event: the
-    // top box's edge image passing a horizon end).
+    // Three stacked boxes turned against each other: every face has one
+    // aspect (the completeness probe), but 12 corners are off, up to 1.3e-2:
+    // on the middle box's sides, at the points of their top edges where the
+    // top box's overhanging bottom face starts to cover them, (0.213,
+    // -0.066, 0.16): mesh 0, reference 1.42. Irradiance has no limit there
+    // (like a contact edge's end), but no contact edge ends there.
     {"box-stack", hasContactEdgesAndEee},
 };
 
