@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include <CGAL/Polygon_2_algorithms.h>
+
 #include "events/EeeCasting.h"
 #include "events/Tangency.h"
 #include "geometry/PolygonTriangulation.h"
+#include "mesh/SegmentClipping.h"
 #include "meshing/DiscontinuityMesherImpl.h"
 #include "scene/PolygonPlane.h"
 #include "scene/SceneError.h"
@@ -113,10 +116,24 @@ void DiscontinuityMesher::Impl::placePolygon(const ScenePolygon& polygon) {
   std::vector<ExactTriangle>& list = triangles[polygon.id];
   list.clear();
   int index = 0;
-  for (const auto& t : triangulatePolygon(polygon.vertices, polygon.normal))
+  const std::vector<std::array<int, 3>> corners = triangulatePolygon(polygon.vertices, polygon.normal);
+  for (const auto& t : corners)
     list.push_back({polygon.id, index++, toExact(polygon.vertices[t[0]]), toExact(polygon.vertices[t[1]]),
                     toExact(polygon.vertices[t[2]]), polygon.vertices[t[0]], polygon.vertices[t[1]],
                     polygon.vertices[t[2]]});
+  // Diagonals: an edge of two triangles, (i, j) in one and (j, i) in the other.
+  for (std::size_t s = 0; s < corners.size(); ++s)
+    for (int i = 0; i < 3; ++i) {
+      const int p = corners[s][i], q = corners[s][(i + 1) % 3];
+      for (std::size_t o = 0; o < corners.size() && !list[s].across[i]; ++o) {
+        if (o == s) continue;
+        for (int j = 0; j < 3; ++j)
+          if (corners[o][j] == q && corners[o][(j + 1) % 3] == p) {
+            list[s].across[i] = toExact(polygon.vertices[corners[o][(j + 2) % 3]]);
+            break;
+          }
+      }
+    }
   grid.removePolygon(polygon.id);
   grid.insertPolygon(polygon.id, polygon.vertices);
   polygonConvex[polygon.id] = list.size() + 2 == polygon.vertices.size() && isConvex(polygon);
@@ -152,11 +169,34 @@ std::vector<const ExactTriangle*> DiscontinuityMesher::Impl::blockersIn(const st
 }
 
 void DiscontinuityMesher::Impl::cast(DiscontinuitySurface surface, const Pencil& given,
-                                     const std::vector<std::vector<Vec3>>& region) {
+                                     const std::vector<std::vector<Vec3>>& region, int ownPolygon) {
   Pencil pencil = given;
   pencil.reach = reach;
   const std::vector<int> voxels = voxelsOfRegion(region);
-  PencilCastResult result = castPencil(pencil, blockersIn(voxels, surface.lightId));
+  std::vector<const ExactTriangle*> blockers = blockersIn(voxels, surface.lightId);
+  if (ownPolygon >= 0)
+    blockers.erase(std::remove_if(blockers.begin(), blockers.end(),
+                                  [&](const ExactTriangle* t) { return t->polygonId == ownPolygon; }),
+                   blockers.end());
+  if (pencil.inPlaneFace.empty()) {
+    // The generators' own convex faces meet the lines only at the generator
+    // (a plane polygon, by the contract): left out, so that the second
+    // triangle of a face whose corners are coplanar only to within rounding
+    // cannot block a sliver of the pencil (as the EEE casts do).
+    std::vector<int> own;
+    for (int v : surface.generators.vertices)
+      for (int polygonId : topology.vertices()[v].polygons) own.push_back(polygonId);
+    for (int e : surface.generators.edges)
+      for (int polygonId : topology.edges()[e].polygons) own.push_back(polygonId);
+    std::sort(own.begin(), own.end());
+    blockers.erase(std::remove_if(blockers.begin(), blockers.end(),
+                                  [&](const ExactTriangle* t) {
+                                    return polygonConvex[t->polygonId] &&
+                                           std::binary_search(own.begin(), own.end(), t->polygonId);
+                                  }),
+                   blockers.end());
+  }
+  PencilCastResult result = castPencil(pencil, blockers);
   ++stats.surfacesCast;
   surface.intersections = std::move(result.intersections);
   surface.pieces = std::move(result.pieces);
@@ -497,6 +537,97 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
   }
 }
 
+void DiscontinuityMesher::Impl::castCrossingPointSurfaces(int lightId) {
+  // Where two occluder edges of different objects cross (a box's bottom edge
+  // over the top edge of the box it rests on), their projections cross at
+  // the image of that point Q from everywhere: Q is a corner of the union's
+  // outline no polygon has. The EEE family of the two edges and a third
+  // edge E2 degenerates to the pencil through Q over E2 (type 5).
+  if (!castsFor(lightId) || options.boundariesOnly) return;
+  const LightFrame& light = lights[lightId];
+  auto position = [&](int v) { return toExact(topology.vertices()[v].position); };
+  for (int e0 = 0; e0 < topology.edgeCount(); ++e0) {
+    const TopologyEdge& edge0 = topology.edges()[e0];
+    if (edge0.polygons.empty() || light.polygonInPlane[edge0.polygons.front()]) continue;
+    Box3 box;
+    box.add(topology.vertices()[edge0.v0].position);
+    box.add(topology.vertices()[edge0.v1].position);
+    const ExactPoint3 a0 = position(edge0.v0), b0 = position(edge0.v1);
+    for (int e1 : edgesNear(voxelsOfBox(box))) {
+      if (e1 <= e0) continue;
+      const TopologyEdge& edge1 = topology.edges()[e1];
+      if (edge1.object == edge0.object || edge1.polygons.empty() || light.polygonInPlane[edge1.polygons.front()])
+        continue;
+      const ExactPoint3 a1 = position(edge1.v0), b1 = position(edge1.v1);
+      if (CGAL::orientation(a0, b0, a1, b1) != CGAL::COPLANAR) continue;
+      const ExactKernel::Vector_3 d0 = b0 - a0, d1 = b1 - a1, n = CGAL::cross_product(d0, d1);
+      if (n == CGAL::NULL_VECTOR) continue;  // parallel
+      const ExactFT nn = n * n;
+      const ExactFT s0 = CGAL::cross_product(a1 - a0, d1) * n / nn;
+      const ExactFT s1 = CGAL::cross_product(a1 - a0, d0) * n / nn;
+      // Crossing inside both (an end on the other edge is a vertex's event).
+      if (CGAL::sign(s0) != CGAL::POSITIVE || !(s0 < 1) || CGAL::sign(s1) != CGAL::POSITIVE || !(s1 < 1)) continue;
+      const ExactPoint3 q = a0 + d0 * s0;
+      if (CGAL::sign(light.chart.plane()(q)) != CGAL::POSITIVE) continue;
+      if (silentFeature(lightId, edge0.polygons) || silentFeature(lightId, edge1.polygons)) continue;
+      const Vec3 qd = toVec3(q);
+      for (int e2 = 0; e2 < topology.edgeCount(); ++e2) {
+        if (e2 == e0 || e2 == e1) continue;
+        const TopologyEdge& edge2 = topology.edges()[e2];
+        if (!scope.wantsAny({edge0.object, edge1.object, edge2.object})) continue;
+        if (edge2.polygons.empty() || light.polygonInPlane[edge2.polygons.front()]) continue;
+        if (silentFeature(lightId, edge2.polygons)) continue;
+        ExactPoint3 a = position(edge2.v0), b = position(edge2.v1);
+        const ExactFT fa = light.chart.plane()(a), fb = light.chart.plane()(b);
+        if (CGAL::sign(fa) != CGAL::POSITIVE && CGAL::sign(fb) != CGAL::POSITIVE) continue;
+        if (CGAL::collinear(q, a, b)) continue;
+        const ExactPlane3 plane(q, a, b);
+        bool above = false, below = false;
+        for (const ExactPoint3& v : light.exactVertices) {
+          const CGAL::Oriented_side side = plane.oriented_side(v);
+          above = above || side == CGAL::ON_POSITIVE_SIDE;
+          below = below || side == CGAL::ON_NEGATIVE_SIDE;
+        }
+        if (!above || !below) continue;  // the plane must cut the light
+        if (!planeTangentAtEdge(topology, frame, e2, q)) continue;
+        clipToFront(a, b, fa, fb);
+        // Along E2, Q is an outline corner where both crossing edges are
+        // outline edges seen from the point: that changes only where the
+        // point crosses a plane of their faces.
+        std::vector<ExactFT> ts{ExactFT(0), ExactFT(1)};
+        for (int e : {e0, e1})
+          for (int polygonId : topology.edges()[e].polygons) {
+            const auto& corners = triangles[polygonId];
+            if (corners.empty()) continue;
+            const ExactAffine f = affineOf(ExactPlane3(corners.front().a, corners.front().b, corners.front().c));
+            const ExactFT ga = f(a), gb = f(b);
+            if (CGAL::sign(ga) * CGAL::sign(gb) == CGAL::NEGATIVE) ts.push_back(ga / (ga - gb));
+          }
+        std::sort(ts.begin(), ts.end());
+        ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+        for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+          const ExactPoint3 eye = lerp(a, b, (ts[i] + ts[i + 1]) / 2);
+          if (!planeTangentAtEdge(topology, frame, e0, eye) || !planeTangentAtEdge(topology, frame, e1, eye)) continue;
+          DiscontinuitySurface surface;
+          surface.type = EventType::EeeOccluders;
+          surface.lightId = lightId;
+          surface.generators.edges = {e0, e1, e2};
+          Pencil pencil;
+          pencil.apex = q;
+          pencil.from = lerp(a, b, ts[i]);
+          pencil.to = lerp(a, b, ts[i + 1]);
+          pencil.light = Pencil::Light::Crossing;
+          pencil.lightPolygon = light.exactVertices;
+          const Vec3 start = toVec3(pencil.from), end = toVec3(pencil.to);
+          cast(std::move(surface), pencil,
+               {{qd, farAlong(qd, start, reach), farAlong(qd, end, reach)},
+                {qd, farAlong(qd, qd + (qd - start), reach), farAlong(qd, qd + (qd - end), reach)}});
+        }
+      }
+    }
+  }
+}
+
 EeeKey DiscontinuityMesher::Impl::eeeKey(int light, int lightEdge, int e1, int e2) {
   return {light, lightEdge, std::min(e1, e2), std::max(e1, e2)};
 }
@@ -614,6 +745,45 @@ std::vector<ExactFT> DiscontinuityMesher::Impl::eeeBreaks(const ExactPoint3& l0,
   return ts;
 }
 
+std::vector<ExactFT> DiscontinuityMesher::Impl::eeePierceBreaks(const ExactPoint3& l0, const ExactPoint3& l1, int e1,
+                                                                int e2) const {
+  std::vector<ExactFT> ts;
+  auto position = [&](int v) { return toExact(topology.vertices()[v].position); };
+  for (const auto& [e, other] : {std::make_pair(e1, e2), std::make_pair(e2, e1)}) {
+    const TopologyEdge& edge = topology.edges()[e];
+    const TopologyEdge& o = topology.edges()[other];
+    const ExactPoint3 a = position(edge.v0), b = position(edge.v1), oa = position(o.v0), ob = position(o.v1);
+    Box3 box;
+    box.add(topology.vertices()[edge.v0].position);
+    box.add(topology.vertices()[edge.v1].position);
+    for (int polygonId : grid.polygonsNear(voxelsOfBox(box))) {
+      if (!frame.polygons[polygonId].bounds.overlaps(box)) continue;
+      bool adjacent = false;  // a face at the edge's corners meets it there, it does not pierce it
+      for (int i = 0; i < topology.polygonSize(polygonId) && !adjacent; ++i) {
+        const int v = topology.polygonVertex(polygonId, i);
+        adjacent = v == edge.v0 || v == edge.v1;
+      }
+      if (adjacent) continue;
+      for (const ExactTriangle& t : triangles[polygonId]) {
+        const CGAL::Orientation sa = CGAL::orientation(t.a, t.b, t.c, a), sb = CGAL::orientation(t.a, t.b, t.c, b);
+        if (sa == CGAL::COPLANAR || sb == CGAL::COPLANAR || sa == sb) continue;  // only a crossing pierces
+        const ExactAffine f = affineOf(ExactPlane3(t.a, t.b, t.c));
+        const ExactFT fa = f(a), fb = f(b);
+        const ExactPoint3 p = lerp(a, b, fa / (fa - fb));
+        if (!ExactKernel::Triangle_3(t.a, t.b, t.c).has_on(p)) continue;
+        const ExactPlane3 plane(p, oa, ob);  // the lines through p meeting the other edge
+        if (plane.is_degenerate()) continue;
+        const ExactFT f0 = plane.a() * l0.x() + plane.b() * l0.y() + plane.c() * l0.z() + plane.d();
+        const ExactFT f1 = plane.a() * l1.x() + plane.b() * l1.y() + plane.c() * l1.z() + plane.d();
+        if (CGAL::sign(f0) * CGAL::sign(f1) == CGAL::NEGATIVE) ts.push_back(f0 / (f0 - f1));
+      }
+    }
+  }
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  return ts;
+}
+
 std::pair<EeeFamily, std::vector<std::pair<ExactFT, ExactFT>>> DiscontinuityMesher::Impl::eeeIntervals(
     const EeeKey& key) const {
   const int lightId = key[0], k = key[1], e1 = key[2], e2 = key[3];
@@ -626,6 +796,13 @@ std::pair<EeeFamily, std::vector<std::pair<ExactFT, ExactFT>>> DiscontinuityMesh
                    toExact(topology.vertices()[edge1.v1].position), toExact(topology.vertices()[edge2.v0].position),
                    toExact(topology.vertices()[edge2.v1].position)};
   std::vector<ExactFT> ts = eeeBreaks(l0, l1, e1, e2);
+  // Where the line passes a point at which E1 or E2 pierces another polygon
+  // (interpenetration), what it meets beyond can change at once: the
+  // intervals end there, so that the polyline ends exactly on that line.
+  const std::vector<ExactFT> pierced = eeePierceBreaks(l0, l1, e1, e2);
+  ts.insert(ts.end(), pierced.begin(), pierced.end());
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
   ts.insert(ts.begin(), ExactFT(0));
   ts.push_back(ExactFT(1));
   std::vector<std::pair<ExactFT, ExactFT>> intervals;
@@ -635,7 +812,9 @@ std::pair<EeeFamily, std::vector<std::pair<ExactFT, ExactFT>>> DiscontinuityMesh
     if (!line || !eeeLineValid(*line)) continue;
     const ExactPoint3 eye = lerp(l0, l1, mid);
     if (!planeTangentAtEdge(topology, frame, e1, eye) || !planeTangentAtEdge(topology, frame, e2, eye)) continue;
-    if (!intervals.empty() && intervals.back().second == ts[i]) intervals.back().second = ts[i + 1];
+    if (!intervals.empty() && intervals.back().second == ts[i] &&
+        !std::binary_search(pierced.begin(), pierced.end(), ts[i]))
+      intervals.back().second = ts[i + 1];
     else intervals.emplace_back(ts[i], ts[i + 1]);
   }
   return {std::move(family), std::move(intervals)};
@@ -739,81 +918,152 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
       ++stats.skips.featuresOfSilentPolygons;
       continue;
     }
-    std::vector<ExactPoint3> face;
-    for (const Vec3& v : polygon.vertices) face.push_back(toExact(v));
-    if (!exactlyPlanarConvex(face)) continue;
-    const ExactPlane3 plane(face[0], face[1], face[2]);
-    const ExactAffine f = affineOf(plane);
-    std::vector<ExactFT> side;
-    for (const ExactPoint3& v : light.exactVertices) side.push_back(f(v));
-    bool anyPositive = false, anyNegative = false;
-    for (const ExactFT& value : side) {
-      anyPositive = anyPositive || CGAL::sign(value) == CGAL::POSITIVE;
-      anyNegative = anyNegative || CGAL::sign(value) == CGAL::NEGATIVE;
+    // The face, or for a convex polygon whose corners are coplanar only to
+    // within rounding, each corner's triangle (previous, corner, next): seen
+    // from a point of its plane the corner's two edges line up, which is
+    // where the polygon turns edge-on for them.
+    std::vector<ExactPoint3> whole;
+    std::vector<int> wholeVertex;
+    for (int i = 0; i < topology.polygonSize(polygon.id); ++i) {
+      whole.push_back(toExact(polygon.vertices[i]));
+      wholeVertex.push_back(topology.polygonVertex(polygon.id, i));
     }
-    bool anyZero = false;
-    for (const ExactFT& value : side) anyZero = anyZero || CGAL::sign(value) == CGAL::ZERO;
-    if (!anyZero && (!anyPositive || !anyNegative)) continue;  // the plane misses the light
-    bool inFront = true;  // only faces wholly in front of the light see it edge-on
-    for (const ExactPoint3& q : face) inFront = inFront && CGAL::sign(light.chart.plane()(q)) == CGAL::POSITIVE;
-    if (!inFront) continue;
-    std::vector<ExactPoint3> chordEnds;  // where the face's plane meets the light's boundary
-    for (int k = 0; k < n; ++k) {
-      const int k1 = (k + 1) % n;
-      const CGAL::Sign s0 = CGAL::sign(side[k]), s1 = CGAL::sign(side[k1]);
-      ExactPoint3 apex;
-      DiscontinuitySurface surface;
-      surface.lightId = lightId;
-      if (s0 == CGAL::ZERO) {  // a light vertex in the face's plane
-        apex = light.exactVertices[k];
-        surface.type = EventType::EvLightVertex;
-        surface.generators.lightVertex = k;
-      } else if (s0 * s1 == CGAL::NEGATIVE) {
-        apex = lerp(light.exactVertices[k], light.exactVertices[k1], side[k] / (side[k] - side[k1]));
+    std::vector<std::pair<std::vector<ExactPoint3>, std::vector<int>>> candidates;
+    if (exactlyPlanarConvex(whole)) {
+      candidates.emplace_back(whole, wholeVertex);
+    } else if (polygonConvex[polygon.id]) {
+      const std::size_t m = whole.size();
+      for (std::size_t i = 0; i < m; ++i) {
+        const std::size_t h = (i + m - 1) % m, j = (i + 1) % m;
+        if (CGAL::collinear(whole[h], whole[i], whole[j])) continue;
+        candidates.push_back({{whole[h], whole[i], whole[j]}, {wholeVertex[h], wholeVertex[i], wholeVertex[j]}});
+      }
+    }
+    for (const auto& [candidateFace, candidateVertex] : candidates) {
+      std::vector<ExactPoint3> face = candidateFace;
+      const ExactPlane3 plane(face[0], face[1], face[2]);
+      const ExactAffine f = affineOf(plane);
+      std::vector<ExactFT> side;
+      for (const ExactPoint3& v : light.exactVertices) side.push_back(f(v));
+      bool anyPositive = false, anyNegative = false;
+      for (const ExactFT& value : side) {
+        anyPositive = anyPositive || CGAL::sign(value) == CGAL::POSITIVE;
+        anyNegative = anyNegative || CGAL::sign(value) == CGAL::NEGATIVE;
+      }
+      bool anyZero = false;
+      for (const ExactFT& value : side) anyZero = anyZero || CGAL::sign(value) == CGAL::ZERO;
+      if (!anyZero && (!anyPositive || !anyNegative)) continue;  // the plane misses the light
+      // Only the face's part in front of the light sees it edge-on: the face
+      // clipped to the light's closed front side (it may touch the light's
+      // plane along an edge or at a vertex, even a light vertex, or cross it,
+      // holding part of the light's chord). `faceVertex`: the topology vertex
+      // of each corner, -1 for a corner made by the clipping.
+      std::vector<int> faceVertex = candidateVertex;
+      {
+        const ExactAffine& g = light.chart.plane();
+        std::vector<ExactPoint3> clipped;
+        std::vector<int> clippedVertex;
+        bool front = false;
+        for (std::size_t i = 0; i < face.size(); ++i) {
+          const std::size_t j = (i + 1) % face.size();
+          const ExactFT gi = g(face[i]), gj = g(face[j]);
+          const CGAL::Sign si = CGAL::sign(gi), sj = CGAL::sign(gj);
+          front = front || si == CGAL::POSITIVE;
+          if (si != CGAL::NEGATIVE) {
+            clipped.push_back(face[i]);
+            clippedVertex.push_back(faceVertex[i]);
+          }
+          if (si * sj == CGAL::NEGATIVE) {
+            clipped.push_back(lerp(face[i], face[j], gi / (gi - gj)));
+            clippedVertex.push_back(-1);
+          }
+        }
+        if (!front) continue;
+        face = std::move(clipped);
+        faceVertex = std::move(clippedVertex);
+      }
+      std::vector<ExactPoint3> chordEnds;  // where the face's plane meets the light's boundary
+      for (int k = 0; k < n; ++k) {
+        const int k1 = (k + 1) % n;
+        const CGAL::Sign s0 = CGAL::sign(side[k]), s1 = CGAL::sign(side[k1]);
+        ExactPoint3 apex;
+        DiscontinuitySurface surface;
+        surface.lightId = lightId;
+        if (s0 == CGAL::ZERO) {  // a light vertex in the face's plane
+          apex = light.exactVertices[k];
+          surface.type = EventType::EvLightVertex;
+          surface.generators.lightVertex = k;
+        } else if (s0 * s1 == CGAL::NEGATIVE) {
+          apex = lerp(light.exactVertices[k], light.exactVertices[k1], side[k] / (side[k] - side[k1]));
+          surface.type = EventType::EeeLightEdge;
+          surface.generators.lightEdge = k;
+        } else {
+          continue;
+        }
+        for (int i = 0; i < topology.polygonSize(polygon.id); ++i)
+          surface.generators.edges.push_back(topology.polygonEdge(polygon.id, i));
+        // The face's extreme vertices as seen from the apex bound the pencil.
+        // The apex may lie on the face (a face touching the light's plane): at
+        // a vertex (a light vertex on it), or inside an edge, where the face
+        // spans half the plane around it: two pencils, split at a vertex off
+        // that edge.
+        const PlaneChart chart(f);
+        const ExactPoint2 o = chart.toChart(apex);
+        chordEnds.push_back(apex);
+        std::vector<std::pair<std::size_t, std::size_t>> fans;
+        for (std::size_t i = 0; i < face.size() && fans.empty(); ++i) {
+          const std::size_t j = (i + 1) % face.size();
+          if (face[i] == apex || face[j] == apex || !CGAL::collinear(face[i], face[j], apex) ||
+              !CGAL::collinear_are_strictly_ordered_along_line(face[i], apex, face[j]))
+            continue;
+          std::size_t w = (j + 1) % face.size();
+          while (CGAL::collinear(face[i], face[j], face[w])) w = (w + 1) % face.size();
+          fans = {{i, w}, {w, j}};
+        }
+        if (fans.empty()) {
+          std::size_t right = face[0] == apex ? 1 : 0, left = right;
+          for (std::size_t i = right + 1; i < face.size(); ++i) {
+            if (face[i] == apex) continue;
+            if (CGAL::orientation(o, chart.toChart(face[right]), chart.toChart(face[i])) == CGAL::RIGHT_TURN) right = i;
+            if (CGAL::orientation(o, chart.toChart(face[left]), chart.toChart(face[i])) == CGAL::LEFT_TURN) left = i;
+          }
+          if (right == left) continue;
+          fans = {{right, left}};
+        }
+        for (const auto& [right, left] : fans) {
+          Pencil pencil;
+          pencil.apex = apex;
+          pencil.from = face[right];
+          pencil.to = face[left];
+          pencil.light = Pencil::Light::AtApex;
+          pencil.inPlaneFace = face;
+          const Vec3 a = toVec3(apex), from = toVec3(face[right]), to = toVec3(face[left]);
+          cast(surface, pencil, {{a, farAlong(a, from, reach), farAlong(a, to, reach)}}, polygon.id);
+        }
+      }
+      // The lines from the light's chord in this plane through the face fill
+      // the event between the two pencils above: a pencil through each vertex
+      // of the face, over the chord.
+      if (chordEnds.size() < 2 || chordEnds.front() == chordEnds.back()) continue;
+      for (std::size_t i = 0; i < face.size(); ++i) {
+        // A vertex on the chord's line (a face touching the light's plane
+        // there) has no pencil: its lines stay in the light's plane.
+        // (So is every corner the clipping made.)
+        if (faceVertex[i] < 0 || CGAL::collinear(face[i], chordEnds.front(), chordEnds.back())) continue;
+        DiscontinuitySurface surface;
+        surface.lightId = lightId;
         surface.type = EventType::EeeLightEdge;
-        surface.generators.lightEdge = k;
-      } else {
-        continue;
+        for (int j = 0; j < topology.polygonSize(polygon.id); ++j)
+          surface.generators.edges.push_back(topology.polygonEdge(polygon.id, j));
+        surface.generators.vertices = {faceVertex[i]};
+        Pencil pencil;
+        pencil.apex = face[i];
+        pencil.from = chordEnds.front();
+        pencil.to = chordEnds.back();
+        pencil.light = Pencil::Light::AtParameter;
+        const Vec3 p = toVec3(face[i]), v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
+        cast(std::move(surface), pencil, {{v0, v1, p}, {p, farAlong(v0, p, reach), farAlong(v1, p, reach)}}, polygon.id);
       }
-      for (int i = 0; i < topology.polygonSize(polygon.id); ++i)
-        surface.generators.edges.push_back(topology.polygonEdge(polygon.id, i));
-      // The face's extreme vertices as seen from the apex bound the pencil.
-      const PlaneChart chart(f);
-      const ExactPoint2 o = chart.toChart(apex);
-      std::size_t right = 0, left = 0;
-      for (std::size_t i = 1; i < face.size(); ++i) {
-        if (CGAL::orientation(o, chart.toChart(face[right]), chart.toChart(face[i])) == CGAL::RIGHT_TURN) right = i;
-        if (CGAL::orientation(o, chart.toChart(face[left]), chart.toChart(face[i])) == CGAL::LEFT_TURN) left = i;
-      }
-      chordEnds.push_back(apex);
-      if (right == left) continue;
-      Pencil pencil;
-      pencil.apex = apex;
-      pencil.from = face[right];
-      pencil.to = face[left];
-      pencil.light = Pencil::Light::AtApex;
-      pencil.inPlaneFace = face;
-      const Vec3 a = toVec3(apex), from = toVec3(face[right]), to = toVec3(face[left]);
-      cast(std::move(surface), pencil, {{a, farAlong(a, from, reach), farAlong(a, to, reach)}});
-    }
-    // The lines from the light's chord in this plane through the face fill
-    // the event between the two pencils above: a pencil through each vertex
-    // of the face, over the chord.
-    if (chordEnds.size() < 2 || chordEnds.front() == chordEnds.back()) continue;
-    for (std::size_t i = 0; i < face.size(); ++i) {
-      DiscontinuitySurface surface;
-      surface.lightId = lightId;
-      surface.type = EventType::EeeLightEdge;
-      for (int j = 0; j < topology.polygonSize(polygon.id); ++j)
-        surface.generators.edges.push_back(topology.polygonEdge(polygon.id, j));
-      surface.generators.vertices = {topology.polygonVertex(polygon.id, static_cast<int>(i))};
-      Pencil pencil;
-      pencil.apex = face[i];
-      pencil.from = chordEnds.front();
-      pencil.to = chordEnds.back();
-      pencil.light = Pencil::Light::AtParameter;
-      const Vec3 p = toVec3(face[i]), v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
-      cast(std::move(surface), pencil, {{v0, v1, p}, {p, farAlong(v0, p, reach), farAlong(v1, p, reach)}});
     }
   }
 }
@@ -860,9 +1110,20 @@ std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int li
   voxels = voxelsOfBox(*region);
   // (After `voxels`: an update finds the stored lines there and drops them.)
   if (!wantsHorizon(lightId, receiver.id)) return {};
+  // The receiver's corners: a face of its object along one of its edges
+  // meets its plane only on that edge, and an edge from one of its corners
+  // leaves it there; the chart's plane (from doubles) may cut them all the
+  // same, a hair off the outline.
+  std::vector<int> corners;
+  for (int i = 0; i < topology.polygonSize(receiver.id); ++i) corners.push_back(topology.polygonVertex(receiver.id, i));
+  std::sort(corners.begin(), corners.end());
+  auto isCorner = [&](int v) { return std::binary_search(corners.begin(), corners.end(), v); };
   for (int polygonId : grid.polygonsNear(voxels)) {
     if (polygonId == receiver.id || light.polygonInPlane[polygonId]) continue;
+    int shared = 0;
+    for (int i = 0; i < topology.polygonSize(polygonId); ++i) shared += isCorner(topology.polygonVertex(polygonId, i));
     for (const ExactTriangle& t : triangles[polygonId]) {
+      if (shared >= 2) break;  // a neighbour along an edge: no trace
       const ExactFT fa = f(t.a), fb = f(t.b), fc = f(t.c);
       const std::array<const ExactPoint3*, 3> p{&t.a, &t.b, &t.c};
       const std::array<const ExactFT*, 3> v{&fa, &fb, &fc};
@@ -884,6 +1145,7 @@ std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int li
     for (int i = 0; i < topology.polygonSize(polygonId); ++i) {
       const int e = topology.polygonEdge(polygonId, i);
       if (!edgesSeen.insert(e).second) continue;
+      if (isCorner(topology.edges()[e].v0) || isCorner(topology.edges()[e].v1)) continue;
       const ExactPoint3 a = toExact(topology.vertices()[topology.edges()[e].v0].position);
       const ExactPoint3 b = toExact(topology.vertices()[topology.edges()[e].v1].position);
       const ExactFT fa = f(a), fb = f(b);
@@ -1055,6 +1317,66 @@ void DiscontinuityMesher::Impl::addContactEdges() {
         registerSurface(std::move(surface), grid.voxelsOfPolygon(receiver.id), std::nullopt);
       }
     }
+    addCrossingEdges(receiverId);
+  }
+}
+
+void DiscontinuityMesher::Impl::addCrossingEdges(int receiverId) {
+  // Where another polygon passes through the receiver (interpenetrating
+  // objects, an object sunk into the floor), the receiver's points on its
+  // two sides see the light past it from either side: irradiance jumps
+  // (D0) along the crossing. The receiver's plane is its chart's, the one
+  // its mesh points lie on.
+  const ScenePolygon& receiver = frame.polygons[receiverId];
+  const ReceiverMesh& mesh = meshes[receiverId];
+  const PlaneChart& chart = mesh.chart();
+  std::vector<int> corners;
+  for (int i = 0; i < topology.polygonSize(receiverId); ++i) corners.push_back(topology.polygonVertex(receiverId, i));
+  std::sort(corners.begin(), corners.end());
+  const std::vector<ExactPoint2>& outline = mesh.outline();
+  for (int polygonId : grid.polygonsNear(grid.voxelsOfPolygon(receiverId))) {
+    if (polygonId == receiverId) continue;
+    if (!scope.wantsAny({frame.polygons[polygonId].objectIndex, receiver.objectIndex})) continue;
+    // Polygons meeting the receiver at a corner or along an edge of its
+    // object: they meet it on its outline, and the receiver's plane (its
+    // chart's, from doubles) may hold their shared corners only nearly.
+    bool adjacent = false;
+    for (int i = 0; i < topology.polygonSize(polygonId) && !adjacent; ++i)
+      adjacent = std::binary_search(corners.begin(), corners.end(), topology.polygonVertex(polygonId, i));
+    if (adjacent) continue;
+    // The receiver must reach across the polygon's plane too (its own
+    // corners, not its chart): a polygon merely touching it along its
+    // outline (a slab resting on the floor) does not pass through it.
+    if (triangles[polygonId].empty() || triangles[receiverId].empty()) continue;
+    auto straddles = [&](const ExactTriangle& plane, const std::vector<Vec3>& corners3) {
+      bool above = false, below = false;
+      for (const Vec3& q : corners3) {
+        const CGAL::Orientation o = CGAL::orientation(plane.a, plane.b, plane.c, toExact(q));
+        above = above || o == CGAL::POSITIVE;
+        below = below || o == CGAL::NEGATIVE;
+      }
+      return above && below;
+    };
+    if (!straddles(triangles[polygonId].front(), receiver.vertices) ||
+        !straddles(triangles[receiverId].front(), frame.polygons[polygonId].vertices))
+      continue;
+    DiscontinuitySurface surface;
+    for (const ExactTriangle& t : triangles[polygonId]) {
+      const auto cut = cutTriangle(t, chart.plane());
+      if (!cut) continue;
+      for (const ExactSegment2& piece : clipSegmentToPolygon(chart.toChart(cut->first), chart.toChart(cut->second), outline)) {
+        // Only where it passes through the receiver, not along its outline.
+        const ExactPoint2 middle = CGAL::midpoint(piece.source(), piece.target());
+        if (CGAL::bounded_side_2(outline.begin(), outline.end(), middle, ExactKernel()) != CGAL::ON_BOUNDED_SIDE) continue;
+        surface.pieces.push_back({receiverId, chart.lift(piece.source()), chart.lift(piece.target())});
+      }
+    }
+    if (surface.pieces.empty()) continue;
+    surface.type = EventType::Contact;
+    surface.receiverPlane = receiverId;
+    for (int i = 0; i < topology.polygonSize(polygonId); ++i)
+      surface.generators.edges.push_back(topology.polygonEdge(polygonId, i));
+    registerSurface(std::move(surface), grid.voxelsOfPolygon(receiverId), std::nullopt);
   }
 }
 
@@ -1078,6 +1400,7 @@ void DiscontinuityMesher::Impl::castAllFamilies() {
     at(2);
     castFacePlaneSurfaces(l);
     castNonEmitterSurfaces(l, eee);
+    castCrossingPointSurfaces(l);
     at(3);
     collectVeeCandidates(l, eee);
     castEeeSurfaces(l, eee);

@@ -154,7 +154,9 @@ struct DiscontinuityMesher::Impl {
   void queuePieces(const DiscontinuitySurface& surface);
 
   /// Casts one pencil: blockers from the grid voxels its region crosses.
-  void cast(DiscontinuitySurface surface, const Pencil& pencil, const std::vector<std::vector<Vec3>>& region);
+  /// `ownPolygon`: a face-plane surface's polygon, never a blocker (it is edge-on).
+  void cast(DiscontinuitySurface surface, const Pencil& pencil, const std::vector<std::vector<Vec3>>& region,
+            int ownPolygon = -1);
   std::vector<int> voxelsOfRegion(const std::vector<std::vector<Vec3>>& region) const;
   std::vector<const ExactTriangle*> blockersIn(const std::vector<int>& voxels, int lightId) const;
 
@@ -191,6 +193,11 @@ struct DiscontinuityMesher::Impl {
   void castNonEmitterSurfaces(int lightId, std::set<EeeKey>& eee);
   void castNonEmitter(int lightId, int w, int e, std::set<EeeKey>& eee);
 
+  /// Where two occluder edges of different objects cross at a point Q (one
+  /// resting across the other), the pencils through Q over a third edge whose
+  /// lines cross the light: the degenerate EEE family of the three edges.
+  void castCrossingPointSurfaces(int lightId);
+
   static EeeKey eeeKey(int light, int lightEdge, int e1, int e2);
 
 
@@ -206,6 +213,9 @@ struct DiscontinuityMesher::Impl {
   /// Where along the light edge the family can change: the line passes an
   /// end of E1 or E2, or the light point crosses a plane of their faces.
   std::vector<ExactFT> eeeBreaks(const ExactPoint3& l0, const ExactPoint3& l1, int e1, int e2) const;
+  /// Where along the light edge the line passes a point at which E1 or E2
+  /// pierces another polygon (interpenetrating objects), sorted.
+  std::vector<ExactFT> eeePierceBreaks(const ExactPoint3& l0, const ExactPoint3& l1, int e1, int e2) const;
 
   /// One EEE family with a light edge, cast against the grid's blockers:
   /// its pieces and the voxels of its region; nothing when no part of the
@@ -286,8 +296,13 @@ struct DiscontinuityMesher::Impl {
   /// behind the emitter and gets nothing from it (the whole light edge-on).
   void addLightPlaneTraces(int lightId);
 
-  /// D0: an occluder edge lying on a receiver, with a face rising to its front.
+  /// D0: an occluder edge lying on a receiver, with a face rising to its
+  /// front; and the crossings of polygons passing through a receiver
+  /// (addCrossingEdges).
   void addContactEdges();
+  /// D0: where another polygon crosses the receiver (interpenetration), as
+  /// one Contact surface per crossing polygon, its edges the generators.
+  void addCrossingEdges(int receiverId);
 
   /// Reports progress (options.progress) at `fraction` of a full build;
   /// throws OperationCancelled when asked to stop. No-op in an update.

@@ -154,45 +154,52 @@ const HardCaseSpec kPassing[] = {
     {"translated-1e6"},
     {"contact-on-receiver", hasContactEdges},
     {"receiver-perpendicular-to-light"},
+    // Faces touching the light's plane (an edge on a light edge's line, a
+    // vertex on the plane) get their face-plane events (castFacePlaneSurfaces).
+    {"collinear-light-edge"},
+    {"vertex-in-light-plane"},
+    // Side faces whose top edges cross the light: face-plane pencils from a
+    // light point inside a face's edge; pencil planes through a diagonal of
+    // the floor's triangulation meet the floor along it.
+    {"box-up-to-light-plane"},
+    // A wall crossing the light's plane, holding a light edge: its front part
+    // gets the face-plane events.
+    {"wall-in-light-edge-plane"},
+    // Interpenetrating boxes: the lines where their faces cross each other and
+    // the floor are inserted as contact (D0) edges.
+    {"interpenetrating", hasContactEdges},
+    // A receiver whose plane cuts the light (horizon), turned about z so its
+    // corners are coplanar only to within rounding: face-plane events per
+    // corner triangle; a face's own other triangle blocks no EV pencil.
+    {"light-below-horizon"},
 };
 
 // Each fails against the reference for a reason in algorithms/events or
 // algorithms/meshing (docs/robustness.md, "Open"): the mesh lacks events, so
 // some faces hold two aspects and their corners get the wrong value.
 const HardCaseSpec kOpen[] = {
-    // Occluder edge on the line of a light edge, touching the light's corner:
-    // the floor mesh has 2 faces (the quad's shadow edges are missing);
-    // corner (1.5, -2, 0) 9.4e-3 of the maximum off.
-    {"collinear-light-edge"},
-    // Pyramid apex in the light's plane: floor corners in the umbra get the
-    // lit face's aspect, (1.5, 0.1, 0): mesh 2.87, reference 0 (2.9e-2).
-    {"vertex-in-light-plane"},
-    // A box whose top face lies in the light's plane across the light: far
-    // floor corners 2e-4..6e-2 of the maximum off ((2, 2, 0): 1.05 vs 0.71).
-    {"box-up-to-light-plane"},
-    // Two boxes sharing an edge: EEE corners (0.3, -0.333, 0) 4.7e-4 off,
-    // beyond the chord tolerance.
+    // Two boxes sharing an edge, a third touching one at a vertex: 102
+    // corners on the polyline of one EEE family (light edge 3, box-b's top
+    // edge x = 0.3, box-c's vertical edge) up to 3.4e-4 off, beside a face
+    // narrower than the chord tolerance; no face has two aspects.
     {"shared-edge-and-vertex"},
-    // Interpenetrating boxes: the lines where their faces cross each other and
-    // the floor are irradiance jumps (D0) that the mesher does not insert;
-    // corners up to 0.66 of the maximum off.
-    {"interpenetrating"},
-    // The dynamic box half inside the static one (frame 1): the same missing
-    // interpenetration lines, 3 corners up to 4.3e-4 off on EEE chords.
+    // Frame 1: the dynamic box's face x = -0.45 + 0.3 lies 2.8e-17 from the
+    // static box's face x = -0.15 (touching to within rounding, no contact
+    // in exact terms): the events of its edges on that face lie within an
+    // ulp of the touching rectangle, and 3 of its corners (distinct exact
+    // vertices that round to one double point) are up to 4.3e-4 off. The
+    // other frames pass, frame 2 (half inside: crossing edges) included.
     // Incremental == full holds in every frame.
     {"dynamic-through-static"},
     // Bars parallel to 1e-7 rad: near-degenerate EEE, corners 7e-6 (1.7e-5 on
     // EEE chords) and face interior points off.
     {"nearly-parallel-edges", hasEeeSurfaces},
-    // A wall in the plane of a light edge: floor corners (1.17, ±2, 0) by the
-    // wall's foot 1e-2 of the maximum off.
-    {"wall-in-light-edge-plane"},
-    // A receiver whose plane cuts the light (horizon): floor corners on
-    // non-emitter EV and EEE edges up to 2e-2 off, (0.15, -0.98, 0): 26.6 vs 20.7.
-    {"light-below-horizon"},
-    // Three stacked boxes turned against each other: floor corners on EEE
-    // edges up to 1.3e-2 off, 173 corners (EEE among three occluder edges is
-    // not enumerated).
+    // Three stacked boxes turned against each other: every face has one
+    // aspect (the completeness probe), but 12 corners are off, up to 1.3e-2:
+    // on the middle box's sides, at the points of their top edges where the
+    // top box's overhanging bottom face starts to cover them, (0.213,
+    // -0.066, 0.16): mesh 0, reference 1.42. Irradiance has no limit there
+    // (like a contact edge's end), but no contact edge ends there.
     {"box-stack", hasContactEdgesAndEee},
 };
 
