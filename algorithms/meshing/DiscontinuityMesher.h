@@ -7,11 +7,16 @@
 //
 // Families: EV with the vertex on the light, EV with the edge on the light,
 // non-emitter EV, EEE with a light edge (general, and degenerate to a pencil
-// in an occluder face's plane), horizon events (a receiver's plane cutting a
-// light), contact D0 edges.
-// Not done yet (stated, not hidden): EEE with three occluder edges (type 5);
-// on the default scene 8 of 871 faces still show two aspects for that reason
-// (measured by the completeness check of tests/support/MeshCompleteness.h).
+// in an occluder face's plane, per corner triangle for faces planar only to
+// within rounding), EEE with three occluder edges (type 5, from exact EEV
+// lines and sampled EEEE lines), pencils through the point where edges of
+// two objects cross, horizon events (a receiver's plane cutting a light),
+// contact D0 edges, and the lines where a polygon passes through a receiver
+// (inserted as contacts).
+// Not complete everywhere (docs/discontinuity-mesh.md): the default scene is
+// complete by three probes per face, denser probing still finds faces with
+// two aspects (EEE curves that stop short, islands narrower than a sample
+// step, degenerate EEE with two parallel edges).
 // EEE visibility ends are bisected to the chord tolerance, not exact.
 
 #include <array>
