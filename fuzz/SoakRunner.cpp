@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include <malloc.h>  // glibc mallinfo2: the heap in use
+
 #include "MeshComparison.h"
 
 namespace {
@@ -85,6 +87,9 @@ Scene soakScene(int frames, unsigned seed) {
 
 struct Memory {
   long residentKiB = 0, peakKiB = 0;
+  /// Bytes the program holds in malloc's heap (glibc mallinfo2): what a
+  /// leak grows; the resident set also counts freed memory malloc keeps.
+  long heapInUseKiB = 0;
 };
 
 Memory memory() {
@@ -95,6 +100,8 @@ Memory memory() {
     if (line.rfind("VmRSS:", 0) == 0) m.residentKiB = std::atol(line.c_str() + 6);
     if (line.rfind("VmHWM:", 0) == 0) m.peakKiB = std::atol(line.c_str() + 6);
   }
+  const struct mallinfo2 heap = mallinfo2();
+  m.heapInUseKiB = static_cast<long>((heap.uordblks + heap.hblkhd) / 1024);
   return m;
 }
 
@@ -149,9 +156,22 @@ int main(int argc, char** argv) {
       }
       const Memory m = memory();
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::printf("frame %d: incremental == full; RSS %ld KiB (peak %ld KiB), %.1f s; updates since the last "
-                  "report %.1f s (static visibility %.1f, dynamic surfaces %.1f, backprojections %.1f)\n",
-                  k, m.residentKiB, m.peakKiB, seconds, total, staticVisibility, dynamicSurfaces, backprojection);
+      std::printf("frame %d: incremental == full; RSS %ld KiB (peak %ld KiB), heap in use %ld KiB, %.1f s; updates "
+                  "since the last report %.1f s (static visibility %.1f, dynamic surfaces %.1f, backprojections %.1f)\n",
+                  k, m.residentKiB, m.peakKiB, m.heapInUseKiB, seconds, total, staticVisibility, dynamicSurfaces,
+                  backprojection);
+      // What the solution holds, to tell growth of the structures from growth of the heap.
+      std::size_t removed = 0, intersections = 0, edges = 0;
+      for (const DiscontinuitySurface& surface : solution.mesher().surfaces()) {
+        removed += surface.removed;
+        intersections += surface.intersections.size();
+      }
+      for (const ReceiverMesh& mesh : solution.mesher().meshes()) edges += mesh.edgeCount();
+      std::printf("  holds: %zu surface slots (%zu free), %zu stored intersections, %zu mesh edges, %zu faces; "
+                  "voxel surface lists %zu B, intersection lists %zu B\n",
+                  solution.mesher().surfaces().size(), removed, intersections, edges, solution.faces().size(),
+                  static_cast<std::size_t>(report.voxelSurfaceListBytes),
+                  static_cast<std::size_t>(report.intersectionListBytes));
       staticVisibility = dynamicSurfaces = backprojection = total = 0.0;
       std::fflush(stdout);
     }
@@ -160,8 +180,9 @@ int main(int argc, char** argv) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("soak: %d frames (seed %u), %d compared with a full build, all equal; %d not incremental\n", frames,
               seed, checks, notIncremental);
-  std::printf("soak: RSS at frame %d: %ld KiB (peak %ld KiB); at frame %d: %ld KiB (peak %ld KiB); %.1f s\n",
-              std::min(100, frames - 1), at100.residentKiB, at100.peakKiB, frames - 1, end.residentKiB, end.peakKiB,
-              seconds);
+  std::printf("soak: RSS at frame %d: %ld KiB (peak %ld KiB, heap in use %ld KiB); at frame %d: %ld KiB (peak %ld "
+              "KiB, heap in use %ld KiB); %.1f s\n",
+              std::min(100, frames - 1), at100.residentKiB, at100.peakKiB, at100.heapInUseKiB, frames - 1,
+              end.residentKiB, end.peakKiB, end.heapInUseKiB, seconds);
   return 0;
 }
