@@ -17,6 +17,17 @@ namespace penumbra {
 
 namespace {
 
+/// Whether the plane cuts the light: light vertices strictly on both sides.
+bool planeCutsLight(const ExactPlane3& plane, const std::vector<ExactPoint3>& lightVertices) {
+  bool above = false, below = false;
+  for (const ExactPoint3& v : lightVertices) {
+    const CGAL::Oriented_side side = plane.oriented_side(v);
+    above = above || side == CGAL::ON_POSITIVE_SIDE;
+    below = below || side == CGAL::ON_NEGATIVE_SIDE;
+  }
+  return above && below;
+}
+
 /// The box of every polygon over all of the scene's frames (and of `frame`,
 /// which may be a frame built by hand) and of the lights: the grid covers
 /// every pose, so an update never leaves it and a full build of any frame
@@ -460,13 +471,7 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
   if (CGAL::collinear(pw, a, b)) return;
   // The plane must cut the light: light vertices strictly on both sides.
   const ExactPlane3 plane(pw, a, b);
-  bool above = false, below = false;
-  for (const ExactPoint3& v : light.exactVertices) {
-    const CGAL::Oriented_side side = plane.oriented_side(v);
-    above = above || side == CGAL::ON_POSITIVE_SIDE;
-    below = below || side == CGAL::ON_NEGATIVE_SIDE;
-  }
-  if (!above || !below) return;
+  if (!planeCutsLight(plane, light.exactVertices)) return;
   clipToFront(a, b, fa, fb);
   // Lines of the plane through W and a point of E form a double wedge; the
   // pair has critical lines only if the light's chord in the plane meets it.
@@ -582,13 +587,7 @@ void DiscontinuityMesher::Impl::castCrossingPointSurfaces(int lightId) {
         if (CGAL::sign(fa) != CGAL::POSITIVE && CGAL::sign(fb) != CGAL::POSITIVE) continue;
         if (CGAL::collinear(q, a, b)) continue;
         const ExactPlane3 plane(q, a, b);
-        bool above = false, below = false;
-        for (const ExactPoint3& v : light.exactVertices) {
-          const CGAL::Oriented_side side = plane.oriented_side(v);
-          above = above || side == CGAL::ON_POSITIVE_SIDE;
-          below = below || side == CGAL::ON_NEGATIVE_SIDE;
-        }
-        if (!above || !below) continue;  // the plane must cut the light
+        if (!planeCutsLight(plane, light.exactVertices)) continue;
         if (!planeTangentAtEdge(topology, frame, e2, q)) continue;
         clipToFront(a, b, fa, fb);
         // Along E2, Q is an outline corner where both crossing edges are
@@ -656,13 +655,7 @@ void DiscontinuityMesher::Impl::collectVeeCandidates(int lightId, std::set<EeeKe
       for (std::size_t i = 0; i < q.size(); ++i) {
         const ExactPlane3 facePlane(toExact(q[i]), toExact(q[(i + 1) % q.size()]), toExact(q[(i + 2) % q.size()]));
         if (facePlane.is_degenerate()) continue;
-        bool above = false, below = false;
-        for (const ExactPoint3& v : light.exactVertices) {
-          const CGAL::Oriented_side side = facePlane.oriented_side(v);
-          above = above || side == CGAL::ON_POSITIVE_SIDE;
-          below = below || side == CGAL::ON_NEGATIVE_SIDE;
-        }
-        mayBeOutline[e] = above && below;
+        mayBeOutline[e] = planeCutsLight(facePlane, light.exactVertices);
         break;
       }
     }
