@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <iterator>
+#include <unordered_set>
 #include <vector>
 
 #include <CGAL/Arr_curve_data_traits_2.h>
@@ -47,7 +48,28 @@ struct FaceData {
   bool modified = false;
 };
 
-using Dcel = CGAL::Arr_extended_dcel<Traits, VertexData, HalfedgeData, FaceData>;
+/// The extended DCEL, plus the cleanup CGAL 5.5 misses: when remove_edge
+/// merges two adjacent bounded faces it deletes the second face but not its
+/// outer-CCB record (Arrangement_on_surface_2_impl.h, _remove_edge, case
+/// 3.4.1), so every removed edge between two faces left one record behind
+/// (the soak's heap grew by ~100 records a frame, issue 8).
+class Dcel : public CGAL::Arr_extended_dcel<Traits, VertexData, HalfedgeData, FaceData> {
+ public:
+  /// Deletes the outer-CCB records no halfedge belongs to; returns how many.
+  std::size_t deleteUnusedOuterCcbs() {
+    std::unordered_set<const Outer_ccb*> used;
+    for (Halfedge& h : this->halfedges)
+      if (!h.is_on_inner_ccb()) used.insert(h.outer_ccb());
+    std::size_t deleted = 0;
+    for (auto it = this->out_ccbs.begin(); it != this->out_ccbs.end();) {
+      Outer_ccb* record = &*it++;
+      if (used.count(record)) continue;
+      this->delete_outer_ccb(record);
+      ++deleted;
+    }
+    return deleted;
+  }
+};
 using Arrangement = CGAL::Arrangement_2<Traits, Dcel>;
 
 }  // namespace mesh_detail

@@ -8,6 +8,7 @@
 #include <unordered_set>
 #include <utility>
 
+#include <CGAL/Arr_accessor.h>
 #include <CGAL/Arr_observer.h>
 #include <CGAL/Arr_walk_along_line_point_location.h>
 #include <CGAL/Polygon_2_algorithms.h>
@@ -151,6 +152,7 @@ struct ReceiverMesh::Impl {
       if (pending.insert(&*v).second) pendingOrder.emplace_back(&*v, v);
   }
 
+  Dcel& dcel();
   void insertCurves(const std::vector<XCurve>& curves);
   /// Brings the arrangement back to canonical form and the face ids up to
   /// date; ends every public edit.
@@ -273,6 +275,15 @@ void ReceiverMesh::Impl::finishEdit() {
   }
   pending.clear();
   pendingOrder.clear();
+  // Bounded planar topology: one outer CCB per bounded face, none for the
+  // unbounded one. More records are CGAL's leftovers (Dcel explains).
+  if (dcel().size_of_outer_ccbs() + 1 > arr.number_of_faces()) dcel().deleteUnusedOuterCcbs();
+}
+
+Dcel& ReceiverMesh::Impl::dcel() {
+  // Arr_accessor hands out the DCEL const only; the arrangement is ours and
+  // not const, so the cast is well defined.
+  return const_cast<Dcel&>(CGAL::Arr_accessor<Arrangement::Base>(arr).dcel());
 }
 
 ReceiverMesh::ReceiverMesh(const ScenePolygon& polygon) : impl_(std::make_unique<Impl>(polygon)) {}
@@ -338,6 +349,8 @@ void ReceiverMesh::removeSources(const std::vector<int>& surfaceIds) {
 bool ReceiverMesh::isValid() const {
   const Arrangement& arr = impl_->arr;
   if (!arr.is_valid()) return false;
+  // No DCEL records left behind (CGAL 5.5 leaves outer CCBs: Dcel).
+  if (impl_->dcel().size_of_outer_ccbs() + 1 != arr.number_of_faces()) return false;
   for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
     const SourceList& s = e->curve().data();
     if (s.empty() || !std::is_sorted(s.begin(), s.end()) ||

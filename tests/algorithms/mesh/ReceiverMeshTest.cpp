@@ -200,6 +200,20 @@ TEST(ReceiverMesh, RemoveSourceRestoresTheStructureBeforeInsertion) {
                std::invalid_argument);
 }
 
+TEST(ReceiverMesh, RemovingEdgesBetweenFacesLeavesNoRecordsBehind) {
+  // CGAL 5.5 keeps the outer-CCB record of a face merged away by
+  // remove_edge; isValid() counts the records, and the mesh deletes them.
+  ReceiverMesh mesh(squareReceiver(4));
+  for (int k = 0; k < 50; ++k) {
+    mesh.insertSegments({{rational(0, 1), rational(4, 3), source(1)}, {rational(1, 0), rational(3, 4), source(2)}});
+    mesh.insertSegment(rational(2, 0), rational(2, 4), source(3));
+    ASSERT_TRUE(mesh.isValid()) << "after insertion " << k;
+    mesh.removeSources({1, 2, 3});
+    ASSERT_TRUE(mesh.isValid()) << "after removal " << k;
+  }
+  EXPECT_EQ(mesh.faceCount(), 1u);
+}
+
 TEST(ReceiverMesh, CollinearPiecesOfOneSurfaceAreOneEdge) {
   // Canonical form: two touching or overlapping pieces with the same
   // sources are one edge, whichever way they came in.
