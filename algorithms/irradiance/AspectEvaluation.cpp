@@ -1,5 +1,6 @@
 #include "irradiance/AspectEvaluation.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "irradiance/Lambert.h"
@@ -8,6 +9,10 @@
 namespace penumbra {
 
 namespace {
+
+/// The smallest sine a checked evaluation accepts (Conditioning): vertices
+/// then within about 1e-10 of the scene's size.
+constexpr double kWorstSine = 1e-6;
 
 struct Plane {
   Vec3 normal;
@@ -19,22 +24,56 @@ Plane planeThrough(const Vec3& a, const Vec3& b, const Vec3& c) {
   return {n, dot(n, a)};
 }
 
+/// How well a construction is determined: the sine of the angle it hinges
+/// on (1 for perpendicular planes, 0 where they are parallel). A vertex built
+/// in doubles is off by about ε / sine of the scene's size.
+struct Conditioning {
+  double worst = 1.0;
+  void note(double sine) { worst = std::min(worst, std::isfinite(sine) ? sine : 0.0); }
+};
+
+double sineOf(const Vec3& a, const Vec3& b) {
+  const double na = norm(a), nb = norm(b);
+  return na > 0 && nb > 0 ? norm(cross(a, b)) / (na * nb) : 0.0;
+}
+
+/// The plane through x and the line f0 f1, noting how far from the line x is.
+Plane planeThrough(const Vec3& x, const Vec3& f0, const Vec3& f1, Conditioning& c) {
+  c.note(sineOf(f0 - x, f1 - x));
+  return planeThrough(x, f0, f1);
+}
+
 /// The point common to three planes (Cramer's rule).
-Vec3 meet(const Plane& p, const Plane& q, const Plane& r) {
+Vec3 meet(const Plane& p, const Plane& q, const Plane& r, Conditioning& c) {
   const Vec3 qr = cross(q.normal, r.normal), rp = cross(r.normal, p.normal), pq = cross(p.normal, q.normal);
-  return (qr * p.offset + rp * q.offset + pq * r.offset) / dot(p.normal, qr);
+  const double det = dot(p.normal, qr);
+  c.note(std::fabs(det) / (norm(p.normal) * norm(q.normal) * norm(r.normal)));
+  return (qr * p.offset + rp * q.offset + pq * r.offset) / det;
 }
 
 /// Where the line a → b meets the plane.
-Vec3 meetLine(const Plane& plane, const Vec3& a, const Vec3& b) {
-  const double t = (plane.offset - dot(plane.normal, a)) / dot(plane.normal, b - a);
+Vec3 meetLine(const Plane& plane, const Vec3& a, const Vec3& b, Conditioning& c) {
+  const double along = dot(plane.normal, b - a);
+  c.note(std::fabs(along) / (norm(plane.normal) * norm(b - a)));
+  const double t = (plane.offset - dot(plane.normal, a)) / along;
   return a + (b - a) * t;
 }
+
+std::vector<std::vector<Vec3>> rebuild(const VisibleRegion& aspect, const Light& light, const Vec3& x,
+                                       const Vec3& normal, Conditioning& c);
 
 }  // namespace
 
 std::vector<std::vector<Vec3>> rebuildAspect(const VisibleRegion& aspect, const Light& light, const Vec3& x,
                                              const Vec3& normal) {
+  Conditioning ignored;
+  return rebuild(aspect, light, x, normal, ignored);
+}
+
+namespace {
+
+std::vector<std::vector<Vec3>> rebuild(const VisibleRegion& aspect, const Light& light, const Vec3& x,
+                                       const Vec3& normal, Conditioning& c) {
   const PolygonPlane lightPlane = polygonPlane(light.polygon);
   const Plane emitter{lightPlane.normal, dot(lightPlane.normal, lightPlane.centroid)};
   const Plane horizon{normal, dot(normal, x)};
@@ -61,22 +100,22 @@ std::vector<std::vector<Vec3>> rebuildAspect(const VisibleRegion& aspect, const 
           break;
         case RegionVertexLabel::Kind::HorizonVertex: {
           const auto [a, b] = lightEdge(label.a);
-          rebuilt.push_back(meetLine(horizon, a, b));
+          rebuilt.push_back(meetLine(horizon, a, b, c));
           break;
         }
         case RegionVertexLabel::Kind::LightEdgeOccluderEdge: {
           const auto [a, b] = lightEdge(label.a);
-          rebuilt.push_back(meetLine(planeThrough(x, f[0], f[1]), a, b));
+          rebuilt.push_back(meetLine(planeThrough(x, f[0], f[1], c), a, b, c));
           break;
         }
         case RegionVertexLabel::Kind::HorizonOccluderEdge:
-          rebuilt.push_back(meet(emitter, horizon, planeThrough(x, f[0], f[1])));
+          rebuilt.push_back(meet(emitter, horizon, planeThrough(x, f[0], f[1], c), c));
           break;
         case RegionVertexLabel::Kind::OccluderVertex:
-          rebuilt.push_back(meetLine(emitter, x, f[0]));
+          rebuilt.push_back(meetLine(emitter, x, f[0], c));
           break;
         case RegionVertexLabel::Kind::OccluderEdgeCrossing:
-          rebuilt.push_back(meet(emitter, planeThrough(x, f[0], f[1]), planeThrough(x, f[2], f[3])));
+          rebuilt.push_back(meet(emitter, planeThrough(x, f[0], f[1], c), planeThrough(x, f[2], f[3], c), c));
           break;
       }
     }
@@ -84,6 +123,8 @@ std::vector<std::vector<Vec3>> rebuildAspect(const VisibleRegion& aspect, const 
   }
   return loops;
 }
+
+}  // namespace
 
 double evaluateAspect(const VisibleRegion& aspect, const Light& light, const Vec3& x, const Vec3& normal) {
   double factor = 0.0;
@@ -113,7 +154,13 @@ std::optional<double> evaluateAspectChecked(const VisibleRegion& aspect, const L
   const PolygonPlane lightPlane = polygonPlane(light.polygon);
   const Vec3 axis = lightPlane.normal;
   if (!(signedPlaneDistance(x, lightPlane) > 0)) return 0.0;  // behind the emitter
-  const auto loops = rebuildAspect(aspect, light, x, normal);
+  Conditioning conditioning;
+  const auto loops = rebuild(aspect, light, x, normal, conditioning);
+  // A vertex hinging on nearly parallel planes (nearly parallel occluder
+  // edges seen from x, x nearly on an edge's line) is built from doubles
+  // far less accurately than the value must be: off by ε / sine, which
+  // reaches 1e-9 of the scene's size below this.
+  if (conditioning.worst < kWorstSine) return std::nullopt;
   double factor = 0.0;
   for (std::size_t l = 0; l < loops.size(); ++l) {
     const auto& loop = loops[l];

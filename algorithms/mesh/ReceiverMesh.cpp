@@ -58,29 +58,9 @@ void forEachCcbHalfedge(Face_const_handle f, F&& visit) {
 }
 
 /// A point strictly inside bounded face f: shoot a ray into f from the
-/// middle of a boundary edge, stop halfway to the first boundary it meets
-/// (the open stretch before that lies in f).
-ExactPoint2 interiorPointOf(Face_const_handle f) {
-  // Start from the outer boundary's halfedge with the smallest (source,
-  // target), skipping dangling edges: the point is then a function of the
-  // face's geometry alone, whatever the arrangement's history (an updated
-  // mesh and a rebuilt one give the same point).
-  const auto first = f->outer_ccb();
-  Halfedge_const_handle h = first;
-  bool found = false;
-  auto c = first;
-  do {
-    if (c->twin()->face() == f) continue;
-    const bool smaller = !found || [&] {
-      const CGAL::Comparison_result s = CGAL::compare_xy(c->source()->point(), h->source()->point());
-      return s == CGAL::SMALLER ||
-             (s == CGAL::EQUAL && CGAL::compare_xy(c->target()->point(), h->target()->point()) == CGAL::SMALLER);
-    }();
-    if (smaller) {
-      h = c;
-      found = true;
-    }
-  } while (++c != first);
+/// middle of boundary edge h (f on its left), stop halfway to the first
+/// boundary it meets (the open stretch before that lies in f).
+ExactPoint2 interiorPointFrom(Face_const_handle f, Halfedge_const_handle h) {
   const ExactPoint2& p = h->source()->point();
   const ExactPoint2& q = h->target()->point();
   const ExactPoint2 m = CGAL::midpoint(p, q);
@@ -106,6 +86,63 @@ ExactPoint2 interiorPointOf(Face_const_handle f) {
   });
   if (!nearest) throw std::logic_error("ReceiverMesh: a bounded face with an open boundary");
   return m + n * (*nearest / (2 * n.squared_length()));
+}
+
+/// Squared distance from x to f's boundary.
+ExactFT clearanceOf(Face_const_handle f, const ExactPoint2& x) {
+  std::optional<ExactFT> nearest;
+  forEachCcbHalfedge(f, [&](Halfedge_const_handle g) {
+    const ExactFT d = CGAL::squared_distance(x, ExactSegment2(g->source()->point(), g->target()->point()));
+    if (!nearest || d < *nearest) nearest = d;
+  });
+  return *nearest;
+}
+
+/// A point strictly inside bounded face f, a function of the face's geometry
+/// alone, whatever the arrangement's history (an updated mesh and a rebuilt
+/// one give the same point), and not within rounding of the boundary: the
+/// face's aspect is solved at the point rounded to doubles, which must stay
+/// in the face.
+ExactPoint2 interiorPointOf(Face_const_handle f) {
+  // Boundary edges with f on one side only (not dangling), canonical order.
+  std::vector<Halfedge_const_handle> sides;
+  const auto first = f->outer_ccb();
+  auto c = first;
+  do
+    if (c->twin()->face() != f) sides.push_back(c);
+  while (++c != first);
+  const auto smallerXy = [](Halfedge_const_handle a, Halfedge_const_handle b) {
+    const CGAL::Comparison_result s = CGAL::compare_xy(a->source()->point(), b->source()->point());
+    return s == CGAL::SMALLER ||
+           (s == CGAL::EQUAL && CGAL::compare_xy(a->target()->point(), b->target()->point()) == CGAL::SMALLER);
+  };
+  // First from the edge with the smallest (source, target).
+  const Halfedge_const_handle smallest = *std::min_element(sides.begin(), sides.end(), smallerXy);
+  ExactPoint2 best = interiorPointFrom(f, smallest);
+  ExactFT bestClearance = clearanceOf(f, best);
+  // Kept unless it lies within a millionth of the longest edge from the
+  // boundary (the tip of a sliver, a corner between nearly coincident
+  // vertices): then from the middle of each of the three longest edges,
+  // the one farthest from the boundary.
+  const auto longer = [&](Halfedge_const_handle a, Halfedge_const_handle b) {
+    const CGAL::Comparison_result r = CGAL::compare(CGAL::squared_distance(a->source()->point(), a->target()->point()),
+                                                    CGAL::squared_distance(b->source()->point(), b->target()->point()));
+    return r == CGAL::LARGER || (r == CGAL::EQUAL && smallerXy(a, b));
+  };
+  const std::size_t candidates = std::min<std::size_t>(3, sides.size());
+  std::partial_sort(sides.begin(), sides.begin() + candidates, sides.end(), longer);
+  const ExactFT longest = CGAL::squared_distance(sides.front()->source()->point(), sides.front()->target()->point());
+  if (bestClearance * ExactFT(1e12) >= longest) return best;
+  for (std::size_t i = 0; i < candidates; ++i) {
+    if (sides[i] == smallest) continue;
+    ExactPoint2 x = interiorPointFrom(f, sides[i]);
+    ExactFT clearance = clearanceOf(f, x);
+    if (clearance > bestClearance) {
+      best = std::move(x);
+      bestClearance = std::move(clearance);
+    }
+  }
+  return best;
 }
 
 }  // namespace

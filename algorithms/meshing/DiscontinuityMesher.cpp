@@ -1311,6 +1311,59 @@ void DiscontinuityMesher::Impl::addContactEdges() {
       }
     }
     addCrossingEdges(receiverId);
+    addOutlineContactEdges(receiverId);
+  }
+}
+
+void DiscontinuityMesher::Impl::addOutlineContactEdges(int receiverId) {
+  // A polygon F holding a stretch S of the receiver's outline, reaching in
+  // front of the receiver: as a receiver point nears S, F fills every
+  // direction between the receiver's plane and its own on the far side of
+  // F's plane, so a light beyond F's plane is hidden more and more, and where
+  // S ends (F's edge crossing the outline) irradiance has no limit, as at the
+  // end of a contact edge. S is that contact (D0), on the outline.
+  const ScenePolygon& receiver = frame.polygons[receiverId];
+  if (triangles[receiverId].empty()) return;
+  const ExactTriangle& front = triangles[receiverId].front();
+  std::vector<ExactPoint3> corners;
+  for (const Vec3& v : receiver.vertices) corners.push_back(toExact(v));
+  std::vector<ExactPoint3> lightCorners;
+  for (std::size_t l = 0; l < lights.size(); ++l)
+    if (castsFor(static_cast<int>(l)))
+      lightCorners.insert(lightCorners.end(), lights[l].exactVertices.begin(), lights[l].exactVertices.end());
+  for (int polygonId : grid.polygonsNear(grid.voxelsOfPolygon(receiverId))) {
+    if (polygonId == receiverId) continue;
+    if (!scope.wantsAny({frame.polygons[polygonId].objectIndex, receiver.objectIndex})) continue;
+    DiscontinuitySurface surface;
+    for (const ExactTriangle& t : triangles[polygonId]) {
+      auto side = [&](const ExactPoint3& q) { return CGAL::orientation(t.a, t.b, t.c, q); };
+      // The receiver's side of t's plane (none: coplanar, F lies on it).
+      CGAL::Orientation inside = CGAL::COPLANAR;
+      for (const ExactPoint3& q : corners)
+        if ((inside = side(q)) != CGAL::COPLANAR) break;
+      if (inside == CGAL::COPLANAR) continue;
+      const bool lightBeyond = std::any_of(lightCorners.begin(), lightCorners.end(),
+                                           [&](const ExactPoint3& q) { return side(q) == -inside; });
+      bool inFront = false;
+      for (const ExactPoint3* q : {&t.a, &t.b, &t.c})
+        inFront = inFront || CGAL::orientation(front.a, front.b, front.c, *q) == CGAL::POSITIVE;
+      if (!lightBeyond || !inFront) continue;
+      for (std::size_t i = 0; i < corners.size(); ++i) {
+        const ExactPoint3& a = corners[i];
+        const ExactPoint3& b = corners[(i + 1) % corners.size()];
+        if (a == b || side(a) != CGAL::COPLANAR || side(b) != CGAL::COPLANAR) continue;
+        const auto hit = CGAL::intersection(ExactSegment3(a, b), ExactKernel::Triangle_3(t.a, t.b, t.c));
+        if (!hit) continue;
+        if (const ExactSegment3* s = boost::get<ExactSegment3>(&*hit))
+          surface.pieces.push_back({receiverId, s->source(), s->target()});
+      }
+    }
+    if (surface.pieces.empty()) continue;
+    surface.type = EventType::Contact;
+    surface.receiverPlane = receiverId;
+    for (int i = 0; i < topology.polygonSize(polygonId); ++i)
+      surface.generators.edges.push_back(topology.polygonEdge(polygonId, i));
+    registerSurface(std::move(surface), grid.voxelsOfPolygon(receiverId), std::nullopt);
   }
 }
 

@@ -303,6 +303,10 @@ struct DiscontinuityMesher::Impl {
   /// D0: where another polygon crosses the receiver (interpenetration), as
   /// one Contact surface per crossing polygon, its edges the generators.
   void addCrossingEdges(int receiverId);
+  /// D0 on the receiver's outline: where a polygon in front of the receiver
+  /// holds part of its outline (a box overhanging the edge of the box it
+  /// rests on) and a light lies beyond that polygon's plane.
+  void addOutlineContactEdges(int receiverId);
 
   /// Reports progress (options.progress) at `fraction` of a full build;
   /// throws OperationCancelled when asked to stop. No-op in an update.

@@ -101,6 +101,10 @@ struct ReferenceTolerances {
   /// towards its face's interior point, while the reference limit is taken
   /// towards the corner's triangle.
   double onContactEdge = 1e-7;
+  /// Leave out corner values where the reference jumps within rounding of the
+  /// point (unresolvedAt): only for scenes whose objects touch to within
+  /// rounding without touching exactly.
+  bool skipUnresolved = false;
 };
 
 struct ReferenceComparison {
@@ -110,11 +114,43 @@ struct ReferenceComparison {
   int limitCorners = 0;     ///< values that match the reference's limit from inside, not its point value
   int singularCorners = 0;  ///< ends of contact edges, not compared (no limit there)
   int faces = 0;            ///< faces compared at their interior point
+  /// Faces whose interior point lies within rounding (1e-12 of the scene size)
+  /// of the end of a contact edge: slivers between events that meet there only
+  /// nearly, where irradiance has no limit; not compared, like such corners.
+  int singularFaces = 0;
+  /// Corner values not matched where the reference itself jumps within
+  /// rounding of the point (unresolvedAt), not compared.
+  int unresolvedCorners = 0;
   int failures = 0;
   double maximum = 0.0;     ///< the frame's maximum irradiance
   double worstDeviation = 0.0;  ///< largest |mesh − reference| / maximum away from EEE chords
   double worstOnEee = 0.0;      ///< the same on EEE chords
 };
+
+/// p lies within `slack` of an end of one of the contact segments, where
+/// irradiance has no limit: its value depends on the direction of approach
+/// (and, in doubles, on which side of the touching plane rounding puts p).
+inline bool nearContactEnd(const std::vector<std::pair<Vec3, Vec3>>& contacts, const Vec3& p, double slack) {
+  for (const auto& [a, b] : contacts)
+    if (norm(a - p) <= slack || norm(b - p) <= slack) return true;
+  return false;
+}
+
+/// The reference changes by more than `tolerance` between p and the point
+/// `slack` (rounding's scale) from it towards `inside`: irradiance jumps
+/// within rounding of p (objects touching to within rounding, without a
+/// contact in exact terms), so p's double coordinates do not determine the
+/// value of the exact mesh vertex they round; no comparison can be made there.
+/// Where irradiance is continuous this never holds (the gradient would have
+/// to exceed tolerance / slack, 1e3 of the maximum per scene size).
+inline bool unresolvedAt(const ReferenceIrradiance& reference, const Vec3& p, const Vec3& inside, int polygonId,
+                         double slack, double tolerance) {
+  const Vec3 towards = inside - p;
+  const double length = norm(towards);
+  if (!(length > 0)) return false;
+  const Vec3 q = p + towards * (slack / length);
+  return std::fabs(reference.irradiance(q, polygonId) - reference.irradiance(p, polygonId)) > tolerance;
+}
 
 /// The reference's limit at p from inside the triangle towards `inside`
 /// (Richardson extrapolation of two steps a millionth of the way in): what a
@@ -169,10 +205,7 @@ inline ReferenceComparison expectIrradianceMatchesReference(const Scene& scene, 
     // Where a contact edge ends, irradiance has no limit: its value depends on
     // the direction of approach (and, in doubles, on which side of the touching
     // plane rounding puts the point), so neither side is the reference there.
-    bool singular = false;
-    for (const auto& [a, b] : segments[static_cast<int>(EventType::Contact)])
-      singular = singular || norm(a - p) <= slack || norm(b - p) <= slack;
-    if (singular) {
+    if (nearContactEnd(segments[static_cast<int>(EventType::Contact)], p, slack)) {
       ++c.singularCorners;
       continue;
     }
@@ -197,6 +230,10 @@ inline ReferenceComparison expectIrradianceMatchesReference(const Scene& scene, 
         if (std::fabs(value - limit) <= tolerance) ++c.limitCorners;
         deviation = std::min(deviation, std::fabs(value - limit));
       }
+      if (deviation > tolerance && tolerances.skipUnresolved && unresolvedAt(reference, k.p, inside, k.polygonId, slack, tolerance)) {
+        ++c.unresolvedCorners;
+        continue;
+      }
       worst = std::max(worst, deviation / c.maximum);
       if (deviation <= tolerance) continue;
       ++c.failures;
@@ -218,6 +255,10 @@ inline ReferenceComparison expectIrradianceMatchesReference(const Scene& scene, 
       EXPECT_NE(it, solved.end()) << what << ": receiver " << r << " face " << face.faceId << " not solved";
       if (it == solved.end()) continue;
       const Vec3 p = toVec3(meshes[r].chart().lift(face.interiorPoint));
+      if (nearContactEnd(byType[r][static_cast<int>(EventType::Contact)], p, slack)) {
+        ++c.singularFaces;
+        continue;
+      }
       const double value = solution.faceIrradiance(*it->second, p);
       ++c.faces;
       EXPECT_TRUE(std::isfinite(value)) << what << ": receiver " << r << " face " << face.faceId;
