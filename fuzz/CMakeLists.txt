@@ -1,7 +1,7 @@
 # Robustness tools (issue 8), outside the default build and CI:
 #   penumbra-soak            long random-motion run, any compiler (tools/soak.sh)
 #   penumbra_fuzz_scene_loader, penumbra_fuzz_geometry
-#                            libFuzzer targets, clang 16+ only (tools/fuzz.sh)
+#                            libFuzzer targets, clang only (Debian 12: clang 14; tools/fuzz.sh)
 #   penumbra_fuzz_geometry_random
 #                            the geometry target on random inputs, other compilers
 add_executable(penumbra-soak SoakRunner.cpp)
@@ -16,7 +16,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   target_compile_options(penumbra_fuzz_geometry_random PRIVATE ${PENUMBRA_WARNINGS})
   target_compile_definitions(penumbra_fuzz_geometry_random PRIVATE
     PENUMBRA_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-  message(STATUS "fuzz/: the libFuzzer targets need clang 16 or later; soak runner and random geometry driver only")
+  message(STATUS "fuzz/: the libFuzzer targets need clang; soak runner and random geometry driver only")
   return()
 endif()
 

@@ -12,17 +12,17 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-300}
-# clang 16 or later: clang 14 and 15 refuse the lambda capturing a structured
-# binding in algorithms/meshing/IncrementalUpdate.cpp (Debian 12: apt-get
-# install clang-16 libclang-rt-16-dev).
-cxx=${PENUMBRA_FUZZ_CXX:-clang++-16}
-cc=${PENUMBRA_FUZZ_CC:-clang-16}
-command -v "$cxx" > /dev/null || { echo "error: tools/fuzz.sh needs $cxx (apt-get install clang-16 libclang-rt-16-dev)" >&2; exit 1; }
+# Debian 12's clang (14) with its libFuzzer runtime: apt-get install clang
+# libclang-rt-14-dev (or the versioned clang-16 ...: set PENUMBRA_FUZZ_CXX/CC).
+cxx=${PENUMBRA_FUZZ_CXX:-clang++}
+cc=${PENUMBRA_FUZZ_CC:-clang}
+command -v "$cxx" > /dev/null || { echo "error: tools/fuzz.sh needs $cxx (apt-get install clang libclang-rt-14-dev)" >&2; exit 1; }
 build=${PENUMBRA_FUZZ_BUILD_DIR:-build-fuzz}
 CC=$cc CXX=$cxx cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DPENUMBRA_SANITIZE=ON -DPENUMBRA_BUILD_FUZZ=ON -DPENUMBRA_BUILD_BENCHMARKS=OFF > /dev/null
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
-export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# CGAL downcasts its DCEL records by design (tools/ubsan.supp says why).
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$PWD/tools/ubsan.supp}
 # The scene layer's tests under the same sanitizers first (minutes to build).
 ninja -C "$build" penumbra_sanitized_scene_tests
 "$build/fuzz/penumbra_sanitized_scene_tests" --gtest_brief=1
