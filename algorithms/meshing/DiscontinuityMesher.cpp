@@ -1,6 +1,7 @@
 #include "meshing/DiscontinuityMesher.h"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 
 #include <CGAL/Polygon_2_algorithms.h>
@@ -179,6 +180,37 @@ std::vector<const ExactTriangle*> DiscontinuityMesher::Impl::blockersIn(const st
   return blockers;
 }
 
+std::vector<std::vector<Vec3>> fanRegion(const Vec3& apex, const Vec3& a, const Vec3& b, double reach, bool away) {
+  const double length = away ? reach : std::max(norm(a - apex), norm(b - apex)) + reach;
+  const double sign = away ? -1.0 : 1.0;
+  const Vec3 ab = b - a;
+  const double ab2 = dot(ab, ab);
+  if (!(ab2 > 0)) return {{apex, apex + (a - apex) * sign * (length / std::max(norm(a - apex), 1e-300))}};
+  // The foot of the apex on the segment's line; each direction is
+  // cos θ·(towards the foot) + sin θ·(along the segment), θ = atan2(s, h) for
+  // the point s along the line from the foot, h the apex's distance to it.
+  const double tf = dot(apex - a, ab) / ab2;
+  const Vec3 foot = a + ab * tf;
+  const double h = norm(foot - apex);
+  const Vec3 u = ab / std::sqrt(ab2);
+  if (!(h > 1e-12 * std::sqrt(ab2))) {  // the apex on the segment's line: the rays run along it
+    const Vec3 da = a - apex, db = b - apex;
+    const auto unit = [](const Vec3& d) { const double n = norm(d); return n > 0 ? d / n : Vec3{}; };
+    return {{apex, apex + unit(da) * (sign * length), apex + unit(db) * (sign * length)}};
+  }
+  const Vec3 toFoot = (foot - apex) / h;
+  const double sa = (0.0 - tf) * std::sqrt(ab2), sb = (1.0 - tf) * std::sqrt(ab2);
+  const double theta0 = std::atan2(sa, h), theta1 = std::atan2(sb, h);
+  const int pieces = std::max(1, static_cast<int>(std::ceil((theta1 - theta0) / (M_PI / 4))));
+  const double step = (theta1 - theta0) / pieces;
+  const double out = length / std::cos(0.5 * step);  // the far side holds the arc
+  auto direction = [&](double theta) { return (toFoot * std::cos(theta) + u * std::sin(theta)) * sign; };
+  std::vector<std::vector<Vec3>> region;
+  for (int i = 0; i < pieces; ++i)
+    region.push_back({apex, apex + direction(theta0 + step * i) * out, apex + direction(theta0 + step * (i + 1)) * out});
+  return region;
+}
+
 void DiscontinuityMesher::Impl::cast(DiscontinuitySurface surface, const Pencil& given,
                                      const std::vector<std::vector<Vec3>>& region, int ownPolygon) {
   Pencil pencil = given;
@@ -316,7 +348,7 @@ void DiscontinuityMesher::Impl::castLightVertexSurfaces(int lightId) {
       pencil.to = b;
       pencil.light = Pencil::Light::AtApex;
       const Vec3 da = toVec3(a), db = toVec3(b);
-      cast(std::move(surface), pencil, {{v, farAlong(v, da, reach), farAlong(v, db, reach)}});
+      cast(std::move(surface), pencil, fanRegion(v, da, db, reach, false));
     }
   }
 }
@@ -364,7 +396,9 @@ void DiscontinuityMesher::Impl::castLightEdgeSurfaces(int lightId) {
         pencil.light = Pencil::Light::AtParameter;
         const Vec3 v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
         const Vec3& p = vertex.position;
-        cast(std::move(surface), pencil, {{v0, v1, p}, {p, farAlong(v0, p, reach), farAlong(v1, p, reach)}});
+        std::vector<std::vector<Vec3>> region = fanRegion(p, v0, v1, reach, true);
+        region.push_back({v0, v1, p});
+        cast(std::move(surface), pencil, region);
       }
     }
   }
@@ -536,9 +570,10 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
     pencil.lightPolygon = light.exactVertices;
     const Vec3 p = vertex.position, start = toVec3(pencil.from), end = toVec3(pencil.to);
     // Both nappes: towards and away from E, to the scene's end.
-    cast(std::move(surface), pencil,
-         {{p, farAlong(p, start, reach), farAlong(p, end, reach)},
-          {p, farAlong(p, p + (p - start), reach), farAlong(p, p + (p - end), reach)}});
+    std::vector<std::vector<Vec3>> region = fanRegion(p, start, end, reach, false);
+    for (auto& piece : fanRegion(p, start, end, std::max(norm(start - p), norm(end - p)) + reach, true))
+      region.push_back(std::move(piece));
+    cast(std::move(surface), pencil, region);
   }
 }
 
@@ -618,9 +653,10 @@ void DiscontinuityMesher::Impl::castCrossingPointSurfaces(int lightId) {
           pencil.light = Pencil::Light::Crossing;
           pencil.lightPolygon = light.exactVertices;
           const Vec3 start = toVec3(pencil.from), end = toVec3(pencil.to);
-          cast(std::move(surface), pencil,
-               {{qd, farAlong(qd, start, reach), farAlong(qd, end, reach)},
-                {qd, farAlong(qd, qd + (qd - start), reach), farAlong(qd, qd + (qd - end), reach)}});
+          std::vector<std::vector<Vec3>> region = fanRegion(qd, start, end, reach, false);
+          for (auto& piece : fanRegion(qd, start, end, std::max(norm(start - qd), norm(end - qd)) + reach, true))
+            region.push_back(std::move(piece));
+          cast(std::move(surface), pencil, region);
         }
       }
     }
@@ -1031,7 +1067,7 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
           pencil.light = Pencil::Light::AtApex;
           pencil.inPlaneFace = face;
           const Vec3 a = toVec3(apex), from = toVec3(face[right]), to = toVec3(face[left]);
-          cast(surface, pencil, {{a, farAlong(a, from, reach), farAlong(a, to, reach)}}, polygon.id);
+          cast(surface, pencil, fanRegion(a, from, to, reach, false), polygon.id);
         }
       }
       // The lines from the light's chord in this plane through the face fill
@@ -1055,7 +1091,9 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
         pencil.to = chordEnds.back();
         pencil.light = Pencil::Light::AtParameter;
         const Vec3 p = toVec3(face[i]), v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
-        cast(std::move(surface), pencil, {{v0, v1, p}, {p, farAlong(v0, p, reach), farAlong(v1, p, reach)}}, polygon.id);
+        std::vector<std::vector<Vec3>> region = fanRegion(p, v0, v1, reach, true);
+        region.push_back({v0, v1, p});
+        cast(std::move(surface), pencil, region, polygon.id);
       }
     }
   }

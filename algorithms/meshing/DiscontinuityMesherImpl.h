@@ -32,6 +32,15 @@ inline Vec3 farAlong(const Vec3& origin, const Vec3& through, double reach) {
   return origin + d * (1.0 + reach / norm(d));
 }
 
+/// The region a fan of rays sweeps (a filter for the grid: it may hold more,
+/// never less): from `apex` towards every point x of [a, b] (`away`: from x
+/// through the apex and on), each `reach` beyond x (`away`: beyond the apex).
+/// Convex pieces of at most 45° each, their far corners pushed out so that
+/// each holds its circular sector. The triangle of the apex and the two end
+/// rays alone misses the middle of a wide fan: a segment passing close to the
+/// apex spans nearly 180° (an occluder vertex just below a light edge).
+std::vector<std::vector<Vec3>> fanRegion(const Vec3& apex, const Vec3& a, const Vec3& b, double reach, bool away);
+
 /// The light as the casting code sees it: its plane (positive side emits),
 /// its vertices, and which polygons lie in its plane (they do not occlude it).
 struct LightFrame {

@@ -201,6 +201,12 @@ const HardCaseSpec kPassing[] = {
     // it (doubles would put it 3.5e-3 off) and the exact clipping gives the
     // value.
     {"nearly-parallel-edges", hasEeeSurfaces},
+    // Found by the geometry fuzzer: box-up-to-light-plane with the box's top
+    // 3.8e-8 m below the light. The face-plane pencils through its side
+    // faces' top corners span nearly 180° (the chord passes just above the
+    // corner): the grid region of a fan is now cut into pieces of at most 45°
+    // (fanRegion), where the triangle of its two end rays missed the floor.
+    {"box-up-to-light-plane-nudged"},
 };
 
 // Each fails against the reference for a reason in algorithms/events or
@@ -215,14 +221,6 @@ const HardCaseSpec kOpen[] = {
     // its EV (cut ends × wall edge) and EEE curves end in the face (84 of
     // 724 triangle centroids off, mesh 0 where the reference has up to 1.5).
     {"wall-in-light-edge-plane-nudged"},
-    // Found by the geometry fuzzer: box-up-to-light-plane with the box a hair
-    // lower, its top face 3.8e-8 m below the light under a strip of it. The
-    // side faces' planes cut the light, and seen from a floor point in such a
-    // plane their top and vertical edges line up; no face-plane pencil
-    // through the faces' top corners is cast onto the floor (their lines
-    // reach it only from chord points within 2e-7 m of the corner's foot), so
-    // the floor's faces there hold two aspects (3 of 48 centroids off, 1 %).
-    {"box-up-to-light-plane-nudged"},
 };
 
 INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase, ::testing::ValuesIn(kPassing), caseName);
