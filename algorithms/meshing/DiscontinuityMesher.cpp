@@ -1353,6 +1353,14 @@ void DiscontinuityMesher::Impl::addContactEdges() {
   }
 }
 
+void DiscontinuityMesher::Impl::registerContact(DiscontinuitySurface surface, int receiverId, int polygonId) {
+  surface.type = EventType::Contact;
+  surface.receiverPlane = receiverId;
+  for (int i = 0; i < topology.polygonSize(polygonId); ++i)
+    surface.generators.edges.push_back(topology.polygonEdge(polygonId, i));
+  registerSurface(std::move(surface), grid.voxelsOfPolygon(receiverId), std::nullopt);
+}
+
 void DiscontinuityMesher::Impl::addOutlineContactEdges(int receiverId) {
   // A polygon F holding a stretch S of the receiver's outline, reaching in
   // front of the receiver: as a receiver point nears S, F fills every
@@ -1396,12 +1404,7 @@ void DiscontinuityMesher::Impl::addOutlineContactEdges(int receiverId) {
           surface.pieces.push_back({receiverId, s->source(), s->target()});
       }
     }
-    if (surface.pieces.empty()) continue;
-    surface.type = EventType::Contact;
-    surface.receiverPlane = receiverId;
-    for (int i = 0; i < topology.polygonSize(polygonId); ++i)
-      surface.generators.edges.push_back(topology.polygonEdge(polygonId, i));
-    registerSurface(std::move(surface), grid.voxelsOfPolygon(receiverId), std::nullopt);
+    if (!surface.pieces.empty()) registerContact(std::move(surface), receiverId, polygonId);
   }
 }
 
@@ -1455,12 +1458,7 @@ void DiscontinuityMesher::Impl::addCrossingEdges(int receiverId) {
         surface.pieces.push_back({receiverId, chart.lift(piece.source()), chart.lift(piece.target())});
       }
     }
-    if (surface.pieces.empty()) continue;
-    surface.type = EventType::Contact;
-    surface.receiverPlane = receiverId;
-    for (int i = 0; i < topology.polygonSize(polygonId); ++i)
-      surface.generators.edges.push_back(topology.polygonEdge(polygonId, i));
-    registerSurface(std::move(surface), grid.voxelsOfPolygon(receiverId), std::nullopt);
+    if (!surface.pieces.empty()) registerContact(std::move(surface), receiverId, polygonId);
   }
 }
 

@@ -316,6 +316,9 @@ struct DiscontinuityMesher::Impl {
   /// holds part of its outline (a box overhanging the edge of the box it
   /// rests on) and a light lies beyond that polygon's plane.
   void addOutlineContactEdges(int receiverId);
+  /// Registers the pieces on the receiver as one Contact surface made by
+  /// polygon `polygonId` (its edges the generators).
+  void registerContact(DiscontinuitySurface surface, int receiverId, int polygonId);
 
   /// Reports progress (options.progress) at `fraction` of a full build;
   /// throws OperationCancelled when asked to stop. No-op in an update.
