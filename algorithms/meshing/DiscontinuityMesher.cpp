@@ -258,6 +258,7 @@ int DiscontinuityMesher::Impl::registerSurface(DiscontinuitySurface surface, con
   objects.clear();
   for (int v : surface.generators.vertices) objects.push_back(objectOfVertex(v));
   for (int e : surface.generators.edges) objects.push_back(objectOfEdge(e));
+  if (surface.generators.cutPolygon >= 0) objects.push_back(frame.polygons[surface.generators.cutPolygon].objectIndex);
   if (surface.receiverPlane >= 0) objects.push_back(frame.polygons[surface.receiverPlane].objectIndex);
   std::sort(objects.begin(), objects.end());
   objects.erase(std::unique(objects.begin(), objects.end()), objects.end());
@@ -318,38 +319,50 @@ void DiscontinuityMesher::Impl::castLightVertexSurfaces(int lightId) {
   if (!castsFor(lightId)) return;
   const LightFrame& light = lights[lightId];
   for (int k = 0; k < static_cast<int>(light.vertices.size()); ++k) {
-    const Vec3& v = light.vertices[k];
-    for (int e = 0; e < topology.edgeCount(); ++e) {
-      const TopologyEdge& edge = topology.edges()[e];
-      if (!scope.wants(edge.object)) continue;
-      if (edge.polygons.empty() || lights[lightId].polygonInPlane[edge.polygons.front()]) continue;
-      if (silentFeature(lightId, edge.polygons)) {
-        ++stats.skips.featuresOfSilentPolygons;
-        continue;
-      }
-      ExactPoint3 a = toExact(topology.vertices()[edge.v0].position);
-      ExactPoint3 b = toExact(topology.vertices()[edge.v1].position);
-      const ExactFT fa = light.chart.plane()(a), fb = light.chart.plane()(b);
-      if (CGAL::sign(fa) != CGAL::POSITIVE && CGAL::sign(fb) != CGAL::POSITIVE) continue;
-      if (!planeTangentAtEdge(topology, frame, e, v)) continue;
-      if (options.boundariesOnly && !supportsLight(lightId, toExact(v), a, b)) {
-        ++stats.skips.evNotExtremal;
-        continue;
-      }
-      clipToFront(a, b, fa, fb);
-      DiscontinuitySurface surface;
-      surface.type = EventType::EvLightVertex;
-      surface.lightId = lightId;
-      surface.generators.lightVertex = k;
-      surface.generators.edges = {e};
-      Pencil pencil;
-      pencil.apex = toExact(v);
-      pencil.from = a;
-      pencil.to = b;
-      pencil.light = Pencil::Light::AtApex;
-      const Vec3 da = toVec3(a), db = toVec3(b);
-      cast(std::move(surface), pencil, fanRegion(v, da, db, reach, false));
+    DiscontinuitySurface prototype;
+    prototype.type = EventType::EvLightVertex;
+    prototype.lightId = lightId;
+    prototype.generators.lightVertex = k;
+    castApexEvents(prototype, light.exactVertices[k]);
+  }
+}
+
+void DiscontinuityMesher::Impl::castApexEvents(const DiscontinuitySurface& prototype, const ExactPoint3& apex) {
+  const int lightId = prototype.lightId;
+  const LightFrame& light = lights[lightId];
+  const int cutPolygon = prototype.generators.cutPolygon;
+  const int cutObject = cutPolygon >= 0 ? frame.polygons[cutPolygon].objectIndex : -1;
+  const Vec3 v = toVec3(apex);
+  for (int e = 0; e < topology.edgeCount(); ++e) {
+    const TopologyEdge& edge = topology.edges()[e];
+    if (!scope.wants(edge.object) && !(cutObject >= 0 && scope.wants(cutObject))) continue;
+    if (edge.polygons.empty() || light.polygonInPlane[edge.polygons.front()]) continue;
+    // A cut's own polygon: its edges and the cut's end span its plane (face-plane events).
+    if (cutPolygon >= 0 && std::count(edge.polygons.begin(), edge.polygons.end(), cutPolygon)) continue;
+    if (silentFeature(lightId, edge.polygons)) {
+      ++stats.skips.featuresOfSilentPolygons;
+      continue;
     }
+    ExactPoint3 a = toExact(topology.vertices()[edge.v0].position);
+    ExactPoint3 b = toExact(topology.vertices()[edge.v1].position);
+    const ExactFT fa = light.chart.plane()(a), fb = light.chart.plane()(b);
+    if (CGAL::sign(fa) != CGAL::POSITIVE && CGAL::sign(fb) != CGAL::POSITIVE) continue;
+    if (CGAL::collinear(apex, a, b)) continue;
+    if (!planeTangentAtEdge(topology, frame, e, apex)) continue;
+    if (options.boundariesOnly && !supportsLight(lightId, apex, a, b)) {
+      ++stats.skips.evNotExtremal;
+      continue;
+    }
+    clipToFront(a, b, fa, fb);
+    DiscontinuitySurface surface = prototype;
+    surface.generators.edges = {e};
+    Pencil pencil;
+    pencil.apex = apex;
+    pencil.from = a;
+    pencil.to = b;
+    pencil.light = Pencil::Light::AtApex;
+    const Vec3 da = toVec3(a), db = toVec3(b);
+    cast(std::move(surface), pencil, fanRegion(v, da, db, reach, false));
   }
 }
 
@@ -371,35 +384,45 @@ void DiscontinuityMesher::Impl::castLightEdgeSurfaces(int lightId) {
   const LightFrame& light = lights[lightId];
   const int n = static_cast<int>(light.vertices.size());
   for (int k = 0; k < n; ++k) {
-    const ExactPoint3& e0 = light.exactVertices[k];
-    const ExactPoint3& e1 = light.exactVertices[(k + 1) % n];
-    for (int w = 0; w < topology.vertexCount(); ++w) {
-      const TopologyVertex& vertex = topology.vertices()[w];
-      if (vertex.polygons.empty() || !scope.wants(vertex.object)) continue;
-      if (silentFeature(lightId, vertex.polygons)) {
-        ++stats.skips.featuresOfSilentPolygons;
-        continue;
-      }
-      const ExactPoint3 pw = toExact(vertex.position);
-      if (CGAL::sign(light.chart.plane()(pw)) != CGAL::POSITIVE) continue;
-      if (CGAL::collinear(e0, e1, pw)) continue;
-      for (const auto& [from, to] : outlineRuns(w, e0, e1)) {
-        DiscontinuitySurface surface;
-        surface.type = EventType::EvLightEdge;
-        surface.lightId = lightId;
-        surface.generators.lightEdge = k;
-        surface.generators.vertices = {w};
-        Pencil pencil;
-        pencil.apex = pw;
-        pencil.from = lerp(e0, e1, from);
-        pencil.to = lerp(e0, e1, to);
-        pencil.light = Pencil::Light::AtParameter;
-        const Vec3 v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
-        const Vec3& p = vertex.position;
-        std::vector<std::vector<Vec3>> region = fanRegion(p, v0, v1, reach, true);
-        region.push_back({v0, v1, p});
-        cast(std::move(surface), pencil, region);
-      }
+    DiscontinuitySurface prototype;
+    prototype.type = EventType::EvLightEdge;
+    prototype.lightId = lightId;
+    prototype.generators.lightEdge = k;
+    castSegmentEvents(prototype, light.exactVertices[k], light.exactVertices[(k + 1) % n]);
+  }
+}
+
+void DiscontinuityMesher::Impl::castSegmentEvents(const DiscontinuitySurface& prototype, const ExactPoint3& e0,
+                                                  const ExactPoint3& e1) {
+  const int lightId = prototype.lightId;
+  const LightFrame& light = lights[lightId];
+  const int cutPolygon = prototype.generators.cutPolygon;
+  const int cutObject = cutPolygon >= 0 ? frame.polygons[cutPolygon].objectIndex : -1;
+  for (int w = 0; w < topology.vertexCount(); ++w) {
+    const TopologyVertex& vertex = topology.vertices()[w];
+    if (vertex.polygons.empty()) continue;
+    if (!scope.wants(vertex.object) && !(cutObject >= 0 && scope.wants(cutObject))) continue;
+    if (cutPolygon >= 0 && std::count(vertex.polygons.begin(), vertex.polygons.end(), cutPolygon)) continue;
+    if (silentFeature(lightId, vertex.polygons)) {
+      ++stats.skips.featuresOfSilentPolygons;
+      continue;
+    }
+    const ExactPoint3 pw = toExact(vertex.position);
+    if (CGAL::sign(light.chart.plane()(pw)) != CGAL::POSITIVE) continue;
+    if (CGAL::collinear(e0, e1, pw)) continue;
+    for (const auto& [from, to] : outlineRuns(w, e0, e1)) {
+      DiscontinuitySurface surface = prototype;
+      surface.generators.vertices = {w};
+      Pencil pencil;
+      pencil.apex = pw;
+      pencil.from = lerp(e0, e1, from);
+      pencil.to = lerp(e0, e1, to);
+      pencil.light = Pencil::Light::AtParameter;
+      const Vec3 v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
+      const Vec3& p = vertex.position;
+      std::vector<std::vector<Vec3>> region = fanRegion(p, v0, v1, reach, true);
+      region.push_back({v0, v1, p});
+      cast(std::move(surface), pencil, region);
     }
   }
 }
@@ -1479,6 +1502,7 @@ void DiscontinuityMesher::Impl::castAllFamilies() {
     castLightVertexSurfaces(l);
     at(1);
     castLightEdgeSurfaces(l);
+    castLightCutSurfaces(l);
     at(2);
     castFacePlaneSurfaces(l);
     castNonEmitterSurfaces(l, eee);

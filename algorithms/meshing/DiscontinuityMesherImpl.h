@@ -87,6 +87,19 @@ struct EevPair {
   Box3 region;
 };
 
+/// Where a polygon crosses a light (its plane cuts the light between its
+/// vertices and the polygon reaches into it): seen from a point on either
+/// side, the polygon hides the lines to the light's part beyond its plane
+/// that pass through it, so the cut bounds the visible light as a light edge
+/// would, and its ends as light vertices (the contract's horizon rule, for
+/// an occluder). A segment on the light (exact), one per straight run.
+struct LightCut {
+  int polygonId = -1;
+  ExactPoint3 a, b;
+  /// An end on a light vertex: that vertex's own events already hold its lines.
+  bool aIsLightVertex = false, bIsLightVertex = false;
+};
+
 /// Where an occluder edge pierces a receiver's plane (horizon events).
 struct HorizonPierce {
   ExactPoint2 q;
@@ -176,6 +189,21 @@ struct DiscontinuityMesher::Impl {
   // --- Families (each honours `scope`) -----------------------------------
   /// EV with the vertex on the light: light vertex × silhouette edge.
   void castLightVertexSurfaces(int lightId);
+
+  /// EV through a light point: `apex` × every outline edge seen from it, in
+  /// front of the light, within `scope` (or every one when the prototype's
+  /// cut polygon moved). The prototype gives type, light and light generator.
+  void castApexEvents(const DiscontinuitySurface& prototype, const ExactPoint3& apex);
+  /// EV over a segment of the light: e0–e1 × every occluder vertex in front
+  /// of the light, over the runs of the segment from which it is an outline
+  /// corner; scope as castApexEvents.
+  void castSegmentEvents(const DiscontinuitySurface& prototype, const ExactPoint3& e0, const ExactPoint3& e1);
+
+  /// The cuts of the light by the polygons crossing it, at the current frame.
+  std::vector<LightCut> lightCuts(int lightId) const;
+  /// EV surfaces of every cut (LightCuts.cpp): its ends × outline edges and
+  /// the cut × occluder vertices. (Not cast: EEE with a cut as light edge.)
+  void castLightCutSurfaces(int lightId);
 
   /// The runs of [0, 1] along a → b from which vertex w is an outline
   /// corner (its status changes only where the point crosses a plane of w's

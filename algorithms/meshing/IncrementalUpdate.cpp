@@ -624,6 +624,7 @@ class IncrementalUpdate {
       std::set<EeeKey> eee;
       m_.castLightVertexSurfaces(l);
       m_.castLightEdgeSurfaces(l);
+      m_.castLightCutSurfaces(l);
       m_.castFacePlaneSurfaces(l);
       m_.collectEevTriplesOfStaticPairs(l, report_.movedBoxes);
       m_.castNonEmitterSurfaces(l, eee);

@@ -67,7 +67,7 @@ QString colourSwatch(const std::array<double, 3>& c) {
 
 /// What the surfaces output says about one surface.
 struct SurfaceInfo {
-  int type = -1, light = -1, lightVertex = -1, lightEdge = -1, pieces = 0;
+  int type = -1, light = -1, lightVertex = -1, lightEdge = -1, cutPolygon = -1, pieces = 0;
   int vertices[2] = {-1, -1}, edges[3] = {-1, -1, -1};
 };
 
@@ -306,6 +306,7 @@ struct MainWindow::Impl {
     vtkDataArray* le = cd->GetArray("LightEdge");
     vtkDataArray* gv = cd->GetArray("GeneratorVertices");
     vtkDataArray* ge = cd->GetArray("GeneratorEdges");
+    vtkDataArray* cut = cd->GetArray("CutPolygon");
     if (!ids || !types || !lights || !lv || !le || !gv || !ge) return;
     for (vtkIdType c = 0; c < surfaces->GetNumberOfCells(); ++c) {
       SurfaceInfo& s = surfaceInfo[static_cast<int>(ids->GetTuple1(c))];
@@ -314,6 +315,7 @@ struct MainWindow::Impl {
       s.light = static_cast<int>(lights->GetTuple1(c));
       s.lightVertex = static_cast<int>(lv->GetTuple1(c));
       s.lightEdge = static_cast<int>(le->GetTuple1(c));
+      s.cutPolygon = cut ? static_cast<int>(cut->GetTuple1(c)) : -1;
       for (int k = 0; k < 2; ++k) s.vertices[k] = static_cast<int>(gv->GetComponent(c, k));
       for (int k = 0; k < 3; ++k) s.edges[k] = static_cast<int>(ge->GetComponent(c, k));
     }
@@ -389,8 +391,13 @@ struct MainWindow::Impl {
       }
       const SurfaceInfo& s = it->second;
       QString generators;
-      if (s.lightVertex >= 0) generators += QString("light vertex %1 ").arg(s.lightVertex);
-      if (s.lightEdge >= 0) generators += QString("light edge %1 ").arg(s.lightEdge);
+      if (s.cutPolygon >= 0) {  // the light's cut by a polygon crossing it, or an end of that cut
+        generators += s.lightVertex >= 0 ? QString("end %1 of the light's cut by polygon %2 ").arg(s.lightVertex).arg(s.cutPolygon)
+                                         : QString("the light's cut by polygon %1 ").arg(s.cutPolygon);
+      } else {
+        if (s.lightVertex >= 0) generators += QString("light vertex %1 ").arg(s.lightVertex);
+        if (s.lightEdge >= 0) generators += QString("light edge %1 ").arg(s.lightEdge);
+      }
       for (int x : s.vertices)
         if (x >= 0) generators += QString("v%1 ").arg(x);
       for (int x : s.edges)

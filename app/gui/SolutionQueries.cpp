@@ -182,6 +182,7 @@ vtkSmartPointer<vtkPolyData> surfaceFans(vtkPenumbraShadowState* state, vtkPenum
   vtkDataArray* lightIds = in->GetArray("LightId");
   vtkDataArray* lightVertex = in->GetArray("LightVertex");
   vtkDataArray* generatorVertices = in->GetArray("GeneratorVertices");
+  vtkDataArray* cutPolygon = in->GetArray("CutPolygon");  // LightVertex then names an end of that cut
   if (lightIds == nullptr || lightVertex == nullptr || generatorVertices == nullptr) return fans;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -201,7 +202,8 @@ vtkSmartPointer<vtkPolyData> surfaceFans(vtkPenumbraShadowState* state, vtkPenum
     const int occluderVertex = static_cast<int>(generatorVertices->GetComponent(c, 0));
     bool haveApex = false;
     Vec3 apex;
-    if (vertex >= 0 && light >= 0 && light < static_cast<int>(model.lights.size()) &&
+    const bool onCut = cutPolygon != nullptr && cutPolygon->GetTuple1(c) >= 0;
+    if (!onCut && vertex >= 0 && light >= 0 && light < static_cast<int>(model.lights.size()) &&
         vertex < static_cast<int>(model.lights[static_cast<std::size_t>(light)].polygon.size())) {
       apex = model.lights[static_cast<std::size_t>(light)].polygon[static_cast<std::size_t>(vertex)];
       haveApex = true;

@@ -114,6 +114,9 @@ vtkSmartPointer<vtkPolyData> surfacesPolyData(const DiscontinuityMesher& mesher)
   auto dynamic = intArray("Dynamic");
   auto lightVertex = intArray("LightVertex");
   auto lightEdge = intArray("LightEdge");
+  // A polygon whose cut of the light stands for the light edge or, with
+  // LightVertex 0 or 1, whose cut's end stands for a light vertex; -1: none.
+  auto cutPolygon = intArray("CutPolygon");
   auto vertices = intArray("GeneratorVertices", 2);
   auto edges = intArray("GeneratorEdges", 3);
   long long live = 0, hidden = 0;
@@ -137,6 +140,7 @@ vtkSmartPointer<vtkPolyData> surfacesPolyData(const DiscontinuityMesher& mesher)
       dynamic->InsertNextValue(s.dynamic ? 1 : 0);
       lightVertex->InsertNextValue(s.generators.lightVertex);
       lightEdge->InsertNextValue(s.generators.lightEdge);
+      cutPolygon->InsertNextValue(s.generators.cutPolygon);
       vertices->InsertNextTypedTuple(v);
       edges->InsertNextTypedTuple(e);
     }
@@ -145,7 +149,7 @@ vtkSmartPointer<vtkPolyData> surfacesPolyData(const DiscontinuityMesher& mesher)
   out->SetPoints(points);
   out->SetLines(lines);
   for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{surfaceIds, receiverIds, types, lightIds, dynamic,
-                                                              lightVertex, lightEdge, vertices, edges})
+                                                              lightVertex, lightEdge, cutPolygon, vertices, edges})
     out->GetCellData()->AddArray(a);
   out->GetCellData()->SetActiveScalars("EventType");
   addCount(out->GetFieldData(), "SurfaceCount", live);

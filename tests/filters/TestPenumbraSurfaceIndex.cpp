@@ -66,7 +66,7 @@ TEST(TestPenumbraSurfaceIndex, SurfacesAndGridOfTheFrame) {
     ASSERT_GT(surfaces->GetNumberOfCells(), 0);
     EXPECT_EQ(surfaces->GetNumberOfLines(), surfaces->GetNumberOfCells());
     EXPECT_EQ(cellsByTypeAndLight(surfaces), piecesByTypeAndLight(reference)) << "frame " << k;
-    for (const char* name : {"SurfaceId", "ReceiverId", "Dynamic", "LightVertex", "LightEdge"})
+    for (const char* name : {"SurfaceId", "ReceiverId", "Dynamic", "LightVertex", "LightEdge", "CutPolygon"})
       EXPECT_NE(surfaces->GetCellData()->GetArray(name), nullptr) << name;
     ASSERT_NE(surfaces->GetCellData()->GetArray("GeneratorVertices"), nullptr);
     EXPECT_EQ(surfaces->GetCellData()->GetArray("GeneratorVertices")->GetNumberOfComponents(), 2);

@@ -1,10 +1,9 @@
 // The hard cases of data/hard/ (issue 8, item 1): degenerate and extreme
 // configurations on which every receiver arrangement must stay valid
 // (CGAL is_valid()), every value finite and equal to the exact reference
-// path, and every incremental frame equal to a full recompute. A case that
-// still fails against the reference (docs/robustness.md, "open") has that
-// test instantiated as DISABLED_, with the failure beside it, and runs the
-// rest of the checks in OpenHardCase.
+// path, and every incremental frame equal to a full recompute. Every case
+// passes (docs/robustness.md); a new finding that fails against the
+// reference would go in as DISABLED_ with its diagnosis beside it.
 
 #include <gtest/gtest.h>
 
@@ -54,6 +53,13 @@ void hasContactEdgesAndEee(const Scene& scene, const ShadowSolution& solution) {
   hasEeeSurfaces(scene, solution);
 }
 
+void hasLightCutSurfaces(const Scene&, const ShadowSolution& solution) {
+  int cut = 0;
+  for (const DiscontinuitySurface& surface : solution.mesher().surfaces())
+    cut += !surface.removed && !surface.pieces.empty() && surface.generators.cutPolygon >= 0;
+  EXPECT_GT(cut, 0);
+}
+
 void fourOrMoreEdgesMeetAtOneFloorPoint(const Scene&, const ShadowSolution& solution) {
   const ReceiverMesh& floor = solution.mesher().mesh(0);
   const std::vector<MeshEdge> edges = floor.edges();
@@ -97,8 +103,8 @@ std::ostream& operator<<(std::ostream& os, const HardCaseSpec& c) { return os <<
 
 /// Full solution of frame 0, then every later frame by the incremental
 /// update; each frame valid, finite and, when incremental, equal to a full
-/// recompute; with `againstReference`, every value equal to the reference.
-void expectStableThroughEveryFrame(const HardCaseSpec& spec, bool againstReference) {
+/// recompute, and every value equal to the reference.
+void expectStableThroughEveryFrame(const HardCaseSpec& spec) {
   const Scene scene = loadHardScene(spec.scene);
   ShadowSolution solution(scene, scene.frame(0));
   if (spec.feature) spec.feature(scene, solution);
@@ -111,16 +117,8 @@ void expectStableThroughEveryFrame(const HardCaseSpec& spec, bool againstReferen
       test::expectSameAsFullRecompute(scene, solution, what);
     }
     test::expectValidMeshes(solution, what);
-    if (!againstReference) {
-      int corners = 0;
-      for (const LitTriangle& t : solution.litTriangles())
-        for (double e : t.irradiance) {
-          ++corners;
-          EXPECT_TRUE(std::isfinite(e)) << what << ": polygon " << t.polygonId;
-        }
-      EXPECT_GT(corners, 0) << what;
-      continue;
-    }
+    for (const LitTriangle& t : solution.litTriangles())
+      for (double e : t.irradiance) EXPECT_TRUE(std::isfinite(e)) << what << ": polygon " << t.polygonId;
     test::ReferenceTolerances tolerances = kTolerances;
     tolerances.skipUnresolved = spec.touchesWithinRounding;
     const test::ReferenceComparison c = test::expectIrradianceMatchesReference(scene, solution, tolerances, what);
@@ -143,11 +141,8 @@ std::string caseName(const ::testing::TestParamInfo<HardCaseSpec>& info) {
 
 // Valid, finite, exact against the reference, incremental == full.
 class HardCase : public ::testing::TestWithParam<HardCaseSpec> {};
-TEST_P(HardCase, ValidFiniteExactAndIncrementalEqualsFull) { expectStableThroughEveryFrame(GetParam(), true); }
+TEST_P(HardCase, ValidFiniteExactAndIncrementalEqualsFull) { expectStableThroughEveryFrame(GetParam()); }
 
-// The open cases (docs/robustness.md): what still holds without the reference.
-class OpenHardCase : public ::testing::TestWithParam<HardCaseSpec> {};
-TEST_P(OpenHardCase, ValidFiniteAndIncrementalEqualsFull) { expectStableThroughEveryFrame(GetParam(), false); }
 
 
 const HardCaseSpec kPassing[] = {
@@ -207,25 +202,21 @@ const HardCaseSpec kPassing[] = {
     // corner): the grid region of a fan is now cut into pieces of at most 45°
     // (fanRegion), where the triangle of its two end rays missed the floor.
     {"box-up-to-light-plane-nudged"},
-};
-
-// Each fails against the reference for a reason in algorithms/events or
-// algorithms/meshing (docs/robustness.md, "open").
-const HardCaseSpec kOpen[] = {
     // Found by the geometry fuzzer: wall-in-light-edge-plane with the wall
-    // moved 1.24e-8 m into the light, so it cuts a sliver off the light and
-    // the light seen from its front is the light clipped by its plane, whose
-    // cut line acts as a light edge (its ends as light vertices). The mesher
-    // casts no events from that cut: under the far wall, which stands 2.7e-12
-    // above the floor, the penumbra band of light passing beneath it lacks
-    // its EV (cut ends × wall edge) and EEE curves end in the face (84 of
-    // 724 triangle centroids off, mesh 0 where the reference has up to 1.5).
-    {"wall-in-light-edge-plane-nudged"},
+    // 1.24e-8 m into the light, cutting a sliver off it. Seen from either
+    // side the wall hides the lines to the light's part beyond its plane, so
+    // its cut of the light bounds what a point sees as a light edge would,
+    // the cut's ends as light vertices (LightCut). Without their events the
+    // penumbra band under the far wall (2.7e-12 m above the floor) lacked its
+    // EV surfaces (cut ends × the far wall's bottom edge): 88 corners off,
+    // worst 3.9e-3 of the maximum.
+    {"wall-in-light-edge-plane-nudged", hasLightCutSurfaces},
+    // A dynamic wall whose side edge pierces the light: its cut ends inside
+    // the light there; the cut moves, shrinks and goes (incremental == full).
+    {"wall-cutting-light-moves", hasLightCutSurfaces},
 };
 
 INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase, ::testing::ValuesIn(kPassing), caseName);
-INSTANTIATE_TEST_SUITE_P(DISABLED_OpenHardScenes, HardCase, ::testing::ValuesIn(kOpen), caseName);
-INSTANTIATE_TEST_SUITE_P(OpenHardScenes, OpenHardCase, ::testing::ValuesIn(kOpen), caseName);
 
 // --- Scale and translation -------------------------------------------------
 
