@@ -17,8 +17,9 @@ struct SurfaceGenerators {
   int lightVertex = -1;  ///< index into the light polygon
   int lightEdge = -1;    ///< light edge from vertex k to k+1
   /// A polygon whose plane cuts the light: its cut of the light stands for
-  /// the light edge (lightEdge -1) or, with lightVertex 0 or 1, that end of
-  /// the cut for a light vertex (LightCut). -1: the light's own features.
+  /// the light edge (lightEdge then names the cut's run, 0 for a plane
+  /// polygon) or, with lightVertex 0 or 1, that end of the cut for a light
+  /// vertex (LightCut). -1: the light's own features.
   int cutPolygon = -1;
   std::vector<int> vertices;
   std::vector<int> edges;

@@ -77,6 +77,7 @@ DiscontinuityMesher::Impl::Impl(const Scene& s, const FrameGeometry& f, MesherOp
     lights.push_back(std::move(lf));
   }
   for (const ScenePolygon& polygon : frame.polygons) placePolygon(polygon);
+  refreshLightCuts();
   meshes.reserve(frame.polygons.size());
   for (const ScenePolygon& polygon : frame.polygons) meshes.emplace_back(polygon);
   pending.resize(frame.polygons.size());
@@ -693,11 +694,14 @@ EeeKey DiscontinuityMesher::Impl::eeeKey(int light, int lightEdge, int e1, int e
 void DiscontinuityMesher::Impl::collectVeeCandidates(int lightId, std::set<EeeKey>& eee) {
   if (!castsFor(lightId) || options.boundariesOnly) return;
   const LightFrame& light = lights[lightId];
-  const PolygonPlane plane = polygonPlane(light.vertices);
-  const Vec3 n = plane.normal;
-  const Vec3 u = normalized(cross(n, std::fabs(n.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
-  const Vec3 w = cross(n, u);
-  const double minimumHeight = 1e-9 * scene.size;
+  const std::vector<bool> mayBeOutline = mayBeOutlineEdges(lightId);
+  const int count = static_cast<int>(light.vertices.size());
+  for (int k = 0; k < count; ++k)
+    collectVeeFrom(lightId, light.vertices[k], {k, (k + count - 1) % count}, -1, mayBeOutline, eee);
+}
+
+std::vector<bool> DiscontinuityMesher::Impl::mayBeOutlineEdges(int lightId) const {
+  const LightFrame& light = lights[lightId];
   const int count = static_cast<int>(light.vertices.size());
   // An edge can be an outline edge seen from some light point when it is one
   // from a light vertex or a plane of its faces cuts the light (the status
@@ -719,50 +723,58 @@ void DiscontinuityMesher::Impl::collectVeeCandidates(int lightId, std::set<EeeKe
       }
     }
   }
-  for (int k = 0; k < count; ++k) {
-    const Vec3& v = light.vertices[k];
-    struct Image {
-      int edge;
-      double x0, y0, x1, y1;
-    };
-    std::vector<Image> images;
-    for (int e = 0; e < topology.edgeCount(); ++e) {
-      const TopologyEdge& edge = topology.edges()[e];
-      if (edge.polygons.empty() || light.polygonInPlane[edge.polygons.front()]) continue;
-      Vec3 a = topology.vertices()[edge.v0].position, b = topology.vertices()[edge.v1].position;
-      double ha = dot(n, a - v), hb = dot(n, b - v);
-      if (ha <= minimumHeight && hb <= minimumHeight) continue;
-      if (ha < minimumHeight) { a = a + (b - a) * ((minimumHeight - ha) / (hb - ha)); ha = minimumHeight; }
-      if (hb < minimumHeight) { b = b + (a - b) * ((minimumHeight - hb) / (ha - hb)); hb = minimumHeight; }
-      if (!mayBeOutline[e]) continue;
-      const Vec3 pa = (a - v) / ha, pb = (b - v) / hb;
-      images.push_back({e, dot(pa, u), dot(pa, w), dot(pb, u), dot(pb, w)});
-    }
-    std::sort(images.begin(), images.end(),
-              [](const Image& a, const Image& b) { return std::min(a.x0, a.x1) < std::min(b.x0, b.x1); });
-    auto orient = [](double ax, double ay, double bx, double by, double cx, double cy) {
-      return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
-    };
-    for (std::size_t i = 0; i < images.size(); ++i) {
-      const Image& a = images[i];
-      const double aHi = std::max(a.x0, a.x1);
-      const double scale = 1e-9 * (1 + std::fabs(a.x0) + std::fabs(a.y0) + std::fabs(a.x1) + std::fabs(a.y1));
-      for (std::size_t j = i + 1; j < images.size() && std::min(images[j].x0, images[j].x1) <= aHi + scale; ++j) {
-        const Image& b = images[j];
-        if (!scope.wantsAny({objectOfEdge(a.edge), objectOfEdge(b.edge)})) continue;
-        if (std::max(a.y0, a.y1) + scale < std::min(b.y0, b.y1) || std::max(b.y0, b.y1) + scale < std::min(a.y0, a.y1))
-          continue;
-        const double o1 = orient(a.x0, a.y0, a.x1, a.y1, b.x0, b.y0), o2 = orient(a.x0, a.y0, a.x1, a.y1, b.x1, b.y1);
-        const double o3 = orient(b.x0, b.y0, b.x1, b.y1, a.x0, a.y0), o4 = orient(b.x0, b.y0, b.x1, b.y1, a.x1, a.y1);
-        const double margin = scale * scale + 1e-12;
-        if ((o1 > margin && o2 > margin) || (o1 < -margin && o2 < -margin)) continue;
-        if ((o3 > margin && o4 > margin) || (o3 < -margin && o4 < -margin)) continue;
-        if (topology.edges()[a.edge].object == topology.edges()[b.edge].object &&
-            sharesVertex(a.edge, b.edge))
-          continue;  // adjacent edges meet at their vertex: an EV event, not EEE
-        eee.insert(eeeKey(lightId, k, a.edge, b.edge));
-        eee.insert(eeeKey(lightId, (k + count - 1) % count, a.edge, b.edge));
-      }
+  return mayBeOutline;
+}
+
+void DiscontinuityMesher::Impl::collectVeeFrom(int lightId, const Vec3& v, const std::vector<int>& segments,
+                                               int object, const std::vector<bool>& mayBeOutline,
+                                               std::set<EeeKey>& eee) {
+  const LightFrame& light = lights[lightId];
+  const PolygonPlane plane = polygonPlane(light.vertices);
+  const Vec3 n = plane.normal;
+  const Vec3 u = normalized(cross(n, std::fabs(n.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
+  const Vec3 w = cross(n, u);
+  const double minimumHeight = 1e-9 * scene.size;
+  const bool objectMoved = object >= 0 && scope.wants(object);
+  struct Image {
+    int edge;
+    double x0, y0, x1, y1;
+  };
+  std::vector<Image> images;
+  for (int e = 0; e < topology.edgeCount(); ++e) {
+    const TopologyEdge& edge = topology.edges()[e];
+    if (edge.polygons.empty() || light.polygonInPlane[edge.polygons.front()]) continue;
+    Vec3 a = topology.vertices()[edge.v0].position, b = topology.vertices()[edge.v1].position;
+    double ha = dot(n, a - v), hb = dot(n, b - v);
+    if (ha <= minimumHeight && hb <= minimumHeight) continue;
+    if (ha < minimumHeight) { a = a + (b - a) * ((minimumHeight - ha) / (hb - ha)); ha = minimumHeight; }
+    if (hb < minimumHeight) { b = b + (a - b) * ((minimumHeight - hb) / (ha - hb)); hb = minimumHeight; }
+    if (!mayBeOutline[e]) continue;
+    const Vec3 pa = (a - v) / ha, pb = (b - v) / hb;
+    images.push_back({e, dot(pa, u), dot(pa, w), dot(pb, u), dot(pb, w)});
+  }
+  std::sort(images.begin(), images.end(),
+            [](const Image& a, const Image& b) { return std::min(a.x0, a.x1) < std::min(b.x0, b.x1); });
+  auto orient = [](double ax, double ay, double bx, double by, double cx, double cy) {
+    return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+  };
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    const Image& a = images[i];
+    const double aHi = std::max(a.x0, a.x1);
+    const double scale = 1e-9 * (1 + std::fabs(a.x0) + std::fabs(a.y0) + std::fabs(a.x1) + std::fabs(a.y1));
+    for (std::size_t j = i + 1; j < images.size() && std::min(images[j].x0, images[j].x1) <= aHi + scale; ++j) {
+      const Image& b = images[j];
+      if (!objectMoved && !scope.wantsAny({objectOfEdge(a.edge), objectOfEdge(b.edge)})) continue;
+      if (std::max(a.y0, a.y1) + scale < std::min(b.y0, b.y1) || std::max(b.y0, b.y1) + scale < std::min(a.y0, a.y1))
+        continue;
+      const double o1 = orient(a.x0, a.y0, a.x1, a.y1, b.x0, b.y0), o2 = orient(a.x0, a.y0, a.x1, a.y1, b.x1, b.y1);
+      const double o3 = orient(b.x0, b.y0, b.x1, b.y1, a.x0, a.y0), o4 = orient(b.x0, b.y0, b.x1, b.y1, a.x1, a.y1);
+      const double margin = scale * scale + 1e-12;
+      if ((o1 > margin && o2 > margin) || (o1 < -margin && o2 < -margin)) continue;
+      if ((o3 > margin && o4 > margin) || (o3 < -margin && o4 < -margin)) continue;
+      if (topology.edges()[a.edge].object == topology.edges()[b.edge].object && sharesVertex(a.edge, b.edge))
+        continue;  // adjacent edges meet at their vertex: an EV event, not EEE
+      for (int segment : segments) eee.insert(eeeKey(lightId, segment, a.edge, b.edge));
     }
   }
 }
@@ -838,11 +850,11 @@ std::vector<ExactFT> DiscontinuityMesher::Impl::eeePierceBreaks(const ExactPoint
 
 std::pair<EeeFamily, std::vector<std::pair<ExactFT, ExactFT>>> DiscontinuityMesher::Impl::eeeIntervals(
     const EeeKey& key) const {
-  const int lightId = key[0], k = key[1], e1 = key[2], e2 = key[3];
+  const int lightId = key[0], e1 = key[2], e2 = key[3];
   const LightFrame& light = lights[lightId];
-  const int n = static_cast<int>(light.exactVertices.size());
-  const ExactPoint3& l0 = light.exactVertices[k];
-  const ExactPoint3& l1 = light.exactVertices[(k + 1) % n];
+  const auto segment = lightSegment(lightId, key[1]);
+  if (!segment) return {};
+  const auto& [l0, l1] = *segment;
   const TopologyEdge &edge1 = topology.edges()[e1], &edge2 = topology.edges()[e2];
   EeeFamily family{l0, l1, toExact(topology.vertices()[edge1.v0].position),
                    toExact(topology.vertices()[edge1.v1].position), toExact(topology.vertices()[edge2.v0].position),
@@ -880,12 +892,12 @@ EeeCastOptions DiscontinuityMesher::Impl::eeeCastOptions() const {
 
 std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::castEeeFamily(
     const EeeKey& key, const EeeRunSelection& castRun) {
-  const int lightId = key[0], k = key[1], e1 = key[2], e2 = key[3];
+  const int lightId = key[0], e1 = key[2], e2 = key[3];
   const LightFrame& light = lights[lightId];
-  const int n = static_cast<int>(light.exactVertices.size());
-  const ExactPoint3& l0 = light.exactVertices[k];
-  const ExactPoint3& l1 = light.exactVertices[(k + 1) % n];
   if (!castsFor(lightId) || options.boundariesOnly) return std::nullopt;
+  const auto segment = lightSegment(lightId, key[1]);
+  if (!segment) return std::nullopt;
+  const ExactPoint3 l0 = segment->first, l1 = segment->second;
   if (silentFeature(lightId, topology.edges()[e1].polygons) || silentFeature(lightId, topology.edges()[e2].polygons)) {
     ++stats.skips.featuresOfSilentPolygons;
     return std::nullopt;
@@ -933,8 +945,7 @@ void DiscontinuityMesher::Impl::castEeeSurfaces(int lightId, const std::set<EeeK
     DiscontinuitySurface surface;
     surface.type = EventType::EeeLightEdge;
     surface.lightId = lightId;
-    surface.generators.lightEdge = key[1];
-    surface.generators.edges = {key[2], key[3]};
+    surface.generators = eeeGenerators(key);
     surface.pieces = std::move(cast->pieces);
     surface.pieceRuns = std::move(cast->pieceRuns);
     PencilFrontier frontier;
@@ -1509,6 +1520,7 @@ void DiscontinuityMesher::Impl::castAllFamilies() {
     castCrossingPointSurfaces(l);
     at(3);
     collectVeeCandidates(l, eee);
+    collectCutEeeCandidates(l, eee);
     castEeeSurfaces(l, eee);
     castEeeTripleSurfaces(l);
     at(6);

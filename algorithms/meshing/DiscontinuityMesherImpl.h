@@ -41,6 +41,20 @@ inline Vec3 farAlong(const Vec3& origin, const Vec3& through, double reach) {
 /// apex spans nearly 180° (an occluder vertex just below a light edge).
 std::vector<std::vector<Vec3>> fanRegion(const Vec3& apex, const Vec3& a, const Vec3& b, double reach, bool away);
 
+/// Where a polygon crosses a light (its plane cuts the light between its
+/// vertices and the polygon reaches into it): seen from a point on either
+/// side, the polygon hides the lines to the light's part beyond its plane
+/// that pass through it, so the cut bounds the visible light as a light edge
+/// would, and its ends as light vertices (the contract's horizon rule, for
+/// an occluder). A segment on the light (exact), one per straight run.
+struct LightCut {
+  int polygonId = -1;
+  int run = 0;  ///< which straight run of that polygon's cut (one for a plane polygon)
+  ExactPoint3 a, b;
+  /// An end on a light vertex: that vertex's own events already hold its lines.
+  bool aIsLightVertex = false, bIsLightVertex = false;
+};
+
 /// The light as the casting code sees it: its plane (positive side emits),
 /// its vertices, and which polygons lie in its plane (they do not occlude it).
 struct LightFrame {
@@ -48,7 +62,19 @@ struct LightFrame {
   std::vector<Vec3> vertices;
   std::vector<ExactPoint3> exactVertices;
   std::vector<bool> polygonInPlane;
+  /// The cuts of the light by polygons crossing it, at the current frame.
+  std::vector<LightCut> cuts;
 };
+
+/// EEE families and their surfaces name the segment of the light their lines
+/// start from: a light edge k (0 ≤ k < vertex count), or a run of a cut,
+/// named by its polygon and run so that the name outlives other cuts' changes.
+constexpr int kCutSegmentBase = 1 << 20;
+constexpr int kMaxCutRuns = 16;
+inline int cutSegment(int polygonId, int run) { return kCutSegmentBase + polygonId * kMaxCutRuns + run; }
+inline bool isCutSegment(int segment) { return segment >= kCutSegmentBase; }
+inline int cutPolygonOf(int segment) { return (segment - kCutSegmentBase) / kMaxCutRuns; }
+inline int cutRunOf(int segment) { return (segment - kCutSegmentBase) % kMaxCutRuns; }
 
 /// Which surfaces an enumeration makes: all of them (the full build), or
 /// only those with a generator on a moved object (an update's DS_d anew).
@@ -64,7 +90,8 @@ struct CastScope {
   }
 };
 
-/// (light, light edge, E1, E2) with E1 < E2: an EEE family to cast.
+/// (light, light segment, E1, E2) with E1 < E2: an EEE family to cast (the
+/// segment a light edge or a cut run, see cutSegment).
 using EeeKey = std::array<int, 4>;
 
 /// The points whose convex hull holds an EEE family's lines over a short run
@@ -85,19 +112,6 @@ struct EevPair {
   ExactPoint3 a, b;                ///< E's part in front of the light
   std::vector<ExactPoint3> chord;  ///< the light's section by plane(W, E)
   Box3 region;
-};
-
-/// Where a polygon crosses a light (its plane cuts the light between its
-/// vertices and the polygon reaches into it): seen from a point on either
-/// side, the polygon hides the lines to the light's part beyond its plane
-/// that pass through it, so the cut bounds the visible light as a light edge
-/// would, and its ends as light vertices (the contract's horizon rule, for
-/// an occluder). A segment on the light (exact), one per straight run.
-struct LightCut {
-  int polygonId = -1;
-  ExactPoint3 a, b;
-  /// An end on a light vertex: that vertex's own events already hold its lines.
-  bool aIsLightVertex = false, bIsLightVertex = false;
 };
 
 /// Where an occluder edge pierces a receiver's plane (horizon events).
@@ -201,9 +215,23 @@ struct DiscontinuityMesher::Impl {
 
   /// The cuts of the light by the polygons crossing it, at the current frame.
   std::vector<LightCut> lightCuts(int lightId) const;
+  /// Recomputes every light's `cuts` (after polygons moved).
+  void refreshLightCuts();
   /// EV surfaces of every cut (LightCuts.cpp): its ends × outline edges and
-  /// the cut × occluder vertices. (Not cast: EEE with a cut as light edge.)
+  /// the cut × occluder vertices, within `scope` or for every cut of a moved polygon.
   void castLightCutSurfaces(int lightId);
+  /// EEE families with a cut as their light segment: where a non-emitter
+  /// pair's EEV lines cross the cut (from `eevPairs`, so after
+  /// castNonEmitterSurfaces) and where images of two edges cross seen from a
+  /// cut's end (VEE). Call after castNonEmitterSurfaces.
+  void collectCutEeeCandidates(int lightId, std::set<EeeKey>& eee);
+  /// A segment's ends: the light edge's, or the cut run's at the current frame
+  /// (nothing when that polygon no longer cuts the light so).
+  std::optional<std::pair<ExactPoint3, ExactPoint3>> lightSegment(int lightId, int segment) const;
+  /// The key of an EEE surface with a light segment.
+  static EeeKey eeeKeyOf(const DiscontinuitySurface& surface);
+  /// The generators a key names (light edge or cut run, two edges).
+  static SurfaceGenerators eeeGenerators(const EeeKey& key);
 
   /// The runs of [0, 1] along a → b from which vertex w is an outline
   /// corner (its status changes only where the point crosses a plane of w's
@@ -244,6 +272,14 @@ struct DiscontinuityMesher::Impl {
   /// the vertex onto a plane in front of the light (doubles with a margin:
   /// candidates only; the EEE cast decides exactly).
   void collectVeeCandidates(int lightId, std::set<EeeKey>& eee);
+  /// Per edge: whether it can be an outline edge seen from some point of
+  /// the light (from a light vertex, or a plane of its faces cuts the light).
+  std::vector<bool> mayBeOutlineEdges(int lightId) const;
+  /// VEE candidates seen from one light point: pairs of outline edges whose
+  /// images cross, each pair keyed with every segment of `segments`; a pair
+  /// is in scope when an edge's object is, or `object` is moved.
+  void collectVeeFrom(int lightId, const Vec3& apex, const std::vector<int>& segments, int object,
+                      const std::vector<bool>& mayBeOutline, std::set<EeeKey>& eee);
 
   bool sharesVertex(int e1, int e2) const;
 

@@ -180,8 +180,9 @@ void DiscontinuityMesher::Impl::collectEeeeTriples(const EeeKey& key, const std:
   const TopologyEdge &edge1 = topology.edges()[key[2]], &edge2 = topology.edges()[key[3]];
   const auto position = [&](int v) { return topology.vertices()[v].position; };
   const Vec3 a1 = position(edge1.v0), b1 = position(edge1.v1), a2 = position(edge2.v0), b2 = position(edge2.v1);
-  const int n = static_cast<int>(light.vertices.size());
-  const Vec3 l0 = light.vertices[key[1]], l1 = light.vertices[(key[1] + 1) % n];
+  const auto segment = lightSegment(lightId, key[1]);
+  if (!segment) return;
+  const Vec3 l0 = toVec3(segment->first), l1 = toVec3(segment->second);
   const Vec3 lightNormal = polygonPlane(light.vertices).normal;
   struct Third {
     int edge;

@@ -205,6 +205,7 @@ class IncrementalUpdate {
       m_.meshes[id] = ReceiverMesh(m_.frame.polygons[id]);
       edited_.insert(id);
     }
+    m_.refreshLightCuts();
     for (int id : movedPolygons_) newVoxels_ = sortedUnion(newVoxels_, m_.grid.voxelsOfPolygon(id));
     movedVoxels_ = sortedUnion(oldVoxels_, newVoxels_);
     for (int o : movedObjects_) {
@@ -335,8 +336,7 @@ class IncrementalUpdate {
         ++report_.staticSurfacesResswept;
         ++report_.staticEeeRecast;
         const auto eeeStart = std::chrono::steady_clock::now();
-        const EeeKey key = Impl::eeeKey(surface.lightId, surface.generators.lightEdge, surface.generators.edges[0],
-                                        surface.generators.edges[1]);
+        const EeeKey key = Impl::eeeKeyOf(surface);
         EeeRunSelection castRun;
         if (runs) castRun = [&](int run) { return run < static_cast<int>(runs->size()) && (*runs)[run]; };
         auto cast = m_.castEeeFamily(key, castRun);
@@ -385,8 +385,7 @@ class IncrementalUpdate {
   }
 
   std::vector<EeeRun> eeeRuns(const DiscontinuitySurface& surface) const {
-    const EeeKey key = Impl::eeeKey(surface.lightId, surface.generators.lightEdge, surface.generators.edges[0],
-                                    surface.generators.edges[1]);
+    const EeeKey key = Impl::eeeKeyOf(surface);
     // Not a structured binding: lambdas may not capture one before C++20 (clang).
     const auto familyAndIntervals = m_.eeeIntervals(key);
     const EeeFamily& family = familyAndIntervals.first;
@@ -450,9 +449,9 @@ class IncrementalUpdate {
     // Every run's lines lie in the hull of the light edge and both edges,
     // and beyond them in the hull of the edges and all pieces: far from
     // every moved box, no run needs to be made at all.
-    const int lightCount = static_cast<int>(m_.lights[surface.lightId].vertices.size());
-    std::vector<Vec3> generators{m_.lights[surface.lightId].vertices[surface.generators.lightEdge],
-                                 m_.lights[surface.lightId].vertices[(surface.generators.lightEdge + 1) % lightCount]};
+    const auto segment = m_.lightSegment(surface.lightId, Impl::eeeKeyOf(surface)[1]);
+    if (!segment) return std::nullopt;
+    std::vector<Vec3> generators{toVec3(segment->first), toVec3(segment->second)};
     std::vector<Vec3> edgeEnds;
     for (int e : surface.generators.edges)
       for (int v : {m_.topology.edges()[e].v0, m_.topology.edges()[e].v1})
@@ -630,6 +629,7 @@ class IncrementalUpdate {
       m_.castNonEmitterSurfaces(l, eee);
       m_.castCrossingPointSurfaces(l);
       checkForEEE(l, eee);
+      m_.collectCutEeeCandidates(l, eee);
       m_.castEeeSurfaces(l, eee);
       m_.castEeeTripleSurfaces(l);
       m_.addLightPlaneTraces(l);

@@ -55,9 +55,15 @@ std::vector<LightCut> DiscontinuityMesher::Impl::lightCuts(int lightId) const {
   std::vector<ExactPoint2> lightChart;
   for (const ExactPoint3& v : light.exactVertices) lightChart.push_back(light.chart.toChart(v));
   const std::size_t n = light.exactVertices.size();
+  // A polygon that reaches into the light meets the light's box (a filter).
+  Box3 lightBox;
+  for (const Vec3& v : light.vertices) lightBox.add(v);
+  const double margin = 1e-9 * scene.size;
+  lightBox.lo = lightBox.lo - Vec3{margin, margin, margin};
+  lightBox.hi = lightBox.hi + Vec3{margin, margin, margin};
   std::vector<LightCut> cuts;
   for (const ScenePolygon& polygon : frame.polygons) {
-    if (light.polygonInPlane[polygon.id]) continue;
+    if (light.polygonInPlane[polygon.id] || !polygon.bounds.overlaps(lightBox)) continue;
     const std::size_t first = cuts.size();
     for (const ExactTriangle& triangle : triangles[polygon.id]) {
       const auto crossing = cutTriangle(triangle, g);
@@ -65,7 +71,7 @@ std::vector<LightCut> DiscontinuityMesher::Impl::lightCuts(int lightId) const {
       const auto& [p, q] = *crossing;
       const auto inside = insideConvex(light.chart.toChart(p), light.chart.toChart(q), lightChart);
       if (!inside) continue;
-      LightCut cut{polygon.id, lerp(p, q, inside->first), lerp(p, q, inside->second)};
+      LightCut cut{polygon.id, 0, lerp(p, q, inside->first), lerp(p, q, inside->second)};
       // Along a light edge the cut is that edge (or part of it): nothing new.
       bool onEdge = false;
       for (std::size_t k = 0; k < n && !onEdge; ++k)
@@ -73,6 +79,7 @@ std::vector<LightCut> DiscontinuityMesher::Impl::lightCuts(int lightId) const {
                  CGAL::collinear(light.exactVertices[k], light.exactVertices[(k + 1) % n], cut.b);
       if (onEdge) continue;
       // Triangles of one plane polygon cut it in one straight run: joined.
+      cut.run = static_cast<int>(cuts.size() - first);
       bool joined = false;
       for (std::size_t c = first; c < cuts.size() && !joined; ++c) {
         LightCut& run = cuts[c];
@@ -82,7 +89,7 @@ std::vector<LightCut> DiscontinuityMesher::Impl::lightCuts(int lightId) const {
         else if (run.a == cut.a) run.a = cut.b, joined = true;
         else if (run.b == cut.b) run.b = cut.a, joined = true;
       }
-      if (!joined) cuts.push_back(cut);
+      if (!joined && cut.run < kMaxCutRuns) cuts.push_back(cut);  // more runs: a polygon of 18+ corners, left out
     }
     for (std::size_t c = first; c < cuts.size(); ++c)
       for (const ExactPoint3& v : light.exactVertices) {
@@ -93,9 +100,41 @@ std::vector<LightCut> DiscontinuityMesher::Impl::lightCuts(int lightId) const {
   return cuts;
 }
 
+void DiscontinuityMesher::Impl::refreshLightCuts() {
+  for (int l = 0; l < static_cast<int>(lights.size()); ++l) lights[l].cuts = lightCuts(l);
+}
+
+std::optional<std::pair<ExactPoint3, ExactPoint3>> DiscontinuityMesher::Impl::lightSegment(int lightId,
+                                                                                           int segment) const {
+  const LightFrame& light = lights[lightId];
+  const int n = static_cast<int>(light.exactVertices.size());
+  if (!isCutSegment(segment)) return std::make_pair(light.exactVertices[segment], light.exactVertices[(segment + 1) % n]);
+  for (const LightCut& cut : light.cuts)
+    if (cut.polygonId == cutPolygonOf(segment) && cut.run == cutRunOf(segment)) return std::make_pair(cut.a, cut.b);
+  return std::nullopt;
+}
+
+EeeKey DiscontinuityMesher::Impl::eeeKeyOf(const DiscontinuitySurface& surface) {
+  const SurfaceGenerators& g = surface.generators;
+  const int segment = g.cutPolygon >= 0 ? cutSegment(g.cutPolygon, g.lightEdge) : g.lightEdge;
+  return eeeKey(surface.lightId, segment, g.edges[0], g.edges[1]);
+}
+
+SurfaceGenerators DiscontinuityMesher::Impl::eeeGenerators(const EeeKey& key) {
+  SurfaceGenerators g;
+  if (isCutSegment(key[1])) {
+    g.cutPolygon = cutPolygonOf(key[1]);
+    g.lightEdge = cutRunOf(key[1]);
+  } else {
+    g.lightEdge = key[1];
+  }
+  g.edges = {key[2], key[3]};
+  return g;
+}
+
 void DiscontinuityMesher::Impl::castLightCutSurfaces(int lightId) {
   if (!castsFor(lightId)) return;
-  for (const LightCut& cut : lightCuts(lightId)) {
+  for (const LightCut& cut : lights[lightId].cuts) {
     if (!analysis.casts(lightId, cut.polygonId)) {
       ++stats.skips.featuresOfSilentPolygons;
       continue;
@@ -103,6 +142,7 @@ void DiscontinuityMesher::Impl::castLightCutSurfaces(int lightId) {
     DiscontinuitySurface prototype;
     prototype.lightId = lightId;
     prototype.generators.cutPolygon = cut.polygonId;
+    prototype.generators.lightEdge = cut.run;
     prototype.type = EventType::EvLightVertex;
     for (int end = 0; end < 2; ++end) {
       if (end == 0 ? cut.aIsLightVertex : cut.bIsLightVertex) continue;
@@ -112,6 +152,36 @@ void DiscontinuityMesher::Impl::castLightCutSurfaces(int lightId) {
     prototype.type = EventType::EvLightEdge;
     prototype.generators.lightVertex = -1;
     castSegmentEvents(prototype, cut.a, cut.b);
+  }
+}
+
+void DiscontinuityMesher::Impl::collectCutEeeCandidates(int lightId, std::set<EeeKey>& eee) {
+  const LightFrame& light = lights[lightId];
+  if (!castsFor(lightId) || options.boundariesOnly || light.cuts.empty()) return;
+  // EEV lines (W, E) crossing a cut bound the families of the cut with an
+  // edge at W and E, as castNonEmitter finds them for the light's edges.
+  for (const LightCut& cut : light.cuts) {
+    const int segment = cutSegment(cut.polygonId, cut.run);
+    const bool cutMoved = scope.wants(frame.polygons[cut.polygonId].objectIndex);
+    for (const EevPair& pair : eevPairs[lightId]) {
+      if (!cutMoved && !scope.wantsAny({objectOfVertex(pair.vertex), objectOfEdge(pair.edge)})) continue;
+      const ExactPoint3 pw = toExact(topology.vertices()[pair.vertex].position);
+      const ExactAffine plane = affineOf(ExactPlane3(pw, pair.a, pair.b));
+      const ExactFT s0 = plane(cut.a), s1 = plane(cut.b);
+      if (CGAL::sign(s0) * CGAL::sign(s1) != CGAL::NEGATIVE) continue;
+      const ExactPoint3 x = lerp(cut.a, cut.b, s0 / (s0 - s1));
+      const ExactVector3 normal = CGAL::cross_product(pair.a - pw, pair.b - pw);
+      auto sideOf = [&](const ExactPoint3& from) { return CGAL::sign(CGAL::cross_product(from - pw, x - pw) * normal); };
+      if (sideOf(pair.a) * sideOf(pair.b) == CGAL::POSITIVE) continue;  // outside the wedge of lines through W and E
+      for (int e1 : topology.vertices()[pair.vertex].edges) eee.insert(eeeKey(lightId, segment, e1, pair.edge));
+    }
+  }
+  // VEE lines: images of two edges crossing, seen from an end of a cut.
+  const std::vector<bool> mayBeOutline = mayBeOutlineEdges(lightId);
+  for (const LightCut& cut : light.cuts) {
+    const int object = frame.polygons[cut.polygonId].objectIndex;
+    const int segment = cutSegment(cut.polygonId, cut.run);
+    for (const ExactPoint3& end : {cut.a, cut.b}) collectVeeFrom(lightId, toVec3(end), {segment}, object, mayBeOutline, eee);
   }
 }
 
