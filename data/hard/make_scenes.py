@@ -214,12 +214,12 @@ SCENES["wall-cutting-light-moves"] = scene(
     "wall-cutting-light-moves",
     "A dynamic wall that reaches into the light: in the plane x = 0.3 facing -x, its side edge "
     "y = -0.25 piercing the light's interior, so it cuts the light from (0.3, -0.25) to the light "
-    "edge y = 0.5. Over five frames it moves to x = 0.42, to x = -0.25, out of the light (x = 0.65) "
+    "edge y = 0.5. Over five frames it moves to x = 0.42, to x = 0 (the middle), out of the light (x = 0.65) "
     "and down until its top is below the light, with a box in front of it.",
     [("floor", [FLOOR]),
      ("wall", {"polygons": [[[0.3, 1.0, 0.0], [0.3, -0.25, 0.0], [0.3, -0.25, 1.3], [0.3, 1.0, 1.3]]],
                "dynamic": True,
-               "poses": [translation(0, 0, 0), translation(0.12, 0, 0), translation(-0.55, 0, 0),
+               "poses": [translation(0, 0, 0), translation(0.12, 0, 0), translation(-0.3, 0, 0),
                          translation(0.35, 0, 0), translation(0.0, 0.0, -0.4)]}),
      ("box", box((-0.5, -0.2, 0.4), (-0.2, 0.2, 0.6)))])
 
