@@ -22,8 +22,12 @@ option(PENUMBRA_SANITIZE "Build everything with AddressSanitizer and UndefinedBe
 option(PENUMBRA_BUILD_FUZZ "Build fuzz/: the soak runner, and the libFuzzer targets with clang" OFF)
 
 if(PENUMBRA_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # Without the vptr check: CGAL's DCEL iterators downcast base records to
+  # their derived type (reported, and suppressed in tools/ubsan.supp), and
+  # each check costs the runtime a pipe and a write to probe memory, which
+  # made the sanitized suite spend two thirds of its time in the kernel.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 if(PENUMBRA_BUILD_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   # Coverage feedback for libFuzzer in every library the fuzz targets link.
