@@ -480,11 +480,29 @@ void DiscontinuityMesher::Impl::castNonEmitterSurfaces(int lightId, std::set<Eee
     for (const Vec3& p : points) box.add(p);
     return box;
   };
+  // The lines from the light through p, beyond p: a cone of the directions
+  // from the light's vertices. Their far points alone bound it only when the
+  // directions are close (a point near the light's plane sees them spread
+  // to nearly half the sphere, and the hull of the far points stops short):
+  // pushed out by 1/sqrt(c), c the least cosine between two of them, which
+  // bounds every convex combination's shortening; a cube of the reach when
+  // they spread wider.
+  const ExactAffine& lightPlane = light.chart.plane();
   auto frustumBox = [&](std::initializer_list<Vec3> points) {
     Box3 box;
     for (const Vec3& p : points) {
       box.add(p);
-      for (const Vec3& v : light.vertices) box.add(farAlong(v, p, reach));
+      std::vector<Vec3> directions;
+      for (const Vec3& v : light.vertices) directions.push_back(normalized(p - v));
+      double c = 1.0;
+      for (std::size_t i = 0; i < directions.size(); ++i)
+        for (std::size_t j = i + 1; j < directions.size(); ++j) c = std::min(c, dot(directions[i], directions[j]));
+      if (c <= 0.25 || CGAL::sign(lightPlane(toExact(p))) != CGAL::POSITIVE) {
+        box.add(p - Vec3{reach, reach, reach});
+        box.add(p + Vec3{reach, reach, reach});
+        continue;
+      }
+      for (const Vec3& d : directions) box.add(p + d * (reach / std::sqrt(c)));
     }
     return box;
   };

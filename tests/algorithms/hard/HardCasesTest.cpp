@@ -214,6 +214,14 @@ const HardCaseSpec kPassing[] = {
     // A dynamic wall whose side edge pierces the light: its cut ends inside
     // the light there; the cut moves, shrinks and goes (incremental == full).
     {"wall-cutting-light-moves", hasLightCutSurfaces},
+    // Found by the geometry fuzzer: a dynamic box rising through the light's
+    // plane. An update finds the non-emitter pairs of moved edges in the box
+    // of the lines from the light through them; the far points of the light
+    // vertices' lines alone stop short near the light's plane (the cone of
+    // directions spreads to half the sphere): 6 EV and 4 EEE surfaces were
+    // missing, incremental != full. The box is now pushed out by the cone's
+    // spread, a cube of the reach where it is wide or the point is behind.
+    {"box-rising-through-light-plane"},
 };
 
 INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase, ::testing::ValuesIn(kPassing), caseName);
