@@ -46,13 +46,19 @@ std::vector<std::vector<Vec3>> fanRegion(const Vec3& apex, const Vec3& a, const 
 /// side, the polygon hides the lines to the light's part beyond its plane
 /// that pass through it, so the cut bounds the visible light as a light edge
 /// would, and its ends as light vertices (the contract's horizon rule, for
-/// an occluder). A segment on the light (exact), one per straight run.
+/// an occluder). A segment on the light (exact), one per straight run. A
+/// polygon in front that touches the light's plane along an edge or at a
+/// corner inside the light bounds the visible light the same way from every
+/// point in front.
 struct LightCut {
   int polygonId = -1;
   int run = 0;  ///< which straight run of that polygon's cut (one for a plane polygon)
   ExactPoint3 a, b;
   /// An end on a light vertex: that vertex's own events already hold its lines.
   bool aIsLightVertex = false, bIsLightVertex = false;
+  /// A corner touching the light's plane from in front (a = b): it acts as a
+  /// light vertex only.
+  bool isPoint() const { return a == b; }
 };
 
 /// The light as the casting code sees it: its plane (positive side emits),

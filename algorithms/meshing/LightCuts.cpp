@@ -47,6 +47,25 @@ std::optional<std::pair<ExactFT, ExactFT>> insideConvex(const ExactPoint2& a, co
   return std::make_pair(t0, t1);
 }
 
+/// An edge of the polygon's outline lying in the light's plane (`g`) with
+/// the triangle in front of it: seen from any point in front, the polygon's
+/// image on the light's plane has that edge as one of its own (a box whose
+/// top face lies in the light's plane hides the light's part under that face
+/// behind its sides' top edges, the geometry fuzzer's
+/// box-top-up-to-light-plane).
+std::optional<std::pair<ExactPoint3, ExactPoint3>> touchingEdge(const ExactTriangle& triangle, const ExactAffine& g) {
+  const std::array<const ExactPoint3*, 3> corner{&triangle.a, &triangle.b, &triangle.c};
+  for (int i = 0; i < 3; ++i) {
+    if (triangle.across[i]) continue;  // a diagonal in the plane: the polygon crosses it (cutTriangle)
+    const ExactPoint3& p = *corner[i];
+    const ExactPoint3& q = *corner[(i + 1) % 3];
+    if (CGAL::sign(g(p)) == CGAL::ZERO && CGAL::sign(g(q)) == CGAL::ZERO &&
+        CGAL::sign(g(*corner[(i + 2) % 3])) == CGAL::POSITIVE)
+      return std::make_pair(p, q);
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::vector<LightCut> DiscontinuityMesher::Impl::lightCuts(int lightId) const {
@@ -66,7 +85,8 @@ std::vector<LightCut> DiscontinuityMesher::Impl::lightCuts(int lightId) const {
     if (light.polygonInPlane[polygon.id] || !polygon.bounds.overlaps(lightBox)) continue;
     const std::size_t first = cuts.size();
     for (const ExactTriangle& triangle : triangles[polygon.id]) {
-      const auto crossing = cutTriangle(triangle, g);
+      auto crossing = cutTriangle(triangle, g);
+      if (!crossing) crossing = touchingEdge(triangle, g);
       if (!crossing) continue;
       const auto& [p, q] = *crossing;
       const auto inside = insideConvex(light.chart.toChart(p), light.chart.toChart(q), lightChart);
@@ -90,6 +110,24 @@ std::vector<LightCut> DiscontinuityMesher::Impl::lightCuts(int lightId) const {
         else if (run.b == cut.b) run.b = cut.a, joined = true;
       }
       if (!joined && cut.run < kMaxCutRuns) cuts.push_back(cut);  // more runs: a polygon of 18+ corners, left out
+    }
+    // A corner in the light's plane whose two outline neighbours lie in
+    // front (a pyramid's apex touching the light): a corner of the
+    // polygon's image seen from every point in front, so a light vertex of
+    // what such a point sees (a point cut; once per object and point).
+    const int m = static_cast<int>(polygon.vertices.size());
+    for (int i = 0; i < m; ++i) {
+      const ExactPoint3 v = toExact(polygon.vertices[i]);
+      if (CGAL::sign(g(v)) != CGAL::ZERO ||
+          CGAL::sign(g(toExact(polygon.vertices[(i + m - 1) % m]))) != CGAL::POSITIVE ||
+          CGAL::sign(g(toExact(polygon.vertices[(i + 1) % m]))) != CGAL::POSITIVE)
+        continue;
+      if (!insideConvex(light.chart.toChart(v), light.chart.toChart(v), lightChart)) continue;
+      const bool known = std::any_of(cuts.begin(), cuts.end(), [&](const LightCut& c) {
+        return c.isPoint() && c.a == v && frame.polygons[c.polygonId].objectIndex == polygon.objectIndex;
+      });
+      const int run = static_cast<int>(cuts.size() - first);
+      if (!known && run < kMaxCutRuns) cuts.push_back(LightCut{polygon.id, run, v, v});
     }
     for (std::size_t c = first; c < cuts.size(); ++c)
       for (const ExactPoint3& v : light.exactVertices) {
@@ -144,11 +182,12 @@ void DiscontinuityMesher::Impl::castLightCutSurfaces(int lightId) {
     prototype.generators.cutPolygon = cut.polygonId;
     prototype.generators.lightEdge = cut.run;
     prototype.type = EventType::EvLightVertex;
-    for (int end = 0; end < 2; ++end) {
+    for (int end = 0; end < (cut.isPoint() ? 1 : 2); ++end) {
       if (end == 0 ? cut.aIsLightVertex : cut.bIsLightVertex) continue;
       prototype.generators.lightVertex = end;
       castApexEvents(prototype, end == 0 ? cut.a : cut.b);
     }
+    if (cut.isPoint()) continue;
     prototype.type = EventType::EvLightEdge;
     prototype.generators.lightVertex = -1;
     castSegmentEvents(prototype, cut.a, cut.b);
@@ -179,6 +218,7 @@ void DiscontinuityMesher::Impl::collectCutEeeCandidates(int lightId, std::set<Ee
   // VEE lines: images of two edges crossing, seen from an end of a cut.
   const std::vector<bool> mayBeOutline = mayBeOutlineEdges(lightId);
   for (const LightCut& cut : light.cuts) {
+    if (cut.isPoint()) continue;  // lines through a point and two edges are isolated (VEE): no family
     const int object = frame.polygons[cut.polygonId].objectIndex;
     const int segment = cutSegment(cut.polygonId, cut.run);
     for (const ExactPoint3& end : {cut.a, cut.b}) collectVeeFrom(lightId, toVec3(end), {segment}, object, mayBeOutline, eee);

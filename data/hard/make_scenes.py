@@ -223,6 +223,27 @@ SCENES["wall-cutting-light-moves"] = scene(
                          translation(0.35, 0, 0), translation(0.0, 0.0, -0.4)]}),
      ("box", box((-0.5, -0.2, 0.4), (-0.2, 0.2, 0.6)))])
 
+def pyramid(apex, half, height):
+    ax, ay, az = apex
+    base = rect(ax - half, ay - half, ax + half, ay + half, az - height, False)
+    ring = [[ax - half, ay - half], [ax + half, ay - half], [ax + half, ay + half], [ax - half, ay + half]]
+    sides = [[[*ring[i], az - height], [*ring[(i + 1) % 4], az - height], list(apex)] for i in range(4)]
+    return [base] + sides
+
+
+SCENES["apex-touching-light-moves"] = scene(
+    "apex-touching-light-moves",
+    "A dynamic pyramid whose apex touches the light's plane inside the light at (0.3, 0.1, 1): "
+    "seen from the floor its image has a corner there, a light vertex of what the floor sees, "
+    "with two boxes on the floor catching its events. Over four frames the apex slides along the "
+    "light to x = 0.1, drops 5 cm below it, and comes back up to touch it at (-0.1, 0.3).",
+    [("floor", [FLOOR]),
+     ("pyramid", {"polygons": pyramid((0.3, 0.1, 1.0), 0.3, 0.5), "dynamic": True,
+                  "poses": [translation(0, 0, 0), translation(-0.2, 0, 0), translation(-0.2, 0, -0.05),
+                            translation(-0.4, 0.2, 0)]}),
+     ("box-a", box((-0.55, 0.15, 0.0), (-0.49, 0.21, 0.19))),
+     ("box-b", box((0.75, -0.75, 0.0), (0.8125, -0.6875, 0.0625)))])
+
 SCENES["light-below-horizon"] = scene(
     "light-below-horizon",
     "A receiver tilted 45 degrees whose plane z = 1 + y cuts the light along y = 0 (part of the "

@@ -37,7 +37,8 @@ int surfacesOfType(const ShadowSolution& solution, EventType type) {
   return solution.mesher().stats().surfacesByType[static_cast<std::size_t>(type)];
 }
 
-/// What makes a scene the case it claims to be, checked on its frame 0.
+/// What makes a scene the case it claims to be, checked on its
+/// `featureFrame`.
 using FeatureCheck = void (*)(const Scene&, const ShadowSolution&);
 
 void hasContactEdges(const Scene&, const ShadowSolution& solution) {
@@ -97,6 +98,8 @@ struct HardCaseSpec {
   /// Objects touch to within rounding but not exactly: corner values where
   /// the reference jumps within rounding of the point are left out.
   bool touchesWithinRounding = false;
+  /// The frame where the case is the case (`feature` is checked there).
+  int featureFrame = 0;
 };
 
 std::ostream& operator<<(std::ostream& os, const HardCaseSpec& c) { return os << c.scene; }
@@ -106,8 +109,8 @@ std::ostream& operator<<(std::ostream& os, const HardCaseSpec& c) { return os <<
 /// recompute, and every value equal to the reference.
 void expectStableThroughEveryFrame(const HardCaseSpec& spec) {
   const Scene scene = loadHardScene(spec.scene);
+  ASSERT_LT(spec.featureFrame, scene.frameCount());
   ShadowSolution solution(scene, scene.frame(0));
-  if (spec.feature) spec.feature(scene, solution);
   for (int k = 0; k < scene.frameCount(); ++k) {
     const std::string what = std::string(spec.scene) + " frame " + std::to_string(k);
     if (k > 0) {
@@ -116,6 +119,7 @@ void expectStableThroughEveryFrame(const HardCaseSpec& spec) {
       EXPECT_EQ(report.piecesOutsideVolume, 0) << what;
       test::expectSameAsFullRecompute(scene, solution, what);
     }
+    if (spec.feature && k == spec.featureFrame) spec.feature(scene, solution);
     test::expectValidMeshes(solution, what);
     for (const LitTriangle& t : solution.litTriangles())
       for (double e : t.irradiance) EXPECT_TRUE(std::isfinite(e)) << what << ": polygon " << t.polygonId;
@@ -222,6 +226,19 @@ const HardCaseSpec kPassing[] = {
     // missing, incremental != full. The box is now pushed out by the cone's
     // spread, a cube of the reach where it is wide or the point is behind.
     {"box-rising-through-light-plane"},
+    // Found by the geometry fuzzer: a dynamic box turned 60° under the light
+    // edge x = 0.5 rises until its top face lies in the light's plane,
+    // covering a corner of the light. Seen from the floor the box hides that
+    // part behind its sides' top edges: they bound the visible light as
+    // light edges do, the top face's corner inside the light as a light
+    // vertex (touching cuts, LightCut). Without them: 124 corners off, worst
+    // 4.3e-3 of the maximum.
+    {"box-top-up-to-light-plane", hasLightCutSurfaces, false, 1},
+    // The same for a corner: a pyramid's apex touching the light inside it
+    // is a light vertex of what the floor sees (point cuts), moved along the
+    // light, away from it and back. Without them 138, 171 and 155 corners
+    // off in frames 0, 1 and 3 (worst 1.1e-2).
+    {"apex-touching-light-moves", hasLightCutSurfaces},
 };
 
 INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase, ::testing::ValuesIn(kPassing), caseName);
