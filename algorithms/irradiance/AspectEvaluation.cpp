@@ -37,6 +37,17 @@ double sineOf(const Vec3& a, const Vec3& b) {
   return na > 0 && nb > 0 ? norm(cross(a, b)) / (na * nb) : 0.0;
 }
 
+/// Lambert's term of an edge that x sees across more than 90° weighs the
+/// normal of the plane through x and the edge by nearly π; x close to the
+/// edge (a point a hair in front of the light's plane) leaves that plane to
+/// the rounding of the edge's ends: noted as the sine the edge subtends.
+void noteLambertEdges(const std::vector<Vec3>& loop, const Vec3& x, Conditioning& c) {
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const Vec3 r0 = loop[i] - x, r1 = loop[(i + 1) % loop.size()] - x;
+    if (dot(r0, r1) < 0) c.note(sineOf(r0, r1));
+  }
+}
+
 /// The plane through x and the line f0 f1, noting how far from the line x is.
 Plane planeThrough(const Vec3& x, const Vec3& f0, const Vec3& f1, Conditioning& c) {
   c.note(sineOf(f0 - x, f1 - x));
@@ -156,6 +167,7 @@ std::optional<double> evaluateAspectChecked(const VisibleRegion& aspect, const L
   if (!(signedPlaneDistance(x, lightPlane) > 0)) return 0.0;  // behind the emitter
   Conditioning conditioning;
   const auto loops = rebuild(aspect, light, x, normal, conditioning);
+  for (const auto& loop : loops) noteLambertEdges(loop, x, conditioning);
   // A vertex hinging on nearly parallel planes (nearly parallel occluder
   // edges seen from x, x nearly on an edge's line) is built from doubles
   // far less accurately than the value must be: off by ε / sine, which

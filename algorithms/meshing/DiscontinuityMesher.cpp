@@ -163,6 +163,11 @@ void DiscontinuityMesher::Impl::placePolygon(const ScenePolygon& polygon) {
 std::vector<int> DiscontinuityMesher::Impl::voxelsOfRegion(const std::vector<std::vector<Vec3>>& region) const {
   std::vector<int> voxels;
   for (const auto& piece : region) {
+    if (piece.empty()) {  // everywhere (fanRegion)
+      voxels.resize(grid.voxelCount());
+      for (int i = 0; i < grid.voxelCount(); ++i) voxels[i] = i;
+      return voxels;
+    }
     const auto v = grid.voxelsOfConvexPolygon(piece);
     voxels.insert(voxels.end(), v.begin(), v.end());
   }
@@ -194,11 +199,11 @@ std::vector<std::vector<Vec3>> fanRegion(const Vec3& apex, const Vec3& a, const 
   const Vec3 foot = a + ab * tf;
   const double h = norm(foot - apex);
   const Vec3 u = ab / std::sqrt(ab2);
-  if (!(h > 1e-12 * std::sqrt(ab2))) {  // the apex on the segment's line: the rays run along it
-    const Vec3 da = a - apex, db = b - apex;
-    const auto unit = [](const Vec3& d) { const double n = norm(d); return n > 0 ? d / n : Vec3{}; };
-    return {{apex, apex + unit(da) * (sign * length), apex + unit(db) * (sign * length)}};
-  }
+  // The apex on the segment's line to within rounding: the fan may span
+  // half a plane whose tilt about the line the doubles do not know (an
+  // occluder corner 1.4e-14 below a light chord: its rays reach the floor
+  // straight down): everywhere.
+  if (!(h > 1e-12 * std::sqrt(ab2))) return {{}};
   const Vec3 toFoot = (foot - apex) / h;
   const double sa = (0.0 - tf) * std::sqrt(ab2), sb = (1.0 - tf) * std::sqrt(ab2);
   const double theta0 = std::atan2(sa, h), theta1 = std::atan2(sb, h);

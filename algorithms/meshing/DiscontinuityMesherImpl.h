@@ -38,7 +38,9 @@ inline Vec3 farAlong(const Vec3& origin, const Vec3& through, double reach) {
 /// Convex pieces of at most 45° each, their far corners pushed out so that
 /// each holds its circular sector. The triangle of the apex and the two end
 /// rays alone misses the middle of a wide fan: a segment passing close to the
-/// apex spans nearly 180° (an occluder vertex just below a light edge).
+/// apex spans nearly 180° (an occluder vertex just below a light edge). An
+/// empty piece stands for everywhere: an apex within rounding of the
+/// segment's line.
 std::vector<std::vector<Vec3>> fanRegion(const Vec3& apex, const Vec3& a, const Vec3& b, double reach, bool away);
 
 /// Where a polygon crosses a light (its plane cuts the light between its

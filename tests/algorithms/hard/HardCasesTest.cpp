@@ -239,6 +239,16 @@ const HardCaseSpec kPassing[] = {
     // light, away from it and back. Without them 138, 171 and 155 corners
     // off in frames 0, 1 and 3 (worst 1.1e-2).
     {"apex-touching-light-moves", hasLightCutSurfaces},
+    // Found by the geometry fuzzer: box-up-to-light-plane with the box's top
+    // 1.4e-14 m under the light. The face-plane pencil through a side face's
+    // top corner over the light's chord spans a half plane reaching the
+    // floor straight down, but its apex lies within rounding of the chord's
+    // line, where fanRegion gave only the line (9 floor corners off, worst
+    // 9.5e-4): now everywhere. At those corners (on the side faces) the
+    // light's edge passes 1.4e-14 m from the point, and Lambert's term of it
+    // took its plane from rounded vertices (2.4e-6 off): refused by the
+    // checked evaluation, the exact clipping gives them.
+    {"box-top-just-under-light-plane"},
 };
 
 INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase, ::testing::ValuesIn(kPassing), caseName);

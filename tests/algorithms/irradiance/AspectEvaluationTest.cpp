@@ -70,5 +70,30 @@ TEST(AspectEvaluation, FaceAspectGivesExactValuesAtOtherPointsAndVerticesOfTheFa
   EXPECT_GT(checked, 50);
 }
 
+// A receiver corner 1.4e-14 under the light's plane (the geometry fuzzer's
+// box-top-just-under-light-plane): the light's edge through the horizon
+// vertices passes that close to the point, and Lambert's term of that edge
+// (nearly π) takes its plane's normal from rebuilt vertices that are off by
+// rounding, 2.4e-6 of the value off. The checked evaluation refuses it (the
+// exact clipping gives the value); a millimetre lower it is exact.
+TEST(AspectEvaluation, CheckedEvaluationRefusesPointsAHairInFrontOfTheLightPlane) {
+  test::SceneBuilder b;
+  b.light(test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 1.0, false), 100.0);
+  b.object({{{0.30000000000008403, -1.0, 0.0}, {0.30000000000008403, -1.0, 0.99999999999998557},
+             {0.30000000000008403, 1.0, 0.99999999999998557}, {0.30000000000008403, 1.0, 0.0}}});
+  const Scene scene = b.build();
+  const FrameGeometry frame = scene.frame(0);
+  const ReferenceIrradiance reference(scene, frame);
+  const Vec3 normal = frame.polygons[0].normal;
+  ASSERT_LT(normal.x, 0.0);
+  const VisibleRegion aspect = reference.visibleRegion({0.30000000000008403, 0.0, 0.5}, 0, 0);
+  const Vec3 hair{0.30000000000008403, 0.29999999999996291, 0.99999999999998557};
+  EXPECT_FALSE(evaluateAspectChecked(aspect, scene.lights[0], hair, normal).has_value());
+  const Vec3 millimetre{0.30000000000008403, 0.29999999999996291, 0.999};
+  const auto value = evaluateAspectChecked(aspect, scene.lights[0], millimetre, normal);
+  ASSERT_TRUE(value.has_value());
+  EXPECT_NEAR(*value, reference.irradiance(millimetre, 0), 1e-9 * 100.0 * M_PI);
+}
+
 }  // namespace
 }  // namespace penumbra
