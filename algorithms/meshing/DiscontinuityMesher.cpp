@@ -217,6 +217,28 @@ std::vector<std::vector<Vec3>> fanRegion(const Vec3& apex, const Vec3& a, const 
   return region;
 }
 
+Box3 linesBeyondBox(const std::vector<Vec3>& origins, const std::vector<Vec3>& through, double reach, bool wide) {
+  Box3 box;
+  for (const Vec3& p : through) box.add(p);
+  std::vector<Vec3> directions;
+  for (const Vec3& o : origins)
+    for (const Vec3& p : through) directions.push_back(normalized(p - o));
+  double c = 1.0;
+  for (std::size_t i = 0; i < directions.size(); ++i)
+    for (std::size_t j = i + 1; j < directions.size(); ++j) c = std::min(c, dot(directions[i], directions[j]));
+  Box3 spread;
+  spread.add(Vec3{});
+  if (wide || !(c > 0.25)) {
+    spread.add(Vec3{-reach, -reach, -reach});
+    spread.add(Vec3{reach, reach, reach});
+  } else {
+    for (const Vec3& d : directions) spread.add(d * (reach / std::sqrt(c)));
+  }
+  box.lo = box.lo + spread.lo;
+  box.hi = box.hi + spread.hi;
+  return box;
+}
+
 void DiscontinuityMesher::Impl::cast(DiscontinuitySurface surface, const Pencil& given,
                                      const std::vector<std::vector<Vec3>>& region, int ownPolygon) {
   Pencil pencil = given;
@@ -485,31 +507,9 @@ void DiscontinuityMesher::Impl::castNonEmitterSurfaces(int lightId, std::set<Eee
     for (const Vec3& p : points) box.add(p);
     return box;
   };
-  // The lines from the light through p, beyond p: a cone of the directions
-  // from the light's vertices. Their far points alone bound it only when the
-  // directions are close (a point near the light's plane sees them spread
-  // to nearly half the sphere, and the hull of the far points stops short):
-  // pushed out by 1/sqrt(c), c the least cosine between two of them, which
-  // bounds every convex combination's shortening; a cube of the reach when
-  // they spread wider.
-  const ExactAffine& lightPlane = light.chart.plane();
-  auto frustumBox = [&](std::initializer_list<Vec3> points) {
-    Box3 box;
-    for (const Vec3& p : points) {
-      box.add(p);
-      std::vector<Vec3> directions;
-      for (const Vec3& v : light.vertices) directions.push_back(normalized(p - v));
-      double c = 1.0;
-      for (std::size_t i = 0; i < directions.size(); ++i)
-        for (std::size_t j = i + 1; j < directions.size(); ++j) c = std::min(c, dot(directions[i], directions[j]));
-      if (c <= 0.25 || CGAL::sign(lightPlane(toExact(p))) != CGAL::POSITIVE) {
-        box.add(p - Vec3{reach, reach, reach});
-        box.add(p + Vec3{reach, reach, reach});
-        continue;
-      }
-      for (const Vec3& d : directions) box.add(p + d * (reach / std::sqrt(c)));
-    }
-    return box;
+  // The lines from the light through p (or a segment), beyond it.
+  auto frustumBox = [&](std::vector<Vec3> points) {
+    return linesBeyondBox(light.vertices, points, reach, !allInFront(lightId, points));
   };
   std::set<std::pair<int, int>> pairs;
   for (int w = 0; w < topology.vertexCount(); ++w) {
@@ -591,13 +591,9 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
   ++stats.skips.nonEmitterPairsWithLine;
   {  // the pair's EEV lines bound type 5 families, outline edges or not here
     EevPair pair{w, e, a, b, chord, {}};
-    for (const Vec3& v : light.vertices) {
-      pair.region.add(v);
-      for (const Vec3& p : {vertex.position, toVec3(a), toVec3(b)}) {
-        pair.region.add(p);
-        pair.region.add(farAlong(v, p, reach));
-      }
-    }
+    const std::vector<Vec3> generators{vertex.position, toVec3(a), toVec3(b)};
+    pair.region = linesBeyondBox(light.vertices, generators, reach, !allInFront(lightId, generators));
+    for (const Vec3& v : light.vertices) pair.region.add(v);
     collectEevTriples(lightId, w, e, a, b, plane, chord, pair.region, false);
     eevPairs[lightId].push_back(std::move(pair));
   }
@@ -929,15 +925,11 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
   auto [family, intervals] = eeeIntervals(key);
   if (intervals.empty()) return std::nullopt;
   ++stats.skips.eeeKeysWithLine;
-  // Blockers: the box of the light edge, both edges and the lines' far ends.
-  Box3 region;
+  // Blockers: the box of the light segment, both edges and the lines beyond.
   std::vector<Vec3> lightEnds{toVec3(l0), toVec3(l1)};
   std::vector<Vec3> ends{toVec3(family.a1), toVec3(family.b1), toVec3(family.a2), toVec3(family.b2)};
+  Box3 region = linesBeyondBox(lightEnds, ends, reach, !allInFront(lightId, ends));
   for (const Vec3& p : lightEnds) region.add(p);
-  for (const Vec3& e : ends) {
-    region.add(e);
-    for (const Vec3& p : lightEnds) region.add(farAlong(p, e, reach));
-  }
   EeeCast result;
   result.voxels = voxelsOfBox(region);
   std::vector<const ExactTriangle*> blockers;

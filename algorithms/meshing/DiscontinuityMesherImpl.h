@@ -26,12 +26,6 @@ inline double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// A far point on the ray from `origin` through `through`, beyond the scene.
-inline Vec3 farAlong(const Vec3& origin, const Vec3& through, double reach) {
-  const Vec3 d = through - origin;
-  return origin + d * (1.0 + reach / norm(d));
-}
-
 /// The region a fan of rays sweeps (a filter for the grid: it may hold more,
 /// never less): from `apex` towards every point x of [a, b] (`away`: from x
 /// through the apex and on), each `reach` beyond x (`away`: beyond the apex).
@@ -42,6 +36,19 @@ inline Vec3 farAlong(const Vec3& origin, const Vec3& through, double reach) {
 /// empty piece stands for everywhere: an apex within rounding of the
 /// segment's line.
 std::vector<std::vector<Vec3>> fanRegion(const Vec3& apex, const Vec3& a, const Vec3& b, double reach, bool away);
+
+/// The box of the lines from points of the hull of `origins` through points
+/// of the hull of `through`, from the latter to `reach` beyond them (a
+/// filter for the grid: it may hold more, never less). Such a line's
+/// direction is in the cone of the directions u from an origin to a through
+/// point, and a unit vector of that cone is at most 1/sqrt(c) times a convex
+/// combination of them (c, the least cosine between two): the through
+/// points' box plus the box of 0 and reach/sqrt(c)·u holds every far point.
+/// Where the directions spread wide (c ≤ 1/4), or `wide` (a through point
+/// not in front of the light, whose lines run every way), a cube of the
+/// reach. Far points of the extreme directions alone stop short where the
+/// cone is wide (an edge near the light's plane).
+Box3 linesBeyondBox(const std::vector<Vec3>& origins, const std::vector<Vec3>& through, double reach, bool wide);
 
 /// Where a polygon crosses a light (its plane cuts the light between its
 /// vertices and the polygon reaches into it): seen from a point on either
@@ -167,6 +174,12 @@ struct DiscontinuityMesher::Impl {
   void analyse(const FrameGeometry& of);
   /// The light is asked for (MesherOptions::lights).
   bool castsFor(int lightId) const { return analysis.lightAsked(lightId); }
+  /// Every point strictly in front of the light's plane (exact).
+  bool allInFront(int lightId, const std::vector<Vec3>& points) const {
+    for (const Vec3& p : points)
+      if (CGAL::sign(lights[lightId].chart.plane()(toExact(p))) != CGAL::POSITIVE) return false;
+    return true;
+  }
   /// A feature on these polygons lies on each: a line through it that reaches
   /// an asked-for receiver crosses that receiver's shaft in every one of them.
   bool silentFeature(int lightId, const std::vector<int>& polygons) const;

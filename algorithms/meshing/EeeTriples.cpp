@@ -313,14 +313,10 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
     return planeTangentAtEdge(topology, frame, generators[which], eye);
   });
   if (intervals.empty()) return std::nullopt;
-  Box3 region;
   std::vector<Vec3> ends{toVec3(family.lightFrom), toVec3(family.lightTo), toVec3(family.a1),
                          toVec3(family.b1),        toVec3(family.a2),      toVec3(family.b2)};
+  Box3 region = linesBeyondBox(light.vertices, ends, reach, !allInFront(lightId, ends));
   for (const Vec3& v : light.vertices) region.add(v);
-  for (const Vec3& e : ends) {
-    region.add(e);
-    for (const Vec3& v : light.vertices) region.add(farAlong(v, e, reach));
-  }
   EeeCast result;
   result.voxels = voxelsOfBox(region);
   auto adjacentConvex = [&](int polygonId) {
