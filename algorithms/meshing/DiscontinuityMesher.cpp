@@ -364,7 +364,7 @@ void DiscontinuityMesher::Impl::castApexEvents(const DiscontinuitySurface& proto
   for (int e = 0; e < topology.edgeCount(); ++e) {
     const TopologyEdge& edge = topology.edges()[e];
     if (!scope.wants(edge.object) && !(cutObject >= 0 && scope.wants(cutObject))) continue;
-    if (edge.polygons.empty() || light.polygonInPlane[edge.polygons.front()]) continue;
+    if (edge.polygons.empty() || inLightPlane(lightId, edge.polygons)) continue;
     // A cut's own polygon: its edges and the cut's end span its plane (face-plane events).
     if (cutPolygon >= 0 && std::count(edge.polygons.begin(), edge.polygons.end(), cutPolygon)) continue;
     if (silentFeature(lightId, edge.polygons)) {
@@ -538,7 +538,7 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
   if (edge.v0 == w || edge.v1 == w) return;
   const TopologyVertex& vertex = topology.vertices()[w];
   if (vertex.polygons.empty() || edge.polygons.empty()) return;
-  if (light.polygonInPlane[vertex.polygons.front()] || light.polygonInPlane[edge.polygons.front()]) return;
+  if (inLightPlane(lightId, vertex.polygons) || inLightPlane(lightId, edge.polygons)) return;
   if (silentFeature(lightId, vertex.polygons) || silentFeature(lightId, edge.polygons)) {
     ++stats.skips.featuresOfSilentPolygons;
     return;
@@ -631,7 +631,7 @@ void DiscontinuityMesher::Impl::castCrossingPointSurfaces(int lightId) {
   auto position = [&](int v) { return toExact(topology.vertices()[v].position); };
   for (int e0 = 0; e0 < topology.edgeCount(); ++e0) {
     const TopologyEdge& edge0 = topology.edges()[e0];
-    if (edge0.polygons.empty() || light.polygonInPlane[edge0.polygons.front()]) continue;
+    if (edge0.polygons.empty() || inLightPlane(lightId, edge0.polygons)) continue;
     Box3 box;
     box.add(topology.vertices()[edge0.v0].position);
     box.add(topology.vertices()[edge0.v1].position);
@@ -639,7 +639,7 @@ void DiscontinuityMesher::Impl::castCrossingPointSurfaces(int lightId) {
     for (int e1 : edgesNear(voxelsOfBox(box))) {
       if (e1 <= e0) continue;
       const TopologyEdge& edge1 = topology.edges()[e1];
-      if (edge1.object == edge0.object || edge1.polygons.empty() || light.polygonInPlane[edge1.polygons.front()])
+      if (edge1.object == edge0.object || edge1.polygons.empty() || inLightPlane(lightId, edge1.polygons))
         continue;
       const ExactPoint3 a1 = position(edge1.v0), b1 = position(edge1.v1);
       if (CGAL::orientation(a0, b0, a1, b1) != CGAL::COPLANAR) continue;
@@ -658,7 +658,7 @@ void DiscontinuityMesher::Impl::castCrossingPointSurfaces(int lightId) {
         if (e2 == e0 || e2 == e1) continue;
         const TopologyEdge& edge2 = topology.edges()[e2];
         if (!scope.wantsAny({edge0.object, edge1.object, edge2.object})) continue;
-        if (edge2.polygons.empty() || light.polygonInPlane[edge2.polygons.front()]) continue;
+        if (edge2.polygons.empty() || inLightPlane(lightId, edge2.polygons)) continue;
         if (silentFeature(lightId, edge2.polygons)) continue;
         ExactPoint3 a = position(edge2.v0), b = position(edge2.v1);
         const ExactFT fa = light.chart.plane()(a), fb = light.chart.plane()(b);
@@ -762,7 +762,7 @@ void DiscontinuityMesher::Impl::collectVeeFrom(int lightId, const Vec3& v, const
   std::vector<Image> images;
   for (int e = 0; e < topology.edgeCount(); ++e) {
     const TopologyEdge& edge = topology.edges()[e];
-    if (edge.polygons.empty() || light.polygonInPlane[edge.polygons.front()]) continue;
+    if (edge.polygons.empty() || inLightPlane(lightId, edge.polygons)) continue;
     Vec3 a = topology.vertices()[edge.v0].position, b = topology.vertices()[edge.v1].position;
     double ha = dot(n, a - v), hb = dot(n, b - v);
     if (ha <= minimumHeight && hb <= minimumHeight) continue;

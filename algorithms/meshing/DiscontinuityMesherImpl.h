@@ -57,8 +57,9 @@ Box3 linesBeyondBox(const std::vector<Vec3>& origins, const std::vector<Vec3>& t
 /// would, and its ends as light vertices (the contract's horizon rule, for
 /// an occluder). A segment on the light (exact), one per straight run. A
 /// polygon in front that touches the light's plane along an edge or at a
-/// corner inside the light bounds the visible light the same way from every
-/// point in front.
+/// corner inside the light (to within the contract's 1e-9 of the scene's
+/// size, taken onto the plane) bounds the visible light the same way from
+/// every point in front.
 struct LightCut {
   int polygonId = -1;
   int run = 0;  ///< which straight run of that polygon's cut (one for a plane polygon)
@@ -183,6 +184,14 @@ struct DiscontinuityMesher::Impl {
   /// A feature on these polygons lies on each: a line through it that reaches
   /// an asked-for receiver crosses that receiver's shaft in every one of them.
   bool silentFeature(int lightId, const std::vector<int>& polygons) const;
+  /// Every polygon of a feature lies in the light's plane (the contract: they
+  /// do not occlude it). One face in it and one not (a box's side face under
+  /// a top face in the light's plane): the feature still occludes.
+  bool inLightPlane(int lightId, const std::vector<int>& polygons) const {
+    for (int p : polygons)
+      if (!lights[lightId].polygonInPlane[p]) return false;
+    return true;
+  }
   /// Horizon lines of (light, receiver) are called for (shadowed, asked, not a preview).
   bool wantsHorizon(int lightId, int receiverId) const;
   /// Boundaries only: the plane through the apex and segment a–b leaves the light on one side.

@@ -148,7 +148,7 @@ void DiscontinuityMesher::Impl::collectEevTriples(int lightId, int w, int e, con
     const TopologyEdge& third = topology.edges()[f];
     if (f == e || third.v0 == w || third.v1 == w || sharesVertex(f, e)) continue;
     if (movedOnly && !scope.wants(third.object)) continue;
-    if (third.polygons.empty() || light.polygonInPlane[third.polygons.front()]) continue;
+    if (third.polygons.empty() || inLightPlane(lightId, third.polygons)) continue;
     const ExactPoint3 p = toExact(topology.vertices()[third.v0].position);
     const ExactPoint3 q = toExact(topology.vertices()[third.v1].position);
     const ExactFT vp = valueAt(plane, p), vq = valueAt(plane, q);
@@ -193,7 +193,7 @@ void DiscontinuityMesher::Impl::collectEeeeTriples(const EeeKey& key, const std:
     const TopologyEdge& third = topology.edges()[f];
     if (f == key[2] || f == key[3] || sharesVertex(f, key[2]) || sharesVertex(f, key[3])) continue;
     if (movedOnly && !scope.wants(third.object)) continue;
-    if (third.polygons.empty() || light.polygonInPlane[third.polygons.front()]) continue;
+    if (third.polygons.empty() || inLightPlane(lightId, third.polygons)) continue;
     thirds.push_back({f, position(third.v0), position(third.v1) - position(third.v0)});
   }
   if (thirds.empty()) return;

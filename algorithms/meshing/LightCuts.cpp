@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "meshing/DiscontinuityMesherImpl.h"
+#include "scene/PolygonPlane.h"
 
 namespace penumbra {
 
@@ -47,21 +48,44 @@ std::optional<std::pair<ExactFT, ExactFT>> insideConvex(const ExactPoint2& a, co
   return std::make_pair(t0, t1);
 }
 
-/// An edge of the polygon's outline lying in the light's plane (`g`) with
-/// the triangle in front of it: seen from any point in front, the polygon's
+/// A point on the light's plane, in the contract's sense (within 1e-9 of the
+/// scene's size, the rule for polygons lying in it), and not behind it.
+struct PlaneContact {
+  const ExactAffine& g;
+  PolygonPlane plane;
+  double tolerance;
+  bool on(const Vec3& v) const {
+    return std::fabs(signedPlaneDistance(v, plane)) <= tolerance && CGAL::sign(g(toExact(v))) != CGAL::NEGATIVE;
+  }
+  bool inFront(const Vec3& v) const {
+    return signedPlaneDistance(v, plane) > tolerance && CGAL::sign(g(toExact(v))) == CGAL::POSITIVE;
+  }
+  /// v moved along the normal onto the plane (exact; v itself when on it).
+  ExactPoint3 onto(const Vec3& v) const {
+    const ExactPoint3 p = toExact(v);
+    const ExactFT t = g(p) / (g.a * g.a + g.b * g.b + g.c * g.c);
+    return ExactPoint3(p.x() - t * g.a, p.y() - t * g.b, p.z() - t * g.c);
+  }
+};
+
+/// An edge of the polygon's outline lying on the light's plane with the
+/// triangle in front of it: seen from any point in front, the polygon's
 /// image on the light's plane has that edge as one of its own (a box whose
 /// top face lies in the light's plane hides the light's part under that face
 /// behind its sides' top edges, the geometry fuzzer's
-/// box-top-up-to-light-plane).
-std::optional<std::pair<ExactPoint3, ExactPoint3>> touchingEdge(const ExactTriangle& triangle, const ExactAffine& g) {
-  const std::array<const ExactPoint3*, 3> corner{&triangle.a, &triangle.b, &triangle.c};
+/// box-top-up-to-light-plane). An edge a hair in front (1e-13 m) is taken
+/// onto the plane: its events then lie that hair from the true ones, while
+/// the true ones, whose lines meet the light within that hair of the edge,
+/// are families no sampling of the light edge resolves.
+std::optional<std::pair<ExactPoint3, ExactPoint3>> touchingEdge(const ExactTriangle& triangle,
+                                                                const std::array<Vec3, 3>& corners,
+                                                                const PlaneContact& contact) {
   for (int i = 0; i < 3; ++i) {
-    if (triangle.across[i]) continue;  // a diagonal in the plane: the polygon crosses it (cutTriangle)
-    const ExactPoint3& p = *corner[i];
-    const ExactPoint3& q = *corner[(i + 1) % 3];
-    if (CGAL::sign(g(p)) == CGAL::ZERO && CGAL::sign(g(q)) == CGAL::ZERO &&
-        CGAL::sign(g(*corner[(i + 2) % 3])) == CGAL::POSITIVE)
-      return std::make_pair(p, q);
+    if (triangle.across[i]) continue;  // a diagonal: the polygon crosses the plane there (cutTriangle)
+    const Vec3& p = corners[i];
+    const Vec3& q = corners[(i + 1) % 3];
+    if (contact.on(p) && contact.on(q) && contact.inFront(corners[(i + 2) % 3]))
+      return std::make_pair(contact.onto(p), contact.onto(q));
   }
   return std::nullopt;
 }
@@ -80,13 +104,14 @@ std::vector<LightCut> DiscontinuityMesher::Impl::lightCuts(int lightId) const {
   const double margin = 1e-9 * scene.size;
   lightBox.lo = lightBox.lo - Vec3{margin, margin, margin};
   lightBox.hi = lightBox.hi + Vec3{margin, margin, margin};
+  const PlaneContact contact{g, polygonPlane(scene.lights[lightId].polygon), 1e-9 * scene.size};
   std::vector<LightCut> cuts;
   for (const ScenePolygon& polygon : frame.polygons) {
     if (light.polygonInPlane[polygon.id] || !polygon.bounds.overlaps(lightBox)) continue;
     const std::size_t first = cuts.size();
     for (const ExactTriangle& triangle : triangles[polygon.id]) {
       auto crossing = cutTriangle(triangle, g);
-      if (!crossing) crossing = touchingEdge(triangle, g);
+      if (!crossing) crossing = touchingEdge(triangle, {triangle.da, triangle.db, triangle.dc}, contact);
       if (!crossing) continue;
       const auto& [p, q] = *crossing;
       const auto inside = insideConvex(light.chart.toChart(p), light.chart.toChart(q), lightChart);
@@ -117,11 +142,10 @@ std::vector<LightCut> DiscontinuityMesher::Impl::lightCuts(int lightId) const {
     // what such a point sees (a point cut; once per object and point).
     const int m = static_cast<int>(polygon.vertices.size());
     for (int i = 0; i < m; ++i) {
-      const ExactPoint3 v = toExact(polygon.vertices[i]);
-      if (CGAL::sign(g(v)) != CGAL::ZERO ||
-          CGAL::sign(g(toExact(polygon.vertices[(i + m - 1) % m]))) != CGAL::POSITIVE ||
-          CGAL::sign(g(toExact(polygon.vertices[(i + 1) % m]))) != CGAL::POSITIVE)
+      if (!contact.on(polygon.vertices[i]) || !contact.inFront(polygon.vertices[(i + m - 1) % m]) ||
+          !contact.inFront(polygon.vertices[(i + 1) % m]))
         continue;
+      const ExactPoint3 v = contact.onto(polygon.vertices[i]);
       if (!insideConvex(light.chart.toChart(v), light.chart.toChart(v), lightChart)) continue;
       const bool known = std::any_of(cuts.begin(), cuts.end(), [&](const LightCut& c) {
         return c.isPoint() && c.a == v && frame.polygons[c.polygonId].objectIndex == polygon.objectIndex;
