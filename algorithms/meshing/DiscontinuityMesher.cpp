@@ -951,9 +951,74 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
   return result;
 }
 
+bool DiscontinuityMesher::Impl::castParallelEeeFamily(const EeeKey& key) {
+  const int lightId = key[0], e1 = key[2], e2 = key[3];
+  auto position = [&](int v) { return toExact(topology.vertices()[v].position); };
+  const TopologyEdge &edge1 = topology.edges()[e1], &edge2 = topology.edges()[e2];
+  ExactPoint3 a1 = position(edge1.v0), b1 = position(edge1.v1), a2 = position(edge2.v0), b2 = position(edge2.v1);
+  if (CGAL::cross_product(b1 - a1, b2 - a2) != CGAL::NULL_VECTOR) return false;  // a ruled family (castEeeFamily)
+  // Parallel edges: every line meeting both lies in their plane, so the lines
+  // from the light segment meeting both come from the one point where the
+  // segment crosses that plane: a pencil there, over the part of the farther
+  // edge whose lines from it cross the nearer one. (Edges of one face: the
+  // face-plane events; collinear edges, or the segment in the plane or off
+  // it: no family.)
+  if (!castsFor(lightId) || options.boundariesOnly || CGAL::collinear(a1, b1, a2)) return true;
+  for (int polygonId : edge1.polygons)
+    if (std::count(edge2.polygons.begin(), edge2.polygons.end(), polygonId)) return true;
+  if (silentFeature(lightId, edge1.polygons) || silentFeature(lightId, edge2.polygons)) return true;
+  const auto segment = lightSegment(lightId, key[1]);
+  if (!segment) return true;
+  const ExactAffine plane = affineOf(ExactPlane3(a1, b1, a2));
+  const ExactFT s0 = plane(segment->first), s1 = plane(segment->second);
+  if (CGAL::sign(s0) * CGAL::sign(s1) != CGAL::NEGATIVE) return true;  // an end in it: that point's own events
+  const ExactPoint3 apex = lerp(segment->first, segment->second, s0 / (s0 - s1));
+  // t: where the line from the apex through a point of edge 2 meets edge 1's
+  // line, as a fraction of the way (the same for every point: parallel).
+  const ExactVector3 d = b1 - a1;
+  const ExactVector3 across = CGAL::cross_product(a2 - apex, d);
+  const ExactFT t = -(CGAL::cross_product(apex - a1, d) * across) / (across * across);
+  if (CGAL::sign(t) != CGAL::POSITIVE || t == 1) return true;  // the apex between them, or both on one line from it
+  if (t > 1) {  // edge 1 is the farther
+    std::swap(a1, a2);
+    std::swap(b1, b2);
+  }
+  const ExactFT lambda = t > 1 ? 1 / t : t;  // near point = apex + lambda (far point − apex)
+  // The far edge's part whose lines cross the near edge: the near edge's ends
+  // seen from the apex, on the far edge's line, as parameters along it.
+  const ExactVector3 farDirection = b2 - a2;
+  auto alongFar = [&](const ExactPoint3& nearPoint) {
+    const ExactPoint3 x = apex + (nearPoint - apex) / lambda;
+    return ((x - a2) * farDirection) / (farDirection * farDirection);
+  };
+  ExactFT u0 = alongFar(a1), u1 = alongFar(b1);
+  if (u1 < u0) std::swap(u0, u1);
+  u0 = std::max(u0, ExactFT(0));
+  u1 = std::min(u1, ExactFT(1));
+  if (!(u0 < u1)) return true;
+  ExactPoint3 from = lerp(a2, b2, u0), to = lerp(a2, b2, u1);
+  const ExactFT ff = lights[lightId].chart.plane()(from), ft = lights[lightId].chart.plane()(to);
+  if (CGAL::sign(ff) != CGAL::POSITIVE && CGAL::sign(ft) != CGAL::POSITIVE) return true;
+  clipToFront(from, to, ff, ft);
+  if (!planeTangentAtEdge(topology, frame, e1, apex) || !planeTangentAtEdge(topology, frame, e2, apex)) return true;
+  DiscontinuitySurface surface;
+  surface.type = EventType::EeeLightEdge;
+  surface.lightId = lightId;
+  surface.generators = eeeGenerators(key);
+  Pencil pencil;
+  pencil.apex = apex;
+  pencil.from = from;
+  pencil.to = to;
+  pencil.light = Pencil::Light::AtApex;
+  ++stats.skips.eeeKeysConsidered;
+  cast(std::move(surface), pencil, fanRegion(toVec3(apex), toVec3(from), toVec3(to), reach, false));
+  return true;
+}
+
 void DiscontinuityMesher::Impl::castEeeSurfaces(int lightId, const std::set<EeeKey>& eee) {
   for (const EeeKey& key : eee) {
     if (key[0] != lightId) continue;
+    if (castParallelEeeFamily(key)) continue;
     auto cast = castEeeFamily(key);
     if (!cast) continue;
     collectEeeeTriples(key, cast->voxels, false);

@@ -337,6 +337,10 @@ struct DiscontinuityMesher::Impl {
   /// are outline edges seen along its lines (what castEeeFamily casts).
   std::pair<EeeFamily, std::vector<std::pair<ExactFT, ExactFT>>> eeeIntervals(const EeeKey& key) const;
   void castEeeSurfaces(int lightId, const std::set<EeeKey>& eee);
+  /// The family of two parallel edges, which degenerates to a pencil in
+  /// their plane from where the light segment crosses it (cast here); false
+  /// when the edges are not parallel.
+  bool castParallelEeeFamily(const EeeKey& key);
 
   // --- EEE with three occluder edges (type 5, EeeTriples.cpp) --------------
   /// The lines through W, a point of E and a point of a third edge F that

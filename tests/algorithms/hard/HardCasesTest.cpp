@@ -249,6 +249,13 @@ const HardCaseSpec kPassing[] = {
     // took its plane from rounded vertices (2.4e-6 off): refused by the
     // checked evaluation, the exact clipping gives them.
     {"box-top-just-under-light-plane"},
+    // Found by the geometry fuzzer: three boxes with edges parallel across
+    // boxes. Where the images of two parallel edges meet on the light the
+    // event is their common plane, whose lines from a light edge all come
+    // from where it crosses that plane; the ruled EEE family has no lines
+    // there, so nothing was cast (values up to 6.1 W/m² off): now a pencil
+    // from that point (castParallelEeeFamily).
+    {"parallel-edges-of-three-boxes"},
 };
 
 INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase, ::testing::ValuesIn(kPassing), caseName);
