@@ -340,7 +340,11 @@ class IncrementalUpdate {
         EeeRunSelection castRun;
         if (runs) castRun = [&](int run) { return run < static_cast<int>(runs->size()) && (*runs)[run]; };
         auto cast = m_.castEeeFamily(key, castRun);
-        if (cast) m_.collectEeeeTriples(key, cast->voxels, true);  // a moved third edge on its lines
+        if (cast) {  // a moved third edge on its lines (the scope names the moved objects)
+          m_.scope.moved = &moved_;
+          m_.collectEeeeTriples(key, cast->voxels, true);
+          m_.scope = CastScope{};
+        }
         report_.secondsStaticEee += secondsSince(eeeStart);
         // Runs not cast again had no unreceived lines (or all were cast).
         m_.frontiers[id].everywhere = cast && cast->unreceivedLines;

@@ -256,6 +256,12 @@ const HardCaseSpec kPassing[] = {
     // there, so nothing was cast (values up to 6.1 W/m² off): now a pencil
     // from that point (castParallelEeeFamily).
     {"parallel-edges-of-three-boxes"},
+    // Found by the geometry fuzzer: the update re-casts a static EEE family
+    // near the moved box and looks on its lines for moved third edges, but
+    // the scope naming the moved objects was unset there, so every third edge
+    // qualified and a static type 5 family already in the mesh was cast
+    // again (incremental != full: an edge with its type 5 source twice).
+    {"static-eee-triple-kept-once"},
 };
 
 INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase, ::testing::ValuesIn(kPassing), caseName);
