@@ -304,8 +304,11 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
   std::sort(ts.begin(), ts.end());
   ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
 
-  // For each open interval of t, which piece receives the event (-1: none).
-  std::vector<int> receiving(ts.empty() ? 0 : ts.size() - 1, -1);
+  // For each open interval of t, which pieces receive the event: the first
+  // hit beyond the generators, and every other polygon hit at the very same
+  // point (coincident receivers, such as two boxes of one geometry: each
+  // gathers the same light).
+  std::vector<std::vector<int>> receiving(ts.empty() ? 0 : ts.size() - 1);
   for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
     const ExactFT mid = (ts[k] + ts[k + 1]) / 2;
     const Point2 x = plane.parameterPoint(mid);
@@ -390,30 +393,36 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
         first = &hit;
     }
     if (blocked || !first) continue;
-    const SurfaceIntersection& source = intersections[pieces[first->piece].source];
-    const ExactTriangle& triangle = triangleOf(source.polygonId, source.triangle);
     const ExactPoint3 lightPoint = plane.chart().lift(plane.pointOnLine(x, light));
-    // Only the receiver's front side gathers light; its back still blocks.
-    if (CGAL::orientation(triangle.a, triangle.b, triangle.c, lightPoint) != CGAL::POSITIVE) continue;
-    receiving[k] = static_cast<int>(first->piece);
+    std::vector<int> polygons;
+    for (const Hit& hit : hits) {
+      if (hit.s != first->s || isGenerator(hit.s)) continue;
+      const SurfaceIntersection& source = intersections[pieces[hit.piece].source];
+      if (std::find(polygons.begin(), polygons.end(), source.polygonId) != polygons.end()) continue;
+      polygons.push_back(source.polygonId);
+      const ExactTriangle& triangle = triangleOf(source.polygonId, source.triangle);
+      // Only the receiver's front side gathers light; its back still blocks.
+      if (CGAL::orientation(triangle.a, triangle.b, triangle.c, lightPoint) != CGAL::POSITIVE) continue;
+      receiving[k].push_back(static_cast<int>(hit.piece));
+    }
   }
 
-  for (std::size_t k = 0; k < receiving.size();) {
-    if (receiving[k] < 0) {
-      ++k;
-      continue;
+  auto receives = [&](std::size_t k, int piece) {
+    return std::find(receiving[k].begin(), receiving[k].end(), piece) != receiving[k].end();
+  };
+  for (std::size_t k = 0; k < receiving.size(); ++k)
+    for (const int p : receiving[k]) {
+      if (k > 0 && receives(k - 1, p)) continue;  // inside a run already made
+      std::size_t end = k;
+      while (end + 1 < receiving.size() && receives(end + 1, p)) ++end;
+      const ConePiece& piece = pieces[static_cast<std::size_t>(p)];
+      auto endpoint = [&](const ExactFT& t) {
+        const Point2 x = plane.parameterPoint(t);
+        return plane.chart().lift(plane.pointOnLine(x, plane.positionOnLine(x, piece)));
+      };
+      ReceiverPiece out{intersections[piece.source].polygonId, endpoint(ts[k]), endpoint(ts[end + 1])};
+      if (out.a != out.b) result.pieces.push_back(std::move(out));
     }
-    std::size_t end = k;
-    while (end + 1 < receiving.size() && receiving[end + 1] == receiving[k]) ++end;
-    const ConePiece& piece = pieces[static_cast<std::size_t>(receiving[k])];
-    auto endpoint = [&](const ExactFT& t) {
-      const Point2 x = plane.parameterPoint(t);
-      return plane.chart().lift(plane.pointOnLine(x, plane.positionOnLine(x, piece)));
-    };
-    ReceiverPiece out{intersections[piece.source].polygonId, endpoint(ts[k]), endpoint(ts[end + 1])};
-    if (out.a != out.b) result.pieces.push_back(std::move(out));
-    k = end + 1;
-  }
   result.intersections = std::move(intersections);
   return result;
 }

@@ -262,6 +262,12 @@ const HardCaseSpec kPassing[] = {
     // qualified and a static type 5 family already in the mesh was cast
     // again (incremental != full: an edge with its type 5 source twice).
     {"static-eee-triple-kept-once"},
+    // Found by the geometry fuzzer: two boxes of exactly the same geometry.
+    // An event's lines hit both top faces at the same point, and the pencil
+    // sweep gave the piece to the lower polygon id only: the other top face
+    // had no event edges (corners 1.1e-3 off). Every tied receiver facing
+    // the light now gets it.
+    {"coincident-boxes"},
 };
 
 INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase, ::testing::ValuesIn(kPassing), caseName);
