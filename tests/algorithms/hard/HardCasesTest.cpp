@@ -2,8 +2,9 @@
 // configurations on which every receiver arrangement must stay valid
 // (CGAL is_valid()), every value finite and equal to the exact reference
 // path, and every incremental frame equal to a full recompute. Every case
-// passes (docs/robustness.md); a new finding that fails against the
-// reference would go in as DISABLED_ with its diagnosis beside it.
+// listed here passes (docs/robustness.md); a finding not yet fixed stays out
+// of the list, as a scene named *-open in data/hard/ with its diagnosis in
+// data/hard/README.md and docs/robustness.md.
 
 #include <gtest/gtest.h>
 
