@@ -1,7 +1,10 @@
 #include "events/EeeCasting.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
+
+#include "events/LineReceivers.h"
 
 namespace penumbra {
 
@@ -57,11 +60,16 @@ struct Sample {
 class EeeSampler {
  public:
   EeeSampler(const EeeFamily& family, const ExactAffine& lightPlane, const std::vector<const ExactTriangle*>& blockers,
-             const EeeLineFilter& isEvent)
-      : family_(family), lightPlane_(lightPlane), blockers_(blockers), isEvent_(isEvent) {}
+             const EeeLineFilter& isEvent, const HidingExemption& exempt)
+      : family_(family), lightPlane_(lightPlane), blockers_(blockers), isEvent_(isEvent), exempt_(exempt) {}
 
   /// Some sampled line went past the generators unblocked and landed on no lit front.
   bool unreceived() const { return unreceived_; }
+  /// The most receivers one sampled line reached (reachedHits: coincident
+  /// receivers, or copies a rounding error behind the first).
+  std::size_t mostReceivers() const { return mostReceivers_; }
+  /// Which of a line's receivers, nearest first, samples report.
+  void setLayer(std::size_t layer) { layer_ = layer; }
 
   Sample at(double t) const {
     Sample sample = at(ExactFT(t));
@@ -80,8 +88,12 @@ class EeeSampler {
     if (line->throughE0 && line->s0 > last) last = line->s0;
     const Ray3 ray(line->origin, line->direction);
     const ExactFT dd = line->direction * line->direction;
-    std::optional<ExactFT> firstS;
-    const ExactTriangle* first = nullptr;
+    struct Hit {
+      ExactFT s;
+      const ExactTriangle* triangle;
+      ExactPoint3 point;
+    };
+    std::vector<Hit> hits;
     const Vec3 origin = toVec3(line->origin);
     const Vec3 direction{CGAL::to_double(line->direction.x()), CGAL::to_double(line->direction.y()),
                          CGAL::to_double(line->direction.z())};
@@ -97,26 +109,39 @@ class EeeSampler {
         continue;  // the generators' faces touch the line there
       if (CGAL::sign(s) != CGAL::POSITIVE) continue;
       if (s < last) return sample;  // blocked between the light and the generators
-      if (!firstS || s < *firstS) {
-        firstS = s;
-        first = triangle;
-        sample.hit = *point;
-      }
+      hits.push_back({s, triangle, *point});
     }
-    if (!first) {
+    std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) {
+      if (a.s != b.s) return a.s < b.s;
+      if (a.triangle->polygonId != b.triangle->polygonId) return a.triangle->polygonId < b.triangle->polygonId;
+      return a.triangle->index < b.triangle->index;
+    });
+    std::vector<LineHit> along;
+    for (const Hit& hit : hits) along.push_back({hit.s, hit.triangle->polygonId});
+    // The receivers: reached, one triangle per polygon, front facing the line
+    // (only a receiver's front side gathers light).
+    std::vector<const Hit*> receivers;
+    std::vector<int> polygons;
+    for (const std::size_t r : reachedHits(along, exempt_)) {
+      const Hit& hit = hits[r];
+      if (std::find(polygons.begin(), polygons.end(), hit.triangle->polygonId) != polygons.end()) continue;
+      polygons.push_back(hit.triangle->polygonId);
+      const ExactTriangle& tri = *hit.triangle;
+      if (CGAL::orientation(tri.a, tri.b, tri.c, line->origin) == CGAL::POSITIVE) receivers.push_back(&hit);
+    }
+    mostReceivers_ = std::max(mostReceivers_, receivers.size());
+    if (receivers.empty()) {
       unreceived_ = true;
       return sample;
     }
-    // Only the receiver's front side gathers light.
-    if (CGAL::orientation(first->a, first->b, first->c, line->origin) != CGAL::POSITIVE) {
-      unreceived_ = true;
-      return sample;
-    }
+    if (layer_ >= receivers.size()) return sample;
+    const Hit& hit = *receivers[layer_];
     sample.visible = true;
-    sample.polygonId = first->polygonId;
-    sample.triangle = first->index;
+    sample.polygonId = hit.triangle->polygonId;
+    sample.triangle = hit.triangle->index;
+    sample.hit = hit.point;
     sample.hitApprox = toVec3(sample.hit);
-    sample.receiver = first;
+    sample.receiver = hit.triangle;
     return sample;
   }
 
@@ -137,7 +162,10 @@ class EeeSampler {
   const ExactAffine& lightPlane_;
   const std::vector<const ExactTriangle*>& blockers_;
   const EeeLineFilter& isEvent_;
+  const HidingExemption& exempt_;
+  std::size_t layer_ = 0;
   mutable bool unreceived_ = false;
+  mutable std::size_t mostReceivers_ = 0;
 };
 
 bool sameReceiver(const Sample& a, const Sample& b) {
@@ -285,23 +313,30 @@ std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& l
                                    const std::vector<std::pair<ExactFT, ExactFT>>& intervals,
                                    const std::vector<const ExactTriangle*>& blockers, const EeeCastOptions& options,
                                    bool* unreceivedLines, const EeeLineFilter& isEvent, const EeeRunSelection& castRun,
-                                   std::vector<int>* pieceRuns) {
+                                   std::vector<int>* pieceRuns, const HidingExemption& exempt) {
   std::vector<ReceiverPiece> pieces;
-  const EeeSampler sampler(family, lightPlane, blockers, isEvent);
+  EeeSampler sampler(family, lightPlane, blockers, isEvent, exempt);
   EeeRefiner refiner(sampler, options, pieces);
-  int run = 0;
-  for (const auto& interval : intervals) {
-    const std::vector<ExactFT> ts = eeeSampleParameters(interval, options);
-    std::vector<std::optional<Sample>> samples(ts.size());
-    auto sampleAt = [&](std::size_t i) -> const Sample& {
-      if (!samples[i]) samples[i] = sampler.at(ts[i]);
-      return *samples[i];
-    };
-    for (std::size_t i = 0; i + 1 < ts.size(); ++i, ++run) {
-      if (castRun && !castRun(run)) continue;
-      const std::size_t before = pieces.size();
-      refiner.refine(sampleAt(i), sampleAt(i + 1), 0);
-      if (pieceRuns) pieceRuns->insert(pieceRuns->end(), pieces.size() - before, run);
+  // Layer 0: each line's nearest receiver. Deeper layers (the lines'
+  // second, third… receivers: coincident copies) only on runs where one of
+  // the two initial samples sees that layer.
+  for (std::size_t layer = 0; layer == 0 || layer < sampler.mostReceivers(); ++layer) {
+    sampler.setLayer(layer);
+    int run = 0;
+    for (const auto& interval : intervals) {
+      const std::vector<ExactFT> ts = eeeSampleParameters(interval, options);
+      std::vector<std::optional<Sample>> samples(ts.size());
+      auto sampleAt = [&](std::size_t i) -> const Sample& {
+        if (!samples[i]) samples[i] = sampler.at(ts[i]);
+        return *samples[i];
+      };
+      for (std::size_t i = 0; i + 1 < ts.size(); ++i, ++run) {
+        if (castRun && !castRun(run)) continue;
+        if (layer > 0 && !sampleAt(i).visible && !sampleAt(i + 1).visible) continue;
+        const std::size_t before = pieces.size();
+        refiner.refine(sampleAt(i), sampleAt(i + 1), 0);
+        if (pieceRuns) pieceRuns->insert(pieceRuns->end(), pieces.size() - before, run);
+      }
     }
   }
   if (unreceivedLines) *unreceivedLines = sampler.unreceived();

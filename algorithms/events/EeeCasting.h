@@ -17,6 +17,7 @@
 #include "events/DiscontinuitySurface.h"
 #include "events/PencilCasting.h"
 #include "geometry/PlaneChart.h"
+#include "scene/HidingRule.h"
 
 namespace penumbra {
 
@@ -73,10 +74,12 @@ std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& l
                                    const std::vector<const ExactTriangle*>& blockers,
                                    const EeeCastOptions& options, bool* unreceivedLines = nullptr,
                                    const EeeLineFilter& isEvent = {}, const EeeRunSelection& castRun = {},
-                                   std::vector<int>* pieceRuns = nullptr);
+                                   std::vector<int>* pieceRuns = nullptr, const HidingExemption& exempt = {});
 // unreceivedLines, when given, is set when some sampled line reaches past
 // the generators unblocked without landing on a lit front (a back face, or
 // nothing): those lines' ends are not among the pieces. pieceRuns, when
-// given, receives the run of every piece.
+// given, receives the run of every piece. A line reaches past the first
+// polygon it meets only to polygons that one is `exempt` from hiding
+// (reachedHits), each receiving the event.
 
 }  // namespace penumbra

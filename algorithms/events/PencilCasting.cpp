@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 
+#include "events/LineReceivers.h"
 #include "geometry/PlaneChart.h"
 
 namespace penumbra {
@@ -228,7 +229,7 @@ void addFrontierCell(const Pencil& pencil, const PencilPlane& plane, const std::
 
 PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
                        std::vector<SurfaceIntersection> intersections,
-                       const std::function<const ExactTriangle&(int, int)>& triangleOf) {
+                       const std::function<const ExactTriangle&(int, int)>& triangleOf, const HidingExemption& exempt) {
   PencilCastResult result;
   std::vector<ConePiece> pieces;
   for (std::size_t i = 0; i < intersections.size(); ++i)
@@ -304,10 +305,9 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
   std::sort(ts.begin(), ts.end());
   ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
 
-  // For each open interval of t, which pieces receive the event: the first
-  // hit beyond the generators, and every other polygon hit at the very same
-  // point (coincident receivers, such as two boxes of one geometry: each
-  // gathers the same light).
+  // For each open interval of t, which pieces receive the event: those the
+  // line reaches beyond the generators (reachedHits: the first hit, others
+  // at the very same point, and copies of them a rounding error behind).
   std::vector<std::vector<int>> receiving(ts.empty() ? 0 : ts.size() - 1);
   for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
     const ExactFT mid = (ts[k] + ts[k + 1]) / 2;
@@ -374,10 +374,8 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
       if (chord && (s == chord->first || s == chord->second)) return true;
       return std::find(generators.begin(), generators.end(), s) != generators.end();
     };
-    if (chord) result.frontier.everywhere = true;
-    else addFrontierCell(pencil, plane, pieces, hits, light, forward, isGenerator, ts[k], ts[k + 1], result.frontier);
     bool blocked = false;
-    const Hit* first = nullptr;
+    std::vector<const Hit*> beyond;
     for (const Hit& hit : hits) {
       if (isGenerator(hit.s)) continue;  // the generators' own faces touch the line there
       const bool between = forward ? (hit.s > light && hit.s < last) : (hit.s < light && hit.s > last);
@@ -385,18 +383,36 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
         blocked = true;
         break;
       }
-      const bool beyond = forward ? hit.s > last : hit.s < last;
-      if (!beyond) continue;
-      if (!first || (forward ? hit.s < first->s : hit.s > first->s) ||
-          (hit.s == first->s && intersections[pieces[hit.piece].source].polygonId <
-                                     intersections[pieces[first->piece].source].polygonId))
-        first = &hit;
+      if (forward ? hit.s > last : hit.s < last) beyond.push_back(&hit);
     }
-    if (blocked || !first) continue;
+    std::vector<LineHit> along;
+    std::vector<std::size_t> reached;
+    if (!blocked) {
+      auto polygonOf = [&](const Hit* hit) { return intersections[pieces[hit->piece].source].polygonId; };
+      std::sort(beyond.begin(), beyond.end(), [&](const Hit* a, const Hit* b) {
+        if (a->s != b->s) return forward ? a->s < b->s : a->s > b->s;
+        return polygonOf(a) < polygonOf(b);
+      });
+      for (const Hit* hit : beyond) along.push_back({forward ? hit->s : -hit->s, polygonOf(hit)});
+      reached = reachedHits(along, exempt);
+    }
+    // The frontier runs to the farthest receiver: a change in front of it
+    // can alter what it receives.
+    if (chord) result.frontier.everywhere = true;
+    else if (reached.empty()) addFrontierCell(pencil, plane, pieces, hits, light, forward, isGenerator, ts[k], ts[k + 1], result.frontier);
+    else {
+      std::vector<Hit> toFarthest;
+      for (const Hit& hit : hits)
+        if (isGenerator(hit.s) || !(forward ? hit.s >= beyond[reached.front()]->s : hit.s <= beyond[reached.front()]->s) ||
+            &hit == beyond[reached.back()])
+          toFarthest.push_back(hit);
+      addFrontierCell(pencil, plane, pieces, toFarthest, light, forward, isGenerator, ts[k], ts[k + 1], result.frontier);
+    }
+    if (blocked || reached.empty()) continue;
     const ExactPoint3 lightPoint = plane.chart().lift(plane.pointOnLine(x, light));
     std::vector<int> polygons;
-    for (const Hit& hit : hits) {
-      if (hit.s != first->s || isGenerator(hit.s)) continue;
+    for (const std::size_t r : reached) {
+      const Hit& hit = *beyond[r];
       const SurfaceIntersection& source = intersections[pieces[hit.piece].source];
       if (std::find(polygons.begin(), polygons.end(), source.polygonId) != polygons.end()) continue;
       polygons.push_back(source.polygonId);
@@ -491,7 +507,8 @@ std::vector<SurfaceIntersection> intersectPencil(const Pencil& pencil,
   return intersectInChart(PencilPlane(pencil, *chart), triangles);
 }
 
-PencilCastResult castPencil(const Pencil& pencil, const std::vector<const ExactTriangle*>& blockers) {
+PencilCastResult castPencil(const Pencil& pencil, const std::vector<const ExactTriangle*>& blockers,
+                            const HidingExemption& exempt) {
   const auto chart = pencilChart(pencil);
   if (!chart) return {};
   const PencilPlane plane(pencil, *chart);
@@ -499,14 +516,15 @@ PencilCastResult castPencil(const Pencil& pencil, const std::vector<const ExactT
   std::map<std::pair<int, int>, const ExactTriangle*> byId;
   for (const ExactTriangle* t : blockers) byId[{t->polygonId, t->index}] = t;
   return sweep(pencil, plane, std::move(intersections),
-               [&](int polygonId, int index) -> const ExactTriangle& { return *byId.at({polygonId, index}); });
+               [&](int polygonId, int index) -> const ExactTriangle& { return *byId.at({polygonId, index}); }, exempt);
 }
 
 PencilCastResult sweepPencil(const Pencil& pencil, const std::vector<SurfaceIntersection>& intersections,
-                             const std::function<const ExactTriangle&(int polygonId, int triangle)>& triangleOf) {
+                             const std::function<const ExactTriangle&(int polygonId, int triangle)>& triangleOf,
+                             const HidingExemption& exempt) {
   const auto chart = pencilChart(pencil);
   if (!chart) return {};
-  return sweep(pencil, PencilPlane(pencil, *chart), intersections, triangleOf);
+  return sweep(pencil, PencilPlane(pencil, *chart), intersections, triangleOf, exempt);
 }
 
 }  // namespace penumbra

@@ -19,6 +19,7 @@
 #include "events/DiscontinuitySurface.h"
 #include "geometry/Kernel.h"
 #include "geometry/PlaneChart.h"
+#include "scene/HidingRule.h"
 
 namespace penumbra {
 
@@ -89,8 +90,11 @@ bool cutsMeetFrontier(const PencilFrontier& frontier, const std::vector<SurfaceI
 std::optional<std::pair<ExactPoint3, ExactPoint3>> cutTriangle(const ExactTriangle& triangle, const ExactAffine& plane);
 
 /// Casts the pencil against `blockers`. A receiver piece is reported only on a
-/// triangle whose front faces the line's light point.
-PencilCastResult castPencil(const Pencil& pencil, const std::vector<const ExactTriangle*>& blockers);
+/// triangle whose front faces the line's light point; a line reaches past
+/// the first polygon it meets only to polygons that one is `exempt` from
+/// hiding (reachedHits).
+PencilCastResult castPencil(const Pencil& pencil, const std::vector<const ExactTriangle*>& blockers,
+                            const HidingExemption& exempt = {});
 
 /// The intersection list alone: the cuts of `triangles` by the pencil's plane
 /// that reach into the cone of its lines (others cannot block or receive
@@ -102,6 +106,7 @@ std::vector<SurfaceIntersection> intersectPencil(const Pencil& pencil,
 /// Re-runs only the 2D visibility sweep from a stored intersection list (the
 /// incremental update's cheap path, paper §4.4).
 PencilCastResult sweepPencil(const Pencil& pencil, const std::vector<SurfaceIntersection>& intersections,
-                             const std::function<const ExactTriangle&(int polygonId, int triangle)>& triangleOf);
+                             const std::function<const ExactTriangle&(int polygonId, int triangle)>& triangleOf,
+                             const HidingExemption& exempt = {});
 
 }  // namespace penumbra

@@ -15,6 +15,7 @@
 #include "geometry/PlaneChart.h"
 #include "geometry/PolygonTriangulation.h"
 #include "irradiance/Lambert.h"
+#include "scene/HidingRule.h"
 #include "scene/PolygonPlane.h"
 
 namespace penumbra {
@@ -391,11 +392,8 @@ VisibleRegion ReferenceIrradiance::Impl::compute(const Vec3& p, int receiverId, 
     return false;
   };
 
-  const double behindTolerance = 1e-12 * scene.size;
   auto behindReceiver = [&](int polygonId) {
-    for (const Vec3& v : frame.polygons[static_cast<std::size_t>(polygonId)].vertices)
-      if (dot(receiver.normal, v - receiver.centroid) > behindTolerance) return false;
-    return true;
+    return hidesNothingOf(frame.polygons[static_cast<std::size_t>(polygonId)], receiver, scene.size);
   };
   std::vector<Polygon2> shadows;
   std::vector<int> occluderIds;

@@ -469,6 +469,39 @@ int ReceiverMesh::locateFace(const ExactPoint2& q) const {
   return kOnEdgeOrVertex;
 }
 
+PointNeighbourhood ReceiverMesh::neighbourhood(const ExactPoint2& q) const {
+  const CGAL::Arr_walk_along_line_point_location<Arrangement> locator(impl_->arr);
+  const auto where = locator.locate(q);
+  PointNeighbourhood around;
+  const auto addFace = [&](Face_const_handle f) {
+    if (!f->is_unbounded()) around.faceIds.push_back(f->data().faceId);
+  };
+  const auto addEdge = [&](Halfedge_const_handle h) {
+    addFace(h->face());
+    addFace(h->twin()->face());
+    for (const EdgeSource& source : h->curve().data()) around.edgeTypes.push_back(source.type);
+  };
+  if (const Face_const_handle* f = boost::get<Face_const_handle>(&where)) {
+    addFace(*f);
+  } else if (const Halfedge_const_handle* h = boost::get<Halfedge_const_handle>(&where)) {
+    addEdge(*h);
+  } else if (const Arrangement::Vertex_const_handle* v = boost::get<Arrangement::Vertex_const_handle>(&where)) {
+    if ((*v)->is_isolated()) {
+      addFace((*v)->face());
+    } else {
+      auto h = (*v)->incident_halfedges();
+      const auto first = h;
+      do addEdge(h);
+      while (++h != first);
+    }
+  }
+  std::sort(around.faceIds.begin(), around.faceIds.end());
+  around.faceIds.erase(std::unique(around.faceIds.begin(), around.faceIds.end()), around.faceIds.end());
+  std::sort(around.edgeTypes.begin(), around.edgeTypes.end());
+  around.edgeTypes.erase(std::unique(around.edgeTypes.begin(), around.edgeTypes.end()), around.edgeTypes.end());
+  return around;
+}
+
 bool ReceiverMesh::hasFace(int faceId) const { return impl_->faceById.count(faceId) != 0; }
 
 int ReceiverMesh::aspectId(int faceId) const {

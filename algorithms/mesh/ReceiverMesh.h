@@ -71,6 +71,12 @@ struct MeshFace {
   ExactPoint2 interiorPoint{CGAL::ORIGIN};
 };
 
+/// The faces and edge types around a point (ReceiverMesh::neighbourhood).
+struct PointNeighbourhood {
+  std::vector<int> faceIds;
+  std::vector<EventType> edgeTypes;
+};
+
 /// What ReceiverMesh::faces computes: the interior points cost about as much
 /// as the boundaries' triangulation, so triangulating goes without them.
 enum class FaceDetail { WithInteriorPoint, BoundaryOnly };
@@ -143,6 +149,10 @@ class ReceiverMesh {
   /// The id of the face containing q, kOutside outside the closed polygon,
   /// kOnEdgeOrVertex exactly on an edge or a vertex.
   int locateFace(const ExactPoint2& q) const;
+  /// What touches q: the faces whose closure holds it and the event types of
+  /// the edges through it, each ascending without repeats (inside a face:
+  /// that face and no types; outside the polygon: nothing).
+  PointNeighbourhood neighbourhood(const ExactPoint2& q) const;
 
   /// Whether a face with this id exists now.
   bool hasFace(int faceId) const;

@@ -267,7 +267,7 @@ void DiscontinuityMesher::Impl::cast(DiscontinuitySurface surface, const Pencil&
                                   }),
                    blockers.end());
   }
-  PencilCastResult result = castPencil(pencil, blockers);
+  PencilCastResult result = castPencil(pencil, blockers, hidingExemption());
   ++stats.surfacesCast;
   surface.intersections = std::move(result.intersections);
   surface.pieces = std::move(result.pieces);
@@ -947,7 +947,7 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
   }
   ++stats.surfacesCast;
   result.pieces = castEee(family, light.chart.plane(), intervals, blockers, eeeCastOptions(), &result.unreceivedLines,
-                          {}, castRun, &result.pieceRuns);
+                          {}, castRun, &result.pieceRuns, hidingExemption());
   return result;
 }
 

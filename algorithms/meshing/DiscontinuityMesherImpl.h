@@ -17,6 +17,7 @@
 #include "mesh/ReceiverMesh.h"
 #include "meshing/DiscontinuityMesher.h"
 #include "meshing/UpdateReport.h"
+#include "scene/HidingRule.h"
 #include "scene/Scene.h"
 #include "topology/SceneTopology.h"
 
@@ -207,6 +208,9 @@ struct DiscontinuityMesher::Impl {
   bool isDynamic(int object) const { return scene.objects[object].dynamic; }
   int objectOfVertex(int v) const { return topology.vertices()[v].object; }
   int objectOfEdge(int e) const { return topology.edges()[e].object; }
+  /// Which polygon hides which at the current frame: the reference's rule,
+  /// so casts give pieces to what the reference lets see through.
+  HidingExemption hidingExemption() const { return hidingExemptionOf(frame, scene.size); }
 
   // --- Surfaces ------------------------------------------------------------
   /// Gives the surface an id (a free slot first), its objects, files it in

@@ -340,7 +340,7 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
   options.chordTolerance = 1e-6 * scene.size;
   ++stats.surfacesCast;
   result.pieces = castEee(family, light.chart.plane(), intervals, blockers, options, &result.unreceivedLines,
-                          allOutline);
+                          allOutline, {}, nullptr, hidingExemption());
   return result;
 }
 

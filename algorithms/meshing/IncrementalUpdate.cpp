@@ -319,7 +319,7 @@ class IncrementalUpdate {
         const PencilFrontier& frontier = m_.frontiers[id];
         if (!cutsMeetFrontier(frontier, old) && !cutsMeetFrontier(frontier, fresh)) continue;
         ++report_.staticSurfacesResswept;
-        PencilCastResult result = sweepPencil(*pencil, list, triangleOf);
+        PencilCastResult result = sweepPencil(*pencil, list, triangleOf, m_.hidingExemption());
         m_.frontiers[id] = std::move(result.frontier);
         if (!samePieces(surface.pieces, result.pieces)) changedStatic_.emplace_back(id, std::move(result.pieces));
       } else if (surface.type == EventType::EeeLightEdge && surface.receiverPlane < 0 &&

@@ -233,7 +233,7 @@ class Refiner {
     const auto it = state.values.find(key);
     if (it != state.values.end()) return it->second;
     ++stats_.evaluations;
-    const double v = solution_.faceIrradiance(*state.solved, toVec3(polygon.mesh->chart().lift(p)),
+    const double v = solution_.faceIrradiance(*state.solved, p,
                                               toVec3(polygon.mesh->chart().lift(state.face->interiorPoint)));
     state.values.emplace(key, v);
     return v;

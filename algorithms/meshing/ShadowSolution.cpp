@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "irradiance/AspectEvaluation.h"
+#include "irradiance/Lambert.h"
 #include "scene/SceneError.h"
 #include "meshing/MotionVolumeBuilder.h"
 
@@ -208,17 +209,53 @@ struct ShadowSolution::Impl {
     return total;
   }
 
-  /// At a mesh vertex: the face's value, else the value a hair inside the
-  /// face towards `inside` (a singular corner of a contact), else the exact
-  /// reference at the vertex (counted: it means the face is incomplete there).
-  double evaluateAtCorner(const SolvedFace& face, const Vec3& p, const Vec3& inside) const {
+  /// At a mesh vertex (or a point of a face's boundary): the face's value.
+  /// Else, on a contact edge, the value a hair inside the face towards
+  /// `inside` (the limit from its side: irradiance jumps there). Else the
+  /// value of the other faces around the point where at least two of them
+  /// rebuild there and agree (irradiance is continuous off contacts, so
+  /// every face whose closure holds the point has its value). Else the exact
+  /// reference at the point (counted). Off contacts no step inside is
+  /// taken: under a hair-thin gap the light sees the point's neighbourhood
+  /// magnified a millionfold, and a step of 1e-9 of the way inside changed
+  /// a value by 1e-4.
+  double evaluateAtCorner(const SolvedFace& face, const ExactPoint2& corner, const Vec3& inside) const {
+    const ReceiverMesh& mesh = mesher.mesh(face.polygonId);
+    const Vec3 p = toVec3(mesh.chart().lift(corner));
     if (const auto value = evaluateChecked(face, p)) return *value;
-    if (const auto value = evaluateChecked(face, p + (inside - p) * 1e-9)) {
-      ++nudgedCorners;
+    const PointNeighbourhood around = mesh.neighbourhood(corner);
+    const auto& types = around.edgeTypes;
+    if (std::binary_search(types.begin(), types.end(), EventType::Contact)) {
+      if (const auto value = evaluateChecked(face, p + (inside - p) * 1e-9)) {
+        ++nudgedCorners;
+        return *value;
+      }
+    } else if (const auto value = agreedNeighbourValue(face, around.faceIds, p)) {
+      ++neighbourCorners;
       return *value;
     }
     ++referenceCorners;
     return referenceIrradiance(p, face.polygonId);
+  }
+
+  /// The value at p of the faces `around` it other than `face`, where at
+  /// least two rebuild there and all that do agree to 1e-12 of the
+  /// unoccluded value.
+  std::optional<double> agreedNeighbourValue(const SolvedFace& face, const std::vector<int>& around,
+                                             const Vec3& p) const {
+    std::vector<double> values;
+    for (const int other : around) {
+      const auto it = faceIndex.find({face.polygonId, other});
+      if (other == face.faceId || it == faceIndex.end()) continue;
+      if (const auto value = evaluateChecked(faces[it->second], p)) values.push_back(*value);
+    }
+    if (values.size() < 2) return std::nullopt;
+    const auto [low, high] = std::minmax_element(values.begin(), values.end());
+    double unoccluded = 0.0;
+    const Vec3& normal = frame.polygons[face.polygonId].normal;
+    for (const Light& light : scene.lights) unoccluded += light.radiance * unoccludedPolygonFactor(p, normal, light.polygon);
+    if (*high - *low > 1e-12 * unoccluded) return std::nullopt;
+    return values.front();
   }
 
   double evaluate(const SolvedFace& face, const Vec3& p) const {
@@ -236,6 +273,7 @@ struct ShadowSolution::Impl {
     return total;
   }
 
+  mutable int neighbourCorners = 0;
   mutable int nudgedCorners = 0;
   mutable int referenceCorners = 0;
 };
@@ -271,8 +309,8 @@ double ShadowSolution::secondsBackprojection() const { return impl_->secondsBack
 const BackprojectionCounts& ShadowSolution::backprojectionCounts() const { return impl_->counts; }
 
 double ShadowSolution::faceIrradiance(const SolvedFace& face, const Vec3& p) const { return impl_->evaluate(face, p); }
-double ShadowSolution::faceIrradiance(const SolvedFace& face, const Vec3& p, const Vec3& inside) const {
-  return impl_->evaluateAtCorner(face, p, inside);
+double ShadowSolution::faceIrradiance(const SolvedFace& face, const ExactPoint2& corner, const Vec3& inside) const {
+  return impl_->evaluateAtCorner(face, corner, inside);
 }
 
 double ShadowSolution::irradiance(const Vec3& p, int polygonId) const {
@@ -299,13 +337,14 @@ std::vector<LitTriangle> ShadowSolution::litTriangles() const {
       for (int k = 0; k < 3; ++k) lit.corners[k] = toVec3(mesh.chart().lift(*corners[k]));
       const Vec3 centroid = (lit.corners[0] + lit.corners[1] + lit.corners[2]) / 3.0;
       for (int k = 0; k < 3; ++k)
-        lit.irradiance[k] = impl_->evaluateAtCorner(impl_->faces[it->second], lit.corners[k], centroid);
+        lit.irradiance[k] = impl_->evaluateAtCorner(impl_->faces[it->second], *corners[k], centroid);
       out.push_back(lit);
     }
   }
   return out;
 }
 
+int ShadowSolution::neighbourCorners() const { return impl_->neighbourCorners; }
 int ShadowSolution::nudgedCorners() const { return impl_->nudgedCorners; }
 int ShadowSolution::referenceFallbacks() const { return impl_->referenceCorners; }
 

@@ -57,11 +57,13 @@ class ShadowSolution {
 
   /// Irradiance of one face's backprojection at p (p in that closed face).
   double faceIrradiance(const SolvedFace& face, const Vec3& p) const;
-  /// The same, and where the backprojection does not rebuild validly at p
-  /// itself (p on the face's boundary, where region vertices meet), the
-  /// value a hair (1e-9 of the way) towards `inside`, a point inside the
-  /// face, before the reference path: the limit from inside the face.
-  double faceIrradiance(const SolvedFace& face, const Vec3& p, const Vec3& inside) const;
+  /// The same at a point of the face's boundary (`corner`, exact, in the
+  /// chart of the face's polygon): where the backprojection does not rebuild
+  /// validly there (region vertices meet), on a contact edge the value a hair
+  /// (1e-9 of the way) towards `inside`, a point inside the face (the limit
+  /// from inside), elsewhere the agreeing value of the other faces around
+  /// it, before the reference path.
+  double faceIrradiance(const SolvedFace& face, const ExactPoint2& corner, const Vec3& inside) const;
 
   /// Every face triangulated (constrained, inside the face only), corners lit.
   std::vector<LitTriangle> litTriangles() const;
@@ -71,10 +73,14 @@ class ShadowSolution {
   const BackprojectionCounts& backprojectionCounts() const;
 
   /// Evaluations so far that could not use the face's backprojection at the
-  /// point itself: corners evaluated a hair inside their face (singular
-  /// corners of contacts), and points that fell back to the reference path
-  /// (the face's aspect did not rebuild there: the mesh is incomplete there).
+  /// point itself: corners on contact edges evaluated a hair inside their
+  /// face, and points that fell back to the reference path (the face's
+  /// aspect did not rebuild there validly in doubles, or the mesh is
+  /// incomplete there).
   int nudgedCorners() const;
+  /// Corners valued by the other faces around them (at least two, agreeing)
+  /// because their own face's backprojection did not rebuild there.
+  int neighbourCorners() const;
   int referenceFallbacks() const;
 
  private:

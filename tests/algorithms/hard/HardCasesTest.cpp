@@ -269,6 +269,24 @@ const HardCaseSpec kPassing[] = {
     // had no event edges (corners 1.1e-3 off). Every tied receiver facing
     // the light now gets it.
     {"coincident-boxes"},
+    // Found by the geometry fuzzer: a wall hovering 4e-7 m over the floor
+    // (receiver-perpendicular-to-light nudged) and a box hovering 5.1e-6 m
+    // (box-top-up-to-light-plane nudged). Under such a gap the light sees a
+    // floor corner's rounding magnified a million times, so a face's
+    // backprojection can cross itself by 1e-10 there and be refused; the
+    // value a hair (1e-9 of the way) inside the face was then up to 5.4e-6
+    // of the maximum off. Such a corner now takes the agreeing value of the
+    // other faces around it, else the exact clipping at the point; the hair
+    // inside is for corners on contact edges only, where irradiance jumps.
+    {"receiver-perpendicular-to-light-nudged"},
+    {"box-top-up-to-light-plane-nudged"},
+    // Found by the geometry fuzzer: coincident-boxes with one box moved by
+    // 1e-13 m. The other box's side face, 9e-14 m in front of this one's, hides
+    // nothing of it in the reference (wholly within 1e-12 of the scene size
+    // of its plane), but the event casts stopped there: an EV edge of the
+    // moving box was missing (3.5e-7 off). Casts now pass such polygons on
+    // to the receiver behind (scene/HidingRule, reachedHits).
+    {"coincident-boxes-nudged"},
 };
 
 INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase, ::testing::ValuesIn(kPassing), caseName);

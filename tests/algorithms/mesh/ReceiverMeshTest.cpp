@@ -112,6 +112,39 @@ TEST(ReceiverMesh, TwoCrossingSegmentsMakeFourFacesAndADegreeFourVertex) {
   expectFacesLocate(mesh);
 }
 
+TEST(ReceiverMesh, NeighbourhoodOfAPointHasTheFacesAndEdgeTypesTouchingIt) {
+  // A corner whose own face does not rebuild takes a value a hair inside
+  // its face on a contact edge, else agreeing values of the other faces
+  // around it: what touches the point.
+  ReceiverMesh mesh(squareReceiver());
+  mesh.insertSegment(rational(1, 0, 2), rational(1, 2, 2), source(1, EventType::Contact));
+  mesh.insertSegment(rational(0, 1, 2), rational(2, 1, 2), source(2, EventType::EvLightEdge));
+  auto faceAt = [&](int nx, int ny, int d) { return mesh.locateFace(rational(nx, ny, d)); };
+  auto sorted = [](std::vector<int> ids) {
+    std::sort(ids.begin(), ids.end());
+    return ids;
+  };
+  const PointNeighbourhood crossing = mesh.neighbourhood(rational(1, 1, 2));
+  EXPECT_EQ(crossing.faceIds, sorted({faceAt(1, 1, 4), faceAt(3, 1, 4), faceAt(1, 3, 4), faceAt(3, 3, 4)}));
+  EXPECT_EQ(crossing.edgeTypes, (std::vector<EventType>{EventType::EvLightEdge, EventType::Contact}));
+  // On the contact segment below the crossing: the faces left and right of it.
+  const PointNeighbourhood onEdge = mesh.neighbourhood(rational(2, 1, 4));
+  EXPECT_EQ(onEdge.faceIds, sorted({faceAt(1, 1, 4), faceAt(3, 1, 4)}));
+  EXPECT_EQ(onEdge.edgeTypes, std::vector<EventType>{EventType::Contact});
+  const PointNeighbourhood onOutline = mesh.neighbourhood(rational(0, 1, 2));
+  EXPECT_EQ(onOutline.faceIds, sorted({faceAt(1, 1, 4), faceAt(1, 3, 4)}));
+  EXPECT_EQ(onOutline.edgeTypes, (std::vector<EventType>{EventType::PolygonBoundary, EventType::EvLightEdge}));
+  const PointNeighbourhood corner = mesh.neighbourhood(rational(0, 0, 1));
+  EXPECT_EQ(corner.faceIds, std::vector<int>{faceAt(1, 1, 4)});
+  EXPECT_EQ(corner.edgeTypes, std::vector<EventType>{EventType::PolygonBoundary});
+  const PointNeighbourhood inside = mesh.neighbourhood(rational(1, 1, 8));
+  EXPECT_EQ(inside.faceIds, std::vector<int>{faceAt(1, 1, 4)});
+  EXPECT_TRUE(inside.edgeTypes.empty());
+  const PointNeighbourhood outside = mesh.neighbourhood(rational(3, 3, 2));
+  EXPECT_TRUE(outside.faceIds.empty());
+  EXPECT_TRUE(outside.edgeTypes.empty());
+}
+
 TEST(ReceiverMesh, SegmentPartlyOutsideIsClipped) {
   ReceiverMesh mesh(squareReceiver());
   mesh.insertSegment(rational(2, -4, 4), rational(2, 1, 4), source(1));  // dangling
