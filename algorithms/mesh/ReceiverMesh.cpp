@@ -1,6 +1,7 @@
 #include "mesh/ReceiverMesh.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -98,12 +99,68 @@ ExactFT clearanceOf(Face_const_handle f, const ExactPoint2& x) {
   return *nearest;
 }
 
+/// Whether x lies strictly inside bounded face f: on none of its boundary
+/// edges, and an odd number of them crossing the ray from x towards +x
+/// (a dangling edge, seen twice, cancels).
+bool strictlyInside(Face_const_handle f, const ExactPoint2& x) {
+  bool onBoundary = false, inside = false;
+  forEachCcbHalfedge(f, [&](Halfedge_const_handle g) {
+    const ExactPoint2& a = g->source()->point();
+    const ExactPoint2& b = g->target()->point();
+    if (ExactSegment2(a, b).has_on(x)) onBoundary = true;
+    const bool upward = a.y() <= x.y() && x.y() < b.y(), downward = b.y() <= x.y() && x.y() < a.y();
+    if ((upward && CGAL::orientation(a, b, x) == CGAL::LEFT_TURN) ||
+        (downward && CGAL::orientation(a, b, x) == CGAL::RIGHT_TURN))
+      inside = !inside;
+  });
+  return inside && !onBoundary;
+}
+
+/// `x`, or where x rounded to doubles leaves f (a face thinner than rounding
+/// there: a sliver between events a few ulps apart), the nearest point of the
+/// double grid around it that stays strictly inside, if any. The face's
+/// aspect is solved at its interior point rounded to doubles; the chart's
+/// coordinates are two of the world's, so grid points round to themselves.
+ExactPoint2 keptInsideWhenRounded(Face_const_handle f, const ExactPoint2& x, const ExactFT& clearance,
+                                  const PlaneChart& chart) {
+  const Vec3 q = toVec3(chart.lift(x));
+  const double magnitude = std::max({std::fabs(q.x), std::fabs(q.y), std::fabs(q.z)});
+  const double safe = 1e-12 * (1.0 + magnitude);  // far above the rounding of q
+  if (clearance > ExactFT(safe) * ExactFT(safe)) return x;
+  const auto rounded = [&](const ExactPoint2& p) { return chart.toChart(toVec3(chart.lift(p))); };
+  if (strictlyInside(f, rounded(x))) return x;
+  const auto step = [](double t, int ulps) {
+    for (; ulps > 0; --ulps) t = std::nextafter(t, HUGE_VAL);
+    for (; ulps < 0; ++ulps) t = std::nextafter(t, -HUGE_VAL);
+    return t;
+  };
+  // Around x, then around points a ray from the middle of each side reaches
+  // halfway across (a long sliver is wide enough somewhere along it).
+  std::vector<ExactPoint2> seeds{x};
+  forEachCcbHalfedge(f, [&](Halfedge_const_handle g) {
+    if (g->twin()->face() != f) seeds.push_back(interiorPointFrom(f, g));
+  });
+  for (const ExactPoint2& seed : seeds) {
+    const ExactPoint2 grid = rounded(seed);
+    if (strictlyInside(f, grid)) return grid;
+    const double u = CGAL::to_double(grid.x()), v = CGAL::to_double(grid.y());
+    for (int ring = 1; ring <= 4; ++ring)
+      for (int i = -ring; i <= ring; ++i)
+        for (int j = -ring; j <= ring; ++j) {
+          if (std::max(std::abs(i), std::abs(j)) != ring) continue;
+          const ExactPoint2 candidate(step(u, i), step(v, j));
+          if (strictlyInside(f, rounded(candidate))) return candidate;
+        }
+  }
+  return x;  // no double point inside nearby: the face is solved where x rounds to
+}
+
 /// A point strictly inside bounded face f, a function of the face's geometry
 /// alone, whatever the arrangement's history (an updated mesh and a rebuilt
 /// one give the same point), and not within rounding of the boundary: the
 /// face's aspect is solved at the point rounded to doubles, which must stay
-/// in the face.
-ExactPoint2 interiorPointOf(Face_const_handle f) {
+/// in the face (keptInsideWhenRounded).
+ExactPoint2 interiorPointOf(Face_const_handle f, const PlaneChart& chart) {
   // Boundary edges with f on one side only (not dangling), canonical order.
   std::vector<Halfedge_const_handle> sides;
   const auto first = f->outer_ccb();
@@ -132,7 +189,7 @@ ExactPoint2 interiorPointOf(Face_const_handle f) {
   const std::size_t candidates = std::min<std::size_t>(3, sides.size());
   std::partial_sort(sides.begin(), sides.begin() + candidates, sides.end(), longer);
   const ExactFT longest = CGAL::squared_distance(sides.front()->source()->point(), sides.front()->target()->point());
-  if (bestClearance * ExactFT(1e12) >= longest) return best;
+  if (bestClearance * ExactFT(1e12) >= longest) return keptInsideWhenRounded(f, best, bestClearance, chart);
   for (std::size_t i = 0; i < candidates; ++i) {
     if (sides[i] == smallest) continue;
     ExactPoint2 x = interiorPointFrom(f, sides[i]);
@@ -142,7 +199,7 @@ ExactPoint2 interiorPointOf(Face_const_handle f) {
       bestClearance = std::move(clearance);
     }
   }
-  return best;
+  return keptInsideWhenRounded(f, best, bestClearance, chart);
 }
 
 }  // namespace
@@ -431,7 +488,7 @@ std::vector<MeshFace> ReceiverMesh::faces(FaceDetail detail) const {
     face.boundary.push_back(loop(f->outer_ccb()));
     for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h)
       face.boundary.push_back(loop(*h));
-    if (detail == FaceDetail::WithInteriorPoint) face.interiorPoint = interiorPointOf(f);
+    if (detail == FaceDetail::WithInteriorPoint) face.interiorPoint = interiorPointOf(f, impl_->chart);
     out.push_back(std::move(face));
   }
   std::sort(out.begin(), out.end(),

@@ -285,11 +285,68 @@ const HardCaseSpec kPassing[] = {
     // nothing of it in the reference (wholly within 1e-12 of the scene size
     // of its plane), but the event casts stopped there: an EV edge of the
     // moving box was missing (3.5e-7 off). Casts now pass such polygons on
-    // to the receiver behind (scene/HidingRule, reachedHits).
+    // to the receiver behind (scene/HidingRule, reachedHits). (The fuzzer's
+    // check of triangle centroids still finds 21 off in frame 1, under the
+    // second box's corner: open, docs/robustness.md.)
     {"coincident-boxes-nudged"},
 };
 
 INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase, ::testing::ValuesIn(kPassing), caseName);
+
+// --- Interior points --------------------------------------------------------
+
+/// Whether no point of the double grid lies inside the face (searched over
+/// the grid points of its bounding box, when there are at most 4096): a face
+/// thinner than rounding, with no double point to solve its aspect at (nor
+/// any double probe to land in it).
+bool thinnerThanRounding(const ReceiverMesh& mesh, const MeshFace& face) {
+  double loX = HUGE_VAL, hiX = -HUGE_VAL, loY = HUGE_VAL, hiY = -HUGE_VAL;
+  for (const auto& loop : face.boundary)
+    for (const ExactPoint2& v : loop) {
+      const double x = CGAL::to_double(v.x()), y = CGAL::to_double(v.y());
+      loX = std::min(loX, x), hiX = std::max(hiX, x), loY = std::min(loY, y), hiY = std::max(hiY, y);
+    }
+  std::vector<double> xs, ys;
+  for (double x = std::nextafter(loX, -HUGE_VAL); x <= std::nextafter(hiX, HUGE_VAL) && xs.size() <= 64; x = std::nextafter(x, HUGE_VAL)) xs.push_back(x);
+  for (double y = std::nextafter(loY, -HUGE_VAL); y <= std::nextafter(hiY, HUGE_VAL) && ys.size() <= 64; y = std::nextafter(y, HUGE_VAL)) ys.push_back(y);
+  if (xs.size() > 64 || ys.size() > 64) return false;
+  for (const double x : xs)
+    for (const double y : ys)
+      if (mesh.locateFace(ExactPoint2(x, y)) == face.faceId) return false;
+  return true;
+}
+
+TEST(HardInteriorPoints, EveryFaceWiderThanRoundingIsSolvedAtAPointInsideIt) {
+  // Each face's aspect is solved at its interior point rounded to doubles.
+  // Under the second box of coincident-boxes-nudged, 1.1e-14 m over the
+  // floor, events 1e-16 m apart bound slivers whose exact interior point
+  // rounded into a neighbour (a face of frame 0 two ulps wide took its
+  // neighbour's umbra: triangle centroids up to 3e-2 W/m² off the
+  // reference); they now keep to a double point inside. Faces thinner than
+  // the double grid have none (open: they would need the reference at an
+  // exact point); they are counted. (Floor chart coordinates are world x, y.)
+  const Scene scene = loadHardScene("coincident-boxes-nudged");
+  for (int k = 0; k < scene.frameCount(); ++k) {
+    const FrameGeometry frame = scene.frame(k);
+    DiscontinuityMesher mesher(scene, frame);
+    mesher.build();
+    int faces = 0, thin = 0;
+    for (const ReceiverMesh& mesh : mesher.meshes())
+      for (const MeshFace& f : mesh.faces()) {
+        ++faces;
+        const ExactPoint2 rounded = mesh.chart().toChart(toVec3(mesh.chart().lift(f.interiorPoint)));
+        if (mesh.locateFace(rounded) == f.faceId) continue;
+        EXPECT_TRUE(thinnerThanRounding(mesh, f)) << "frame " << k << ", polygon " << mesh.polygonId() << ", face " << f.faceId;
+        if (std::getenv("DUMP") && !thinnerThanRounding(mesh, f)) {
+          std::printf("face %d rounded %.17g %.17g located %d\n", f.faceId, CGAL::to_double(rounded.x()), CGAL::to_double(rounded.y()), mesh.locateFace(rounded));
+          for (const auto& loop : f.boundary) { for (const auto& v : loop) std::printf(" (%.17g %.17g)", CGAL::to_double(v.x()), CGAL::to_double(v.y())); std::printf(" |\n"); }
+        }
+        ++thin;
+      }
+    std::printf("frame %d: %d faces, %d thinner than rounding solved outside\n", k, faces, thin);
+    EXPECT_GT(faces, 100) << "frame " << k;
+  }
+}
 
 // --- Scale and translation -------------------------------------------------
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <random>
@@ -143,6 +144,30 @@ TEST(ReceiverMesh, NeighbourhoodOfAPointHasTheFacesAndEdgeTypesTouchingIt) {
   const PointNeighbourhood outside = mesh.neighbourhood(rational(3, 3, 2));
   EXPECT_TRUE(outside.faceIds.empty());
   EXPECT_TRUE(outside.edgeTypes.empty());
+}
+
+TEST(ReceiverMesh, InteriorPointsOfSliversThinnerThanRoundingStayInsideWhenRounded) {
+  // A face's aspect is solved at its interior point rounded to doubles. In
+  // a sliver between two events a ulp or two apart (objects a rounding
+  // error apart) the exact interior point can round into the neighbour,
+  // whose aspect the sliver then got (the fuzzer's coincident boxes moved
+  // by 1e-13 m: floor values 3e-2 off). Slanted slivers 1.2 to 3 ulps high.
+  const ExactFT ulp(std::ldexp(1.0, -53));  // of numbers in [0.5, 1)
+  int slivers = 0;
+  for (int slope = 1; slope <= 12; ++slope)
+    for (const double width : {1.2, 1.5, 2.0, 3.0}) {
+      ReceiverMesh mesh(squareReceiver());
+      const ExactFT s = ExactFT(slope) / 37, y0 = ExactFT(1) / 3, w = ulp * ExactFT(width);
+      mesh.insertSegment({0, y0}, {1, y0 + s}, source(1));
+      mesh.insertSegment({0, y0 + w}, {1, y0 + s + w}, source(2));
+      ASSERT_TRUE(mesh.isValid());
+      for (const MeshFace& f : mesh.faces()) {
+        const ExactPoint2 rounded = mesh.chart().toChart(toVec3(mesh.chart().lift(f.interiorPoint)));
+        EXPECT_EQ(mesh.locateFace(rounded), f.faceId) << "slope " << slope << "/37, width " << width << " ulps";
+      }
+      ++slivers;
+    }
+  EXPECT_EQ(slivers, 48);
 }
 
 TEST(ReceiverMesh, SegmentPartlyOutsideIsClipped) {
