@@ -397,9 +397,9 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
       reached = reachedHits(along, exempt);
     }
     // The frontier runs to the farthest receiver: a change in front of it
-    // can alter what it receives.
+    // can alter what it receives (with one, the nearest hit: all hits do).
     if (chord) result.frontier.everywhere = true;
-    else if (reached.empty()) addFrontierCell(pencil, plane, pieces, hits, light, forward, isGenerator, ts[k], ts[k + 1], result.frontier);
+    else if (reached.size() <= 1) addFrontierCell(pencil, plane, pieces, hits, light, forward, isGenerator, ts[k], ts[k + 1], result.frontier);
     else {
       std::vector<Hit> toFarthest;
       for (const Hit& hit : hits)

@@ -337,10 +337,6 @@ TEST(HardInteriorPoints, EveryFaceWiderThanRoundingIsSolvedAtAPointInsideIt) {
         const ExactPoint2 rounded = mesh.chart().toChart(toVec3(mesh.chart().lift(f.interiorPoint)));
         if (mesh.locateFace(rounded) == f.faceId) continue;
         EXPECT_TRUE(thinnerThanRounding(mesh, f)) << "frame " << k << ", polygon " << mesh.polygonId() << ", face " << f.faceId;
-        if (std::getenv("DUMP") && !thinnerThanRounding(mesh, f)) {
-          std::printf("face %d rounded %.17g %.17g located %d\n", f.faceId, CGAL::to_double(rounded.x()), CGAL::to_double(rounded.y()), mesh.locateFace(rounded));
-          for (const auto& loop : f.boundary) { for (const auto& v : loop) std::printf(" (%.17g %.17g)", CGAL::to_double(v.x()), CGAL::to_double(v.y())); std::printf(" |\n"); }
-        }
         ++thin;
       }
     std::printf("frame %d: %d faces, %d thinner than rounding solved outside\n", k, faces, thin);
