@@ -8,6 +8,8 @@
 #include <cmath>
 #include <utility>
 
+#include "geometry/Kernel.h"
+
 namespace penumbra {
 
 namespace {
@@ -17,6 +19,21 @@ using HullPoint = HullKernel::Point_3;
 using HullMesh = CGAL::Surface_mesh<HullPoint>;
 
 Vec3 toVec(const HullPoint& p) { return {p.x(), p.y(), p.z()}; }
+
+/// The normal of the facet (a, b, c), good to rounding in direction. In
+/// doubles the cross product of a sliver facet (nearly collinear corners, as
+/// a flat set's thickened points give) can point anywhere, and its plane then
+/// cuts off part of the hull (an EEE run's hull missed the box blocking it):
+/// those are computed exactly.
+Vec3 facetNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 u = b - a, v = c - a;
+  const Vec3 n = cross(u, v);
+  // Each component is off by a few ulps of |u| |v| (the differences round
+  // relative to themselves): above 1e-6 of that the direction is good to 1e-9.
+  if (norm(n) > 1e-6 * norm(u) * norm(v)) return n;
+  const ExactVector3 e = CGAL::cross_product(toExact(b) - toExact(a), toExact(c) - toExact(a));
+  return {CGAL::to_double(CGAL::exact(e.x())), CGAL::to_double(CGAL::exact(e.y())), CGAL::to_double(CGAL::exact(e.z()))};
+}
 
 }  // namespace
 
@@ -79,7 +96,7 @@ MotionVolume convexHullVolume(const std::vector<Vec3>& given) {
     std::vector<Vec3> corners;
     for (const auto v : CGAL::vertices_around_face(hull.halfedge(face), hull)) corners.push_back(toVec(hull.point(v)));
     if (corners.size() != 3) continue;  // convex_hull_3 gives triangles
-    Vec3 n = cross(corners[1] - corners[0], corners[2] - corners[0]);
+    Vec3 n = facetNormal(corners[0], corners[1], corners[2]);
     if (dot(n, inside - corners[0]) > 0) {  // keep every normal pointing out
       std::swap(corners[1], corners[2]);
       n = n * -1.0;

@@ -136,20 +136,29 @@ inline bool nearContactEnd(const std::vector<std::pair<Vec3, Vec3>>& contacts, c
   return false;
 }
 
-/// The reference changes by more than `tolerance` between p and the point
-/// `slack` (rounding's scale) from it towards `inside`: irradiance jumps
-/// within rounding of p (objects touching to within rounding, without a
-/// contact in exact terms), so p's double coordinates do not determine the
-/// value of the exact mesh vertex they round; no comparison can be made there.
-/// Where irradiance is continuous this never holds (the gradient would have
-/// to exceed tolerance / slack, 1e3 of the maximum per scene size).
-inline bool unresolvedAt(const ReferenceIrradiance& reference, const Vec3& p, const Vec3& inside, int polygonId,
-                         double slack, double tolerance) {
-  const Vec3 towards = inside - p;
-  const double length = norm(towards);
-  if (!(length > 0)) return false;
-  const Vec3 q = p + towards * (slack / length);
-  return std::fabs(reference.irradiance(q, polygonId) - reference.irradiance(p, polygonId)) > tolerance;
+/// The reference changes by more than `tolerance` between p and a point
+/// `slack` (rounding's scale) from it towards one of the triangles around it
+/// (`around`: a point inside each): irradiance jumps within rounding of p
+/// (objects touching to within rounding, without a contact in exact terms),
+/// so p's double coordinates do not determine the value of the exact mesh
+/// vertex they round; no comparison can be made there. Every triangle counts,
+/// not only the one whose value is compared: along a sliver the step towards
+/// its own inside can run along the jump. Where irradiance is continuous this
+/// never holds (the gradient would have to exceed tolerance / slack, 1e3 of
+/// the maximum per scene size).
+inline bool unresolvedAt(const ReferenceIrradiance& reference, const Vec3& p,
+                         const std::vector<std::pair<double, Vec3>>& around, int polygonId, double slack,
+                         double tolerance) {
+  const double atPoint = reference.irradiance(p, polygonId);
+  for (const auto& [value, inside] : around) {
+    (void)value;
+    const Vec3 towards = inside - p;
+    const double length = norm(towards);
+    if (!(length > 0)) continue;
+    const Vec3 q = p + towards * (slack / length);
+    if (std::fabs(reference.irradiance(q, polygonId) - atPoint) > tolerance) return true;
+  }
+  return false;
 }
 
 /// The reference's limit at p from inside the triangle towards `inside`
@@ -230,7 +239,7 @@ inline ReferenceComparison expectIrradianceMatchesReference(const Scene& scene, 
         if (std::fabs(value - limit) <= tolerance) ++c.limitCorners;
         deviation = std::min(deviation, std::fabs(value - limit));
       }
-      if (deviation > tolerance && tolerances.skipUnresolved && unresolvedAt(reference, k.p, inside, k.polygonId, slack, tolerance)) {
+      if (deviation > tolerance && tolerances.skipUnresolved && unresolvedAt(reference, k.p, k.values, k.polygonId, slack, tolerance)) {
         ++c.unresolvedCorners;
         continue;
       }

@@ -289,6 +289,16 @@ const HardCaseSpec kPassing[] = {
     // check of triangle centroids still finds 21 off in frame 1, under the
     // second box's corner: open, docs/robustness.md.)
     {"coincident-boxes-nudged"},
+    // Found by the geometry fuzzer: coincident-boxes-nudged with the second
+    // box moved 1e-4 m, hovering 5.3e-5 m over the floor, where the third box
+    // rests 8.5e-13 m over it. An EEE family of a light edge and an edge
+    // parallel to it is planar: a run's lines span a flat set, whose hull
+    // (thickened by a hair) had a sliver facet whose double normal pointed
+    // anywhere and cut off the box that had blocked the run (the run was not
+    // re-cast: incremental != full). Facet normals of slivers are now exact
+    // (MotionVolumeBuilder). Under the third box's edge the reference jumps
+    // by 1e-4 of the value within 1e-15 m of three corners: not compared.
+    {"coincident-boxes-apart", nullptr, true},
 };
 
 INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase, ::testing::ValuesIn(kPassing), caseName);
