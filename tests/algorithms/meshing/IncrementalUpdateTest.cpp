@@ -67,6 +67,29 @@ TEST(MotionVolume, HoldsEveryLineFromTheLightThroughTheBox) {
   EXPECT_FALSE(volume.contains({1.5, 1.5, 0.0}, 1e-9));
 }
 
+
+TEST(MotionVolume, HullOfAFlatSetHoldsItsSegments) {
+  // The crossings bounding a run of a planar EEE family (coincident-boxes-
+  // apart: a light edge, an edge parallel to it 8.5e-5 from the third edge's
+  // crossing): the lines from the light run to the crossings, all in one
+  // plane. Its thickened hull had sliver facets whose double normals cut off
+  // part of it, and the box the run's lines pass through was judged apart.
+  const std::vector<Vec3> crossings{{-0.1875, 0.5, 1}, {-0.99995406666666531, -0.99989000000000083, 0.062553000000000969},
+                                    {-1, -0.99997479857528337, 0.0625}, {-0.125, 0.5, 1},
+                                    {-0.99995053333333184, -0.99989000000000083, 0.062553000000000969},
+                                    {-1, -0.99997479857528337, 0.0625}};
+  const MotionVolume hull = convexHullVolume(crossings);
+  const double margin = 1e-9;
+  for (double u : {0.0, 0.25, 0.5, 0.75, 1.0})
+    for (double s : {0.0, 0.1, 0.16, 0.5, 0.9, 1.0}) {
+      const Vec3 light = crossings[0] + (crossings[3] - crossings[0]) * u;
+      EXPECT_TRUE(hull.contains(light + (crossings[2] - light) * s, margin)) << "u " << u << ", s " << s;
+    }
+  Box3 box;  // the moving box's old pose, which blocks the run's first lines
+  box.add({-0.37500005, 0.249999979, 0.81249992});
+  box.add({-0.312500046, 0.312499983, 0.874999924});
+  EXPECT_TRUE(mayIntersect(hull, box, margin));
+}
 TEST(IncrementalUpdate, SmallMoveAboveTheFloorEqualsFullRecompute) {
   // The box low over a corner of the floor: its volume covers a small part.
   const Scene scene = roomWithMovingBox({translation(1.0, 1.1, -0.75), translation(1.05, 1.12, -0.75)});
