@@ -791,11 +791,18 @@ void DiscontinuityMesher::Impl::collectVeeFrom(int lightId, const Vec3& v, const
       const double margin = scale * scale + 1e-12;
       if ((o1 > margin && o2 > margin) || (o1 < -margin && o2 < -margin)) continue;
       if ((o3 > margin && o4 > margin) || (o3 < -margin && o4 < -margin)) continue;
-      if (topology.edges()[a.edge].object == topology.edges()[b.edge].object && sharesVertex(a.edge, b.edge))
-        continue;  // adjacent edges meet at their vertex: an EV event, not EEE
+      if (meetAtAnEnd(a.edge, b.edge)) continue;  // an EV event, not EEE (castEeeSurfaces)
       for (int segment : segments) eee.insert(eeeKey(lightId, segment, a.edge, b.edge));
     }
   }
+}
+
+bool DiscontinuityMesher::Impl::meetAtAnEnd(int e1, int e2) const {
+  const TopologyEdge &a = topology.edges()[e1], &b = topology.edges()[e2];
+  if (a.v0 == b.v0 || a.v0 == b.v1 || a.v1 == b.v0 || a.v1 == b.v1) return true;
+  auto at = [&](int v) { return toFiltered(topology.vertices()[v].position); };
+  const FilteredKernel::Segment_3 sa(at(a.v0), at(a.v1)), sb(at(b.v0), at(b.v1));
+  return sb.has_on(at(a.v0)) || sb.has_on(at(a.v1)) || sa.has_on(at(b.v0)) || sa.has_on(at(b.v1));
 }
 
 bool DiscontinuityMesher::Impl::sharesVertex(int e1, int e2) const {
@@ -1018,6 +1025,13 @@ bool DiscontinuityMesher::Impl::castParallelEeeFamily(const EeeKey& key) {
 void DiscontinuityMesher::Impl::castEeeSurfaces(int lightId, const std::set<EeeKey>& eee) {
   for (const EeeKey& key : eee) {
     if (key[0] != lightId) continue;
+    // Edges meeting where one of them ends (adjacent edges, or edges of
+    // objects touching there): a line from the light segment meeting both
+    // passes through that point, so the family is the EV surface of that
+    // vertex (cast from its own object), and every line of it would hit the
+    // faces around the point exactly there, each test exact. (Edges crossing
+    // inside both are kept: no vertex's EV surface holds those lines.)
+    if (meetAtAnEnd(key[2], key[3])) continue;
     if (castParallelEeeFamily(key)) continue;
     auto cast = castEeeFamily(key);
     if (!cast) continue;

@@ -315,6 +315,9 @@ struct DiscontinuityMesher::Impl {
   void collectVeeFrom(int lightId, const Vec3& apex, const std::vector<int>& segments, int object,
                       const std::vector<bool>& mayBeOutline, std::set<EeeKey>& eee);
 
+  /// Whether the edges meet at an end of one of them (a shared vertex, or,
+  /// for edges of touching objects, a vertex lying exactly on the other).
+  bool meetAtAnEnd(int e1, int e2) const;
   bool sharesVertex(int e1, int e2) const;
 
   /// Where along the light edge the family can change: the line passes an

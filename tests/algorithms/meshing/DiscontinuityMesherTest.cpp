@@ -267,5 +267,47 @@ TEST(DiscontinuityMesher, DefaultSceneMeshIsComplete) {
   EXPECT_EQ(inconsistent, 0) << examples;
 }
 
+// Two occluder edges meeting where one of them ends (adjacent edges, or the
+// edges of two boxes sharing an edge or touching at a vertex): every line
+// from a light edge meeting both passes through that point, so their EEE
+// family is that vertex's EV surface, cast from the vertex itself. Such
+// families are not cast (each of their lines would hit the faces around the
+// point exactly there: on office-145 they were 587 of 996 families and half
+// the build); the mesh stays complete (the hard case's reference checks,
+// DefaultSceneMeshIsComplete).
+TEST(DiscontinuityMesher, NoEeeFamilyOfEdgesMeetingAtAnEnd) {
+  const Scene scene =
+      loadScene(std::string(PENUMBRA_SOURCE_DATA_DIR) + "/hard/shared-edge-and-vertex.scene.json",
+                [](const std::string& path, std::vector<std::string>&) -> std::vector<std::vector<Vec3>> {
+                  throw SceneError(path + ": unexpected mesh");
+                })
+          .scene;
+  const FrameGeometry frame = scene.frame(0);
+  DiscontinuityMesher mesher(scene, frame);
+  mesher.build();
+  const SceneTopology& topology = mesher.topology();
+  auto meetAtAnEnd = [&](int e1, int e2) {
+    const TopologyEdge &a = topology.edges()[e1], &b = topology.edges()[e2];
+    auto at = [&](int v) { return toFiltered(topology.vertices()[v].position); };
+    const FilteredKernel::Segment_3 sa(at(a.v0), at(a.v1)), sb(at(b.v0), at(b.v1));
+    return sb.has_on(at(a.v0)) || sb.has_on(at(a.v1)) || sa.has_on(at(b.v0)) || sa.has_on(at(b.v1));
+  };
+  // The scene is the case: edges of different objects meet at an end.
+  int touching = 0;
+  for (int e1 = 0; e1 < topology.edgeCount(); ++e1)
+    for (int e2 = e1 + 1; e2 < topology.edgeCount(); ++e2)
+      touching += topology.edges()[e1].object != topology.edges()[e2].object && meetAtAnEnd(e1, e2);
+  EXPECT_GT(touching, 0);
+  int eee = 0;
+  for (const DiscontinuitySurface& surface : mesher.surfaces()) {
+    const auto& edges = surface.generators.edges;
+    // (Face-plane events, also of this type, name their face's edges.)
+    if (surface.removed || surface.type != EventType::EeeLightEdge || edges.size() != 2) continue;
+    ++eee;
+    EXPECT_FALSE(meetAtAnEnd(edges[0], edges[1])) << "EEE surface " << surface.id << " of edges " << edges[0] << " and " << edges[1];
+  }
+  EXPECT_GT(eee, 0);
+}
+
 }  // namespace
 }  // namespace penumbra
