@@ -27,6 +27,14 @@ inline ExactPoint3 toExact(const Vec3& v) { return ExactPoint3(v.x, v.y, v.z); }
 inline Vec3 toVec3(const ExactPoint3& p) {
   return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
 }
+/// The point rounded to doubles from its exact value. toVec3 of a lazy point
+/// gives its interval's midpoint until something asks for the exact value,
+/// and the nearest doubles after: a few ulps that depend on what else was
+/// evaluated before. Where those ulps decide something (the point a sliver's
+/// aspect is solved at), this one is the same whatever the history.
+inline Vec3 roundedExactly(const ExactPoint3& p) {
+  return {CGAL::to_double(CGAL::exact(p.x())), CGAL::to_double(CGAL::exact(p.y())), CGAL::to_double(CGAL::exact(p.z()))};
+}
 inline FilteredKernel::Point_3 toFiltered(const Vec3& v) { return {v.x, v.y, v.z}; }
 
 }  // namespace penumbra

@@ -123,11 +123,11 @@ bool strictlyInside(Face_const_handle f, const ExactPoint2& x) {
 /// coordinates are two of the world's, so grid points round to themselves.
 ExactPoint2 keptInsideWhenRounded(Face_const_handle f, const ExactPoint2& x, const ExactFT& clearance,
                                   const PlaneChart& chart) {
-  const Vec3 q = toVec3(chart.lift(x));
+  const Vec3 q = roundedExactly(chart.lift(x));
   const double magnitude = std::max({std::fabs(q.x), std::fabs(q.y), std::fabs(q.z)});
   const double safe = 1e-12 * (1.0 + magnitude);  // far above the rounding of q
   if (clearance > ExactFT(safe) * ExactFT(safe)) return x;
-  const auto rounded = [&](const ExactPoint2& p) { return chart.toChart(toVec3(chart.lift(p))); };
+  const auto rounded = [&](const ExactPoint2& p) { return chart.toChart(roundedExactly(chart.lift(p))); };
   if (strictlyInside(f, rounded(x))) return x;
   const auto step = [](double t, int ulps) {
     for (; ulps > 0; --ulps) t = std::nextafter(t, HUGE_VAL);

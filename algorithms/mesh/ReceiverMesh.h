@@ -149,6 +149,9 @@ class ReceiverMesh {
   /// The id of the face containing q, kOutside outside the closed polygon,
   /// kOnEdgeOrVertex exactly on an edge or a vertex.
   int locateFace(const ExactPoint2& q) const;
+  /// Where a face's aspect is solved: its interior point in world
+  /// coordinates, rounded from the exact value (roundedExactly).
+  Vec3 solvePoint(const MeshFace& face) const { return roundedExactly(chart().lift(face.interiorPoint)); }
   /// What touches q: the faces whose closure holds it and the event types of
   /// the edges through it, each ascending without repeats (inside a face:
   /// that face and no types; outside the polygon: nothing).

@@ -29,7 +29,7 @@ SolvedFace solveFace(const ReceiverMesh& mesh, const MeshFace& face, const std::
   SolvedFace solved;
   solved.polygonId = mesh.polygonId();
   solved.faceId = face.faceId;
-  const Vec3 point = toVec3(mesh.chart().lift(face.interiorPoint));
+  const Vec3 point = mesh.solvePoint(face);
   for (int l = 0; l < static_cast<int>(solveLight.size()); ++l) {
     if (solveLight[l]) {
       solved.aspects.push_back(solve(l, point));
@@ -84,12 +84,18 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
   const Vec3& normal = frame_.polygons.at(static_cast<std::size_t>(mesh.polygonId())).normal;
 
   auto solveFromNeighbours = [&](const MeshFace& face) {
-    // Per solved neighbour, the edges between them (a face can meet another along several).
-    std::map<const SolvedFace*, std::vector<const MeshEdge*>> between;
+    // Per solved neighbour, the edges between them (a face can meet another
+    // along several), by the neighbour's face id: the order decides which
+    // neighbour an aspect is carried from, so it must not be the addresses'.
+    std::map<int, std::pair<const SolvedFace*, std::vector<const MeshEdge*>>> between;
     for (const auto& [neighbour, edge] : adjacent[face.faceId])
-      if (const SolvedFace* other = solvedFace(neighbour)) between[other].push_back(edge);
+      if (const SolvedFace* other = solvedFace(neighbour)) {
+        between[neighbour].first = other;
+        between[neighbour].second.push_back(edge);
+      }
     return solveFace(mesh, face, solveLight, [&](int l, const Vec3& point) {
-      for (const auto& [other, sharedEdges] : between) {
+      for (const auto& [neighbourId, neighbour] : between) {
+        const auto& [other, sharedEdges] = neighbour;
         bool event = false;
         for (const MeshEdge* edge : sharedEdges) event = event || hasEventOfLight(edge->sources, l);
         if (event) continue;

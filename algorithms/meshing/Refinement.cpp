@@ -234,7 +234,7 @@ class Refiner {
     if (it != state.values.end()) return it->second;
     ++stats_.evaluations;
     const double v = solution_.faceIrradiance(*state.solved, p,
-                                              toVec3(polygon.mesh->chart().lift(state.face->interiorPoint)));
+                                              polygon.mesh->solvePoint(*state.face));
     state.values.emplace(key, v);
     return v;
   }

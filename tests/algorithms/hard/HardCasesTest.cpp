@@ -344,7 +344,7 @@ TEST(HardInteriorPoints, EveryFaceWiderThanRoundingIsSolvedAtAPointInsideIt) {
     for (const ReceiverMesh& mesh : mesher.meshes())
       for (const MeshFace& f : mesh.faces()) {
         ++faces;
-        const ExactPoint2 rounded = mesh.chart().toChart(toVec3(mesh.chart().lift(f.interiorPoint)));
+        const ExactPoint2 rounded = mesh.chart().toChart(mesh.solvePoint(f));
         if (mesh.locateFace(rounded) == f.faceId) continue;
         EXPECT_TRUE(thinnerThanRounding(mesh, f)) << "frame " << k << ", polygon " << mesh.polygonId() << ", face " << f.faceId;
         ++thin;

@@ -162,7 +162,7 @@ TEST(ReceiverMesh, InteriorPointsOfSliversThinnerThanRoundingStayInsideWhenRound
       mesh.insertSegment({0, y0 + w}, {1, y0 + s + w}, source(2));
       ASSERT_TRUE(mesh.isValid());
       for (const MeshFace& f : mesh.faces()) {
-        const ExactPoint2 rounded = mesh.chart().toChart(toVec3(mesh.chart().lift(f.interiorPoint)));
+        const ExactPoint2 rounded = mesh.chart().toChart(mesh.solvePoint(f));
         EXPECT_EQ(mesh.locateFace(rounded), f.faceId) << "slope " << slope << "/37, width " << width << " ulps";
       }
       ++slivers;
