@@ -237,17 +237,20 @@ TEST(DiscontinuityMesher, BoxRestingOnTheFloorMeshIsComplete) {
 namespace penumbra {
 namespace {
 
+/// A scene of data/ (inline polygons only).
+Scene loadDataScene(const std::string& name) {
+  const MeshFileReader noMeshes = [](const std::string& path, std::vector<std::string>&) -> std::vector<std::vector<Vec3>> {
+    throw SceneError(path + ": unexpected mesh");
+  };
+  return loadScene(std::string(PENUMBRA_SOURCE_DATA_DIR) + "/" + name, noMeshes).scene;
+}
+
 // The definition of a complete mesh on the default scene: at three random
 // points of every face (sliver triangles aside) the labelled aspect of the
 // reference path is the same. Needs every family, EEE of three occluder
 // edges among them (books against the shelf and the wall).
 TEST(DiscontinuityMesher, DefaultSceneMeshIsComplete) {
-  const Scene scene =
-      loadScene(std::string(PENUMBRA_SOURCE_DATA_DIR) + "/office-145.scene.json",
-                [](const std::string& path, std::vector<std::string>&) -> std::vector<std::vector<Vec3>> {
-                  throw SceneError(path + ": unexpected mesh");
-                })
-          .scene;
+  const Scene scene = loadDataScene("office-145.scene.json");
   const FrameGeometry frame = scene.frame(0);
   DiscontinuityMesher mesher(scene, frame);
   mesher.build();
@@ -276,12 +279,7 @@ TEST(DiscontinuityMesher, DefaultSceneMeshIsComplete) {
 // the build); the mesh stays complete (the hard case's reference checks,
 // DefaultSceneMeshIsComplete).
 TEST(DiscontinuityMesher, NoEeeFamilyOfEdgesMeetingAtAnEnd) {
-  const Scene scene =
-      loadScene(std::string(PENUMBRA_SOURCE_DATA_DIR) + "/hard/shared-edge-and-vertex.scene.json",
-                [](const std::string& path, std::vector<std::string>&) -> std::vector<std::vector<Vec3>> {
-                  throw SceneError(path + ": unexpected mesh");
-                })
-          .scene;
+  const Scene scene = loadDataScene("hard/shared-edge-and-vertex.scene.json");
   const FrameGeometry frame = scene.frame(0);
   DiscontinuityMesher mesher(scene, frame);
   mesher.build();
