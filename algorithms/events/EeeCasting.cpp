@@ -48,7 +48,10 @@ bool mayHit(const Vec3& o, const Vec3& d, const ExactTriangle& t) {
 
 struct Sample {
   ExactFT t;
-  double td = 0.0;  // t as a double: interior samples are doubles, so their numbers stay shallow
+  /// The parameter bisection halves: t as a double (interior samples are
+  /// doubles, so their numbers stay shallow), or on an interval too narrow
+  /// for doubles the fraction of the way along it (eeeNarrowInterval).
+  double td = 0.0;
   bool visible = false;  // the line exists, meets both edges, is unblocked and lands on a lit front
   int polygonId = -1;
   int triangle = -1;
@@ -70,9 +73,15 @@ class EeeSampler {
   std::size_t mostReceivers() const { return mostReceivers_; }
   /// Which of a line's receivers, nearest first, samples report.
   void setLayer(std::size_t layer) { layer_ = layer; }
+  /// The interval the next samples lie in (what a fraction is of, when it is
+  /// too narrow for doubles).
+  void setInterval(const std::pair<ExactFT, ExactFT>& interval) {
+    narrow_ = eeeNarrowInterval(interval);
+    interval_ = interval;
+  }
 
   Sample at(double t) const {
-    Sample sample = at(ExactFT(t));
+    Sample sample = at(narrow_ ? eeeFractionOf(interval_, t) : ExactFT(t));
     sample.td = t;
     return sample;
   }
@@ -158,6 +167,8 @@ class EeeSampler {
   }
 
  private:
+  bool narrow_ = false;
+  std::pair<ExactFT, ExactFT> interval_;
   const EeeFamily& family_;
   const ExactAffine& lightPlane_;
   const std::vector<const ExactTriangle*>& blockers_;
@@ -291,9 +302,28 @@ bool eeeLineValid(const EeeLine& line) {
          (!line.throughE0 || CGAL::sign(line.s0) == CGAL::POSITIVE);
 }
 
+bool eeeNarrowInterval(const std::pair<ExactFT, ExactFT>& interval) {
+  const double d0 = CGAL::to_double(interval.first), d1 = CGAL::to_double(interval.second);
+  return !(d1 - d0 > 1e-7 * std::fmax(1.0, std::fabs(d0)));
+}
+
+ExactFT eeeFractionOf(const std::pair<ExactFT, ExactFT>& interval, double fraction) {
+  if (fraction == 0) return interval.first;
+  if (fraction == 1) return interval.second;
+  return interval.first + (interval.second - interval.first) * ExactFT(fraction);
+}
+
 std::vector<ExactFT> eeeSampleParameters(const std::pair<ExactFT, ExactFT>& interval, const EeeCastOptions& options) {
   const auto& [t0, t1] = interval;
   const int n = std::max(1, options.initialSamples);
+  if (eeeNarrowInterval(interval)) {
+    // Nearly parallel edges: the whole family comes from a sliver of the
+    // light edge no double resolves; its samples are fractions of the way.
+    std::vector<ExactFT> ts;
+    if (t0 == t1) return {t0, t1};
+    for (int i = 0; i <= n; ++i) ts.push_back(eeeFractionOf(interval, static_cast<double>(i) / n));
+    return ts;
+  }
   std::vector<ExactFT> ts{t0};
   const double d0 = CGAL::to_double(t0), d1 = CGAL::to_double(t1);
   double last = d0;
@@ -325,9 +355,14 @@ std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& l
     int run = 0;
     for (const auto& interval : intervals) {
       const std::vector<ExactFT> ts = eeeSampleParameters(interval, options);
+      sampler.setInterval(interval);
+      const bool narrow = eeeNarrowInterval(interval);
       std::vector<std::optional<Sample>> samples(ts.size());
       auto sampleAt = [&](std::size_t i) -> const Sample& {
-        if (!samples[i]) samples[i] = sampler.at(ts[i]);
+        if (!samples[i]) {
+          samples[i] = sampler.at(ts[i]);
+          if (narrow) samples[i]->td = static_cast<double>(i) / static_cast<double>(ts.size() - 1);
+        }
         return *samples[i];
       };
       for (std::size_t i = 0; i + 1 < ts.size(); ++i, ++run) {

@@ -57,6 +57,12 @@ struct EeeCastOptions {
 
 /// Casts the family over the given t-intervals (where both edges are outline
 /// edges seen along the line and the line meets both segments).
+/// Whether an interval of t is too narrow for samples at doubles (the edges
+/// nearly parallel): then its samples and bisections are fractions of the
+/// way along it (eeeFractionOf), exact.
+bool eeeNarrowInterval(const std::pair<ExactFT, ExactFT>& interval);
+ExactFT eeeFractionOf(const std::pair<ExactFT, ExactFT>& interval, double fraction);
+
 /// The parameters of castEee's initial samples on one interval, its ends
 /// included. A run is the stretch between two consecutive ones; castEee's
 /// pieces of a run depend only on the lines of that run.

@@ -182,6 +182,18 @@ SCENES["nearly-parallel-edges"] = scene(
      ("upper-bar", rotated_z(box((-0.4, -0.05, 0.6), (0.4, 0.0, 0.62)), 0.3, (0.0, 0.0))),
      ("lower-bar", rotated_z(box((-0.4, 0.02, 0.35), (0.4, 0.07, 0.37)), 0.3 + 1e-7, (0.0, 0.0)))])
 
+SCENES["parallel-in-decimals"] = scene(
+    "parallel-in-decimals",
+    "A tilted bar (a quad at z = 1) and a plate nearer the light (z = 1.5) whose long edges are "
+    "parallel as written in decimals but not as doubles (their directions' cross product is about "
+    "1e-17): the EEE families of those edges with the light's edges come from a stretch of the "
+    "light edge narrower than one double. Sampled at doubles, they were cast with no line (session "
+    "10), so the floor lacked the event where the plate's edge comes out from behind the bar's.",
+    [("floor", [FLOOR]),
+     ("bar", [[[-0.03, -0.63, 1.0], [0.27, -0.57, 1.0], [0.03, 0.63, 1.0], [-0.27, 0.57, 1.0]]]),
+     ("plate", [[[0.24, -1.2, 1.5], [1.5, -1.2, 1.5], [1.5, 1.2, 1.5], [-0.24, 1.2, 1.5]]])],
+    light=rect(-0.5, -0.5, 0.5, 0.5, 2.0, False))
+
 SCENES["four-events-one-point"] = scene(
     "four-events-one-point",
     "Two squares at z = 0.5 touching at one corner (0, 0, 0.5), a checkerboard: four occluder edges "

@@ -201,6 +201,10 @@ const HardCaseSpec kPassing[] = {
     // it (doubles would put it 3.5e-3 off) and the exact clipping gives the
     // value.
     {"nearly-parallel-edges", hasEeeSurfaces},
+    // Edges parallel in decimals, not in doubles: EEE families from a
+    // stretch of the light edge narrower than a double, sampled and bisected
+    // as fractions of it (eeeNarrowInterval); at doubles they had no line.
+    {"parallel-in-decimals", hasEeeSurfaces},
     // Found by the geometry fuzzer: box-up-to-light-plane with the box's top
     // 3.8e-8 m below the light. The face-plane pencils through its side
     // faces' top corners span nearly 180° (the chord passes just above the
