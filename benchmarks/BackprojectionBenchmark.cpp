@@ -47,7 +47,7 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 void BM_Backprojections(benchmark::State& state, const std::string& sceneFile) {
   const Built& b = built(sceneFile);
-  const BackprojectionPropagation solver(b.scene, b.frame, *b.reference);
+  const BackprojectionPropagation solver(b.scene, b.frame, *b.reference, b.mesher->surfaces());
   const std::vector<bool> allLights(b.scene.lights.size(), true);
   for (auto _ : state) {
     BackprojectionCounts propagated, seeded;
@@ -75,6 +75,8 @@ void BM_Backprojections(benchmark::State& state, const std::string& sceneFile) {
     state.counters["lights"] = static_cast<double>(b.scene.lights.size());
     state.counters["clipped"] = propagated.clipped;
     state.counters["carried"] = propagated.carried;
+    state.counters["reclipped"] = propagated.reclipped;
+    state.counters["hidden_parts"] = propagated.hiddenParts;
   }
 }
 BENCHMARK_CAPTURE(BM_Backprojections, office_145, std::string("office-145.scene.json"))

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <map>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "geometry/Kernel.h"
@@ -143,6 +144,30 @@ Polygon2 cleanConvexPolygon(const std::vector<ExactPoint2>& input) {
   return polygon;
 }
 
+/// A point strictly inside a part, exactly: on the horizontal line halfway
+/// between its lowest vertex and the next vertex height (no vertex lies on
+/// it), midway between the first two boundary crossings.
+ExactPoint2 pointInside(const PolygonWithHoles2& part) {
+  std::vector<const Polygon2*> rings{&part.outer_boundary()};
+  for (auto hole = part.holes_begin(); hole != part.holes_end(); ++hole) rings.push_back(&*hole);
+  ExactFT low = part.outer_boundary().vertex(0).y();
+  for (auto v = part.outer_boundary().vertices_begin(); v != part.outer_boundary().vertices_end(); ++v)
+    low = std::min(low, v->y());
+  std::optional<ExactFT> next;
+  for (const Polygon2* ring : rings)
+    for (auto v = ring->vertices_begin(); v != ring->vertices_end(); ++v)
+      if (v->y() > low && (!next || v->y() < *next)) next = v->y();
+  const ExactFT y = (low + *next) / 2;
+  std::vector<ExactFT> crossings;
+  for (const Polygon2* ring : rings)
+    for (auto e = ring->edges_begin(); e != ring->edges_end(); ++e) {
+      const ExactPoint2 &a = e->source(), &b = e->target();
+      if ((a.y() < y) != (b.y() < y)) crossings.push_back(a.x() + (b.x() - a.x()) * (y - a.y()) / (b.y() - a.y()));
+    }
+  std::sort(crossings.begin(), crossings.end());
+  return ExactPoint2((crossings[0] + crossings[1]) / 2, y);
+}
+
 std::string kindName(Label::Kind kind) {
   switch (kind) {
     case Label::Kind::LightVertex: return "LV";
@@ -176,20 +201,22 @@ std::string RegionVertexLabel::toString() const {
   return out.str();
 }
 
+std::string loopKey(const RegionLoop& loop) {
+  std::vector<std::string> names;
+  for (const Label& l : loop.labels) names.push_back(l.toString());
+  // A cycle has no first vertex: rotate to the smallest label.
+  if (!names.empty()) {
+    const auto first = std::min_element(names.begin(), names.end());
+    std::rotate(names.begin(), first, names.end());
+  }
+  std::string key = loop.hole ? "hole:" : "outer:";
+  for (const std::string& n : names) key += n + ";";
+  return key;
+}
+
 std::string VisibleRegion::aspectKey() const {
   std::vector<std::string> loopKeys;
-  for (const RegionLoop& loop : loops) {
-    std::vector<std::string> names;
-    for (const Label& l : loop.labels) names.push_back(l.toString());
-    // A cycle has no first vertex: rotate to the smallest label.
-    if (!names.empty()) {
-      const auto first = std::min_element(names.begin(), names.end());
-      std::rotate(names.begin(), first, names.end());
-    }
-    std::string key = loop.hole ? "hole:" : "outer:";
-    for (const std::string& n : names) key += n + ";";
-    loopKeys.push_back(key);
-  }
+  for (const RegionLoop& loop : loops) loopKeys.push_back(loopKey(loop));
   std::sort(loopKeys.begin(), loopKeys.end());
   std::string key;
   for (const std::string& k : loopKeys) key += k + "\n";
@@ -203,9 +230,21 @@ struct ReferenceIrradiance::Impl {
   std::vector<OccluderPiece> pieces;
   std::vector<std::size_t> firstPiece;  // polygon id → its pieces [first[id], first[id + 1])
   std::vector<ConvexSolid> solids;
+  std::vector<std::vector<int>> polygonsOfObject;
+
+  /// visibleRegionAmong's restriction: the objects clipped, and which loops
+  /// are known.
+  struct Among {
+    const std::vector<int>& objects;
+    const std::function<bool(const std::string&)>& known;
+    int& hiddenParts;
+    bool has(int objectIndex) const { return std::binary_search(objects.begin(), objects.end(), objectIndex); }
+  };
 
   Impl(const Scene& s, const FrameGeometry& f) : scene(s), frame(f) {
+    polygonsOfObject.resize(scene.objects.size());
     for (const ScenePolygon& polygon : frame.polygons) {
+      polygonsOfObject.at(polygon.objectIndex).push_back(polygon.id);
       firstPiece.push_back(pieces.size());
       auto addPiece = [&](std::vector<Vec3> corners) {
         OccluderPiece piece{polygon.id, std::move(corners), {}};
@@ -244,7 +283,13 @@ struct ReferenceIrradiance::Impl {
     }
   }
 
-  VisibleRegion compute(const Vec3& p, int receiverId, int lightIndex, bool withLabels) const;
+  VisibleRegion compute(const Vec3& p, int receiverId, int lightIndex, bool withLabels,
+                        const Among* among = nullptr) const;
+
+  /// Whether a polygon of an object `among` leaves out hides the light
+  /// point q from p (the closed polygon meets the segment).
+  bool hiddenByOthers(const ExactPoint3& p, const ExactPoint3& q, const ScenePolygon& receiver, int lightIndex,
+                      const Among& among) const;
 
   /// The objects that are closed convex polyhedra, decided exactly: every
   /// polygon planar and strictly convex (one piece), every edge shared by
@@ -295,7 +340,7 @@ struct ReferenceIrradiance::Impl {
 };
 
 VisibleRegion ReferenceIrradiance::Impl::compute(const Vec3& p, int receiverId, int lightIndex,
-                                                 bool withLabels) const {
+                                                 bool withLabels, const Among* among) const {
   VisibleRegion region;
   region.lightIndex = lightIndex;
   const PreparedLight& light = lights.at(static_cast<std::size_t>(lightIndex));
@@ -450,7 +495,7 @@ VisibleRegion ReferenceIrradiance::Impl::compute(const Vec3& p, int receiverId, 
   };
   std::vector<char> handled(frame.polygons.size(), 0);
   for (const ConvexSolid& solid : solids) {
-    if (solid.objectIndex == receiver.objectIndex) continue;
+    if (solid.objectIndex == receiver.objectIndex || (among && !among->has(solid.objectIndex))) continue;
     if (!solid.bounds.overlaps(shaftBounds) || outsideShaft(solid.vertices)) {
       for (int id : solid.polygons) handled[id] = 1;  // wholly outside the shaft
       continue;
@@ -476,8 +521,14 @@ VisibleRegion ReferenceIrradiance::Impl::compute(const Vec3& p, int receiverId, 
     shadows.push_back(std::move(shadow));
     occluderIds.insert(occluderIds.end(), solid.polygons.begin(), solid.polygons.end());
   }
-  for (const ScenePolygon& polygon : frame.polygons)
-    if (!handled[polygon.id]) clipPolygon(polygon.id);
+  if (among) {
+    for (int o : among->objects)
+      for (int id : polygonsOfObject.at(static_cast<std::size_t>(o)))
+        if (!handled[id]) clipPolygon(id);
+  } else {
+    for (const ScenePolygon& polygon : frame.polygons)
+      if (!handled[polygon.id]) clipPolygon(polygon.id);
+  }
 
   PolygonSet2 visible(lightPolygon);
   if (!shadows.empty()) {
@@ -564,8 +615,16 @@ VisibleRegion ReferenceIrradiance::Impl::compute(const Vec3& p, int receiverId, 
 
   double factor = 0.0;
   for (const PolygonWithHoles2& part : parts) {
+    const std::size_t first = region.loops.size();
     addLoop(part.outer_boundary(), false);
     for (auto hole = part.holes_begin(); hole != part.holes_end(); ++hole) addLoop(*hole, true);
+    if (!among || region.loops.size() == first) continue;
+    bool known = false;
+    for (std::size_t i = first; i < region.loops.size() && !known; ++i) known = among->known(loopKey(region.loops[i]));
+    if (!known && hiddenByOthers(apex, light.chart.lift(pointInside(part)), receiver, lightIndex, *among)) {
+      region.loops.resize(first);
+      ++among->hiddenParts;
+    }
   }
   // Outer loops wind one way and holes the other in the chart, so the signed
   // sum is the visible solid-angle factor up to one common sign.
@@ -575,6 +634,34 @@ VisibleRegion ReferenceIrradiance::Impl::compute(const Vec3& p, int receiverId, 
   return region;
 }
 
+bool ReferenceIrradiance::Impl::hiddenByOthers(const ExactPoint3& p, const ExactPoint3& q,
+                                               const ScenePolygon& receiver, int lightIndex,
+                                               const Among& among) const {
+  const PreparedLight& light = lights.at(static_cast<std::size_t>(lightIndex));
+  const ExactSegment3 segment(p, q);
+  Box3 bounds;
+  bounds.add(toVec3(p));
+  bounds.add(toVec3(q));
+  const double margin = 1e-9 * (scene.size + norm(toVec3(p)));
+  bounds.lo -= Vec3{margin, margin, margin};
+  bounds.hi += Vec3{margin, margin, margin};
+  for (const ScenePolygon& polygon : frame.polygons) {
+    if (among.has(polygon.objectIndex) || polygon.id == receiver.id || light.polygonInPlane[polygon.id] ||
+        !polygon.bounds.overlaps(bounds) || hidesNothingOf(polygon, receiver, scene.size))
+      continue;
+    for (std::size_t t = firstPiece[polygon.id]; t < firstPiece[polygon.id + 1]; ++t) {
+      const OccluderPiece& piece = pieces[t];
+      if (!piece.bounds.overlaps(bounds)) continue;
+      const ExactPoint3 a = toExact(piece.corners[0]);
+      for (std::size_t i = 1; i + 1 < piece.corners.size(); ++i)
+        if (CGAL::do_intersect(segment, ExactKernel::Triangle_3(a, toExact(piece.corners[i]),
+                                                                 toExact(piece.corners[i + 1]))))
+          return true;
+    }
+  }
+  return false;
+}
+
 ReferenceIrradiance::ReferenceIrradiance(const Scene& scene, const FrameGeometry& frame)
     : impl_(std::make_unique<Impl>(scene, frame)) {}
 
@@ -582,6 +669,13 @@ ReferenceIrradiance::~ReferenceIrradiance() = default;
 
 VisibleRegion ReferenceIrradiance::visibleRegion(const Vec3& p, int receiverId, int lightIndex) const {
   return impl_->compute(p, receiverId, lightIndex, true);
+}
+
+VisibleRegion ReferenceIrradiance::visibleRegionAmong(
+    const Vec3& p, int receiverId, int lightIndex, const std::vector<int>& objects,
+    const std::function<bool(const std::string& loopKey)>& known, int& hiddenParts) const {
+  const Impl::Among among{objects, known, hiddenParts};
+  return impl_->compute(p, receiverId, lightIndex, true, &among);
 }
 
 double ReferenceIrradiance::irradiance(const Vec3& p, int receiverId) const {

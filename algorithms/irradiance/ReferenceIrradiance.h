@@ -4,6 +4,7 @@
 // (the backprojection "aspect"), and its irradiance by Lambert's formula.
 // Never approximates; culls only what provably cannot occlude.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,6 +41,10 @@ struct RegionLoop {
   bool hole = false;           ///< traversed clockwise seen from the lit side
 };
 
+/// One loop's cyclic label sequence, canonically rotated ("outer:" or
+/// "hole:" first): what aspectKey() is made of.
+std::string loopKey(const RegionLoop& loop);
+
 /// The visible part of one light from one point.
 struct VisibleRegion {
   int lightIndex = 0;
@@ -61,6 +66,18 @@ class ReferenceIrradiance {
   /// Exact visible region of light `lightIndex` from point p on the front of
   /// polygon `receiverId`.
   VisibleRegion visibleRegion(const Vec3& p, int receiverId, int lightIndex) const;
+
+  /// The same, with only the polygons of `objects` (sorted object indices)
+  /// clipped, keeping of the parts of the light they leave visible those
+  /// that have a loop `known` names (by loopKey) and those no polygon of
+  /// another object hides (tested along the segment from p to one point
+  /// inside the part). The clipping's cost follows the polygons of
+  /// `objects`, not the scene's. It equals visibleRegion() when every other
+  /// object either hides a whole part or none of it and the parts that none
+  /// hides are known (meshing/BackprojectionPropagation.h says when).
+  VisibleRegion visibleRegionAmong(const Vec3& p, int receiverId, int lightIndex, const std::vector<int>& objects,
+                                   const std::function<bool(const std::string& loopKey)>& known,
+                                   int& hiddenParts) const;
 
   /// Sum over all lights of the exact irradiance at p on polygon receiverId.
   double irradiance(const Vec3& p, int receiverId) const;

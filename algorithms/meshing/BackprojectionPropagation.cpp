@@ -1,5 +1,6 @@
 #include "meshing/BackprojectionPropagation.h"
 
+#include <algorithm>
 #include <deque>
 #include <map>
 #include <optional>
@@ -12,12 +13,23 @@ namespace penumbra {
 BackprojectionCounts& BackprojectionCounts::operator+=(const BackprojectionCounts& o) {
   clipped += o.clipped;
   carried += o.carried;
+  reclipped += o.reclipped;
+  hiddenParts += o.hiddenParts;
   return *this;
 }
 
 BackprojectionPropagation::BackprojectionPropagation(const Scene& scene, const FrameGeometry& frame,
-                                                     const ReferenceIrradiance& reference)
-    : scene_(scene), frame_(frame), reference_(reference) {}
+                                                     const ReferenceIrradiance& reference,
+                                                     const std::vector<DiscontinuitySurface>& surfaces,
+                                                     bool reclipAcrossEvents)
+    : scene_(scene), frame_(frame), reference_(reference), surfaces_(surfaces), reclipAcrossEvents_(reclipAcrossEvents) {
+  for (const ScenePolygon& polygon : frame.polygons)
+    for (const Vec3& v : polygon.vertices) {
+      std::vector<int>& objects = objectsAt_[v];
+      if (std::find(objects.begin(), objects.end(), polygon.objectIndex) == objects.end())
+        objects.push_back(polygon.objectIndex);
+    }
+}
 
 namespace {
 
@@ -62,6 +74,36 @@ bool hasEventOfLight(const std::vector<EdgeSource>& sources, int l) {
 
 }  // namespace
 
+bool BackprojectionPropagation::changesLocally(const std::vector<EdgeSource>& sources) const {
+  for (const EdgeSource& source : sources) {
+    if (source.surfaceId < 0) continue;
+    const DiscontinuitySurface& surface = surfaces_.at(static_cast<std::size_t>(source.surfaceId));
+    const SurfaceGenerators& g = surface.generators;
+    const bool generated = g.lightVertex >= 0 || g.lightEdge >= 0 || !g.vertices.empty() || !g.edges.empty();
+    if (source.type == EventType::Contact || !generated) return false;
+  }
+  return true;
+}
+
+std::vector<int> BackprojectionPropagation::objectsToReclip(const VisibleRegion& aspect,
+                                                            const std::vector<const MeshEdge*>& edges) const {
+  std::vector<int> objects;
+  for (const RegionLoop& loop : aspect.loops)
+    for (const RegionVertexLabel& label : loop.labels)
+      for (const Vec3& feature : label.features)
+        if (const auto it = objectsAt_.find(feature); it != objectsAt_.end())
+          objects.insert(objects.end(), it->second.begin(), it->second.end());
+  for (const MeshEdge* edge : edges)
+    for (const EdgeSource& source : edge->sources)
+      if (source.surfaceId >= 0 && (source.lightId < 0 || source.lightId == aspect.lightIndex)) {
+        const DiscontinuitySurface& surface = surfaces_.at(static_cast<std::size_t>(source.surfaceId));
+        objects.insert(objects.end(), surface.objects.begin(), surface.objects.end());
+      }
+  std::sort(objects.begin(), objects.end());
+  objects.erase(std::unique(objects.begin(), objects.end()), objects.end());
+  return objects;
+}
+
 std::vector<SolvedFace> BackprojectionPropagation::propagate(
     const ReceiverMesh& mesh, const std::vector<MeshFace>& faces, const std::vector<int>& wanted,
     const std::function<const SolvedFace*(int faceId)>& known, const std::vector<bool>& solveLight,
@@ -104,8 +146,31 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
           return std::move(*aspect);
         }
       }
-      ++counts.clipped;
-      return reference_.visibleRegion(point, mesh.polygonId(), l);
+      // Across an event: from the first neighbour the edges to which change
+      // the light locally, clipping S again.
+      const SolvedFace* other = nullptr;
+      const std::vector<const MeshEdge*>* sharedEdges = nullptr;
+      for (const auto& [neighbourId, neighbour] : between) {
+        if (!reclipAcrossEvents_) break;
+        bool local = true;
+        for (const MeshEdge* edge : neighbour.second) local = local && changesLocally(edge->sources);
+        if (local) {
+          other = neighbour.first;
+          sharedEdges = &neighbour.second;
+          break;
+        }
+      }
+      if (!other) {
+        ++counts.clipped;
+        return reference_.visibleRegion(point, mesh.polygonId(), l);
+      }
+      const VisibleRegion& from = other->aspects[l];
+      std::set<std::string> knownLoops;
+      for (const RegionLoop& loop : from.loops) knownLoops.insert(loopKey(loop));
+      ++counts.reclipped;
+      return reference_.visibleRegionAmong(point, mesh.polygonId(), l, objectsToReclip(from, *sharedEdges),
+                                           [&](const std::string& key) { return knownLoops.count(key) > 0; },
+                                           counts.hiddenParts);
     });
   };
 

@@ -1,30 +1,50 @@
 #pragma once
 // Backprojections carried across a receiver's mesh by the events on its
-// edges (Drettakis & Fiume 1994): per light, a face whose edge to a solved
-// neighbour carries no event of that light has the neighbour's
-// backprojection, moved to the face's own point (the labelled loops rebuilt
-// there: nothing is clipped). Across edges with an event of the light the
-// backprojection is the whole reference clipping at the face's point.
+// edges (Drettakis & Fiume 1994). Per light, a face whose edges to a solved
+// neighbour carry no event of that light has the neighbour's backprojection,
+// moved to the face's own point (the labelled loops rebuilt there: nothing
+// is clipped). Across an event of the light the default is the whole
+// reference clipping at the face's point.
 //
-// Why not clip less across an event? Re-clipping only the occluders that
-// hide part of the light from the neighbour plus the event's generators is
-// not sound: an occluder can come to hide part of the light with no visual
-// event at all: where the light's corner passes behind the edge between two
-// front faces of a nearer box, the box's other front face takes over hiding
-// it, unseen by any event (the two-box scene of DiscontinuityMesherTest has
-// such a face; that re-clipping got it wrong, 0.04 % of the maximum). Drettakis
-// and Fiume avoid that by editing the backprojection's structure by the
-// event's type instead of re-clipping; that structural edit is not written
-// here (docs/discontinuity-mesh.md).
+// Reclipping (MesherOptions::backprojection = Reclip): across an event only
+// the objects that can change the region are clipped again, those whose
+// features label the neighbour's backprojection and those generating the
+// events on the edges between them (S). Why that is enough where every edge
+// carries all its events: an object outside S contributes no boundary to
+// the neighbour's visible region, and it can start to only at a visual event
+// involving it, which would be on the edge (its object in S). So each part
+// of the light that S leaves visible is either hidden whole by the other
+// objects or not touched by them. Parts with a loop the neighbour has are
+// visible (nothing changed them); a part the neighbour lacks is tested along
+// one segment from the face's point to a point inside it against the
+// polygons outside S. Whole objects, not the polygons labels name: where the
+// light's corner passes behind the edge between two front faces of a nearer
+// box, the other front face takes over hiding it with no visual event (the
+// two-box scene of DiscontinuityMesherTest; clipping the named polygons got
+// it wrong by 0.04 % of the maximum). Contacts and traces of the light's
+// plane change everything at once: across those it clips whole too.
 //
-// Sound where the mesh is complete (a face's aspect is constant, and an edge
+// Why it is not the default: it is not faster (session 10, office-145: 2.26
+// against 2.36 ms per face; clutter-2000: 3.76 against 3.19), since nearly
+// every occluder in a face's shaft bounds its visible region; the cost is the
+// exact clipping of those few, not the culling of the rest. And where an edge
+// lacks a surface it should carry (two events on one curve, one of them not
+// cast) it gives a wrong value where the whole clipping does not. That makes
+// it a check: a face whose reclipped backprojection differs from the whole
+// clipping names an edge that lacks an event (it found the face-plane events
+// of crossing edges, castFacePlaneCrossings). Neither is Drettakis–Fiume's
+// structural edit of the labelled region by the event's type, not written.
+//
+// Sound where the mesh is complete (a face's aspect is constant; an edge
 // without an event of a light leaves that light's aspect unchanged); the
 // tests compare every face with the whole clipping. MesherOptions::
-// backprojection = Seed clips every face.
+// backprojection = Seed clips every face whole.
 
 #include <functional>
+#include <map>
 #include <vector>
 
+#include "events/DiscontinuitySurface.h"
 #include "irradiance/ReferenceIrradiance.h"
 #include "mesh/ReceiverMesh.h"
 #include "scene/Scene.h"
@@ -39,16 +59,20 @@ struct SolvedFace {
 
 /// How backprojections were obtained, counted per face and light.
 struct BackprojectionCounts {
-  int clipped = 0;  ///< the whole reference clipping (a seed, or across an event of the light)
-  int carried = 0;  ///< from a neighbour: no event of the light between them
+  int clipped = 0;    ///< the whole reference clipping (a seed)
+  int carried = 0;    ///< from a neighbour: no event of the light between them
+  int reclipped = 0;  ///< across an event: the neighbour's and the event's objects clipped
+  int hiddenParts = 0;  ///< parts of a light those left visible that another object hides whole
 
   BackprojectionCounts& operator+=(const BackprojectionCounts& o);
 };
 
 class BackprojectionPropagation {
  public:
-  /// Both references must outlive the object.
-  BackprojectionPropagation(const Scene& scene, const FrameGeometry& frame, const ReferenceIrradiance& reference);
+  /// The references must outlive the object; `surfaces` are the mesher's
+  /// (an edge's sources name them by index).
+  BackprojectionPropagation(const Scene& scene, const FrameGeometry& frame, const ReferenceIrradiance& reference,
+                            const std::vector<DiscontinuitySurface>& surfaces, bool reclipAcrossEvents = false);
 
   /// The face's backprojections by the whole clipping at its interior point;
   /// empty for the lights `solveLight` says no to.
@@ -68,6 +92,19 @@ class BackprojectionPropagation {
   const Scene& scene_;
   const FrameGeometry& frame_;
   const ReferenceIrradiance& reference_;
+  const std::vector<DiscontinuitySurface>& surfaces_;
+  bool reclipAcrossEvents_;
+  /// Occluder vertex → the objects having it (labels name features by position).
+  std::map<Vec3, std::vector<int>> objectsAt_;
+
+  /// Whether crossing an edge with these sources changes what a light sees
+  /// only around the events' generators: not across a contact (inside the
+  /// footprint of an object resting on the receiver nothing is seen, so
+  /// nothing tells which other objects shade the outside) nor a trace of a
+  /// light's plane (behind the light nothing is seen).
+  bool changesLocally(const std::vector<EdgeSource>& sources) const;
+  /// S for a face across `edges` from a neighbour with backprojection `aspect`.
+  std::vector<int> objectsToReclip(const VisibleRegion& aspect, const std::vector<const MeshEdge*>& edges) const;
 };
 
 }  // namespace penumbra

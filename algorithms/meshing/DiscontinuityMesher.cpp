@@ -1070,7 +1070,9 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
   const LightFrame& light = lights[lightId];
   const int n = static_cast<int>(light.vertices.size());
   for (const ScenePolygon& polygon : frame.polygons) {
-    if (light.polygonInPlane[polygon.id] || !scope.wants(polygon.objectIndex)) continue;
+    // An update casts a static face's events only where a moved edge crosses its plane.
+    const bool faceMoved = scope.wants(polygon.objectIndex);
+    if (light.polygonInPlane[polygon.id]) continue;
     if (!analysis.casts(lightId, polygon.id)) {
       ++stats.skips.featuresOfSilentPolygons;
       continue;
@@ -1188,6 +1190,7 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
           fans = {{right, left}};
         }
         for (const auto& [right, left] : fans) {
+          if (!faceMoved) break;
           Pencil pencil;
           pencil.apex = apex;
           pencil.from = face[right];
@@ -1202,7 +1205,8 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
       // the event between the two pencils above: a pencil through each vertex
       // of the face, over the chord.
       if (chordEnds.size() < 2 || chordEnds.front() == chordEnds.back()) continue;
-      for (std::size_t i = 0; i < face.size(); ++i) {
+      castFacePlaneCrossings(lightId, polygon, face, chordEnds.front(), chordEnds.back(), f, faceMoved);
+      for (std::size_t i = 0; i < face.size() && faceMoved; ++i) {
         // A vertex on the chord's line (a face touching the light's plane
         // there) has no pencil: its lines stay in the light's plane.
         // (So is every corner the clipping made.)
@@ -1223,6 +1227,110 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
         region.push_back({v0, v1, p});
         cast(std::move(surface), pencil, region, polygon.id);
       }
+    }
+  }
+}
+
+void DiscontinuityMesher::Impl::castFacePlaneCrossings(int lightId, const ScenePolygon& polygon,
+                                                      const std::vector<ExactPoint3>& face, const ExactPoint3& chordFrom,
+                                                      const ExactPoint3& chordTo, const ExactAffine& plane,
+                                                      bool faceMoved) {
+  // An edge E of another feature crossing the face's plane at Q: the lines
+  // of this plane from the light's chord through Q that meet the face meet
+  // the light's boundary, the face's outline (edge-on from the chord) and E:
+  // EEE lines, all through Q. Seen from a point of the plane the chord's and
+  // the face's images lie on one line, which E's image crosses: the region
+  // vertex where the light edge meets E's image changes there. A pencil at Q
+  // over the part of the chord whose lines from Q meet the face (split where
+  // E stops being an outline edge seen from the chord).
+  const LightFrame& light = lights[lightId];
+  const PlaneChart chart(plane);
+  std::vector<Vec3> facePoints;
+  std::vector<ExactPoint2> face2;
+  for (const ExactPoint3& q : face) {
+    facePoints.push_back(toVec3(q));
+    face2.push_back(chart.toChart(q));
+  }
+  Box3 region = linesBeyondBox({toVec3(chordFrom), toVec3(chordTo)}, facePoints, reach, false);
+  region.add(toVec3(chordFrom));
+  region.add(toVec3(chordTo));
+  const ExactPoint2 c0 = chart.toChart(chordFrom), c1 = chart.toChart(chordTo);
+  const ExactKernel::Vector_2 along = c1 - c0;
+  auto cross2 = [](const ExactKernel::Vector_2& u, const ExactKernel::Vector_2& v) { return u.x() * v.y() - u.y() * v.x(); };
+  for (int e : edgesNear(voxelsOfBox(region))) {
+    const TopologyEdge& edge = topology.edges()[e];
+    if (!faceMoved && !scope.wants(edge.object)) continue;
+    if (edge.polygons.empty() || inLightPlane(lightId, edge.polygons)) continue;
+    const ExactPoint3 p = toExact(topology.vertices()[edge.v0].position);
+    const ExactPoint3 q = toExact(topology.vertices()[edge.v1].position);
+    const ExactFT fp = plane(p), fq = plane(q);
+    if (CGAL::sign(fp) * CGAL::sign(fq) != CGAL::NEGATIVE) continue;  // an end in the plane: a corner's own events
+    const ExactPoint3 crossing = lerp(p, q, fp / (fp - fq));
+    if (CGAL::sign(light.chart.plane()(crossing)) != CGAL::POSITIVE) continue;
+    const ExactPoint2 o = chart.toChart(crossing);
+    // Q on the face or its outline (E pierces or touches it): not this event.
+    bool outside = false;
+    for (std::size_t i = 0; i < face2.size() && !outside; ++i)
+      outside = CGAL::orientation(face2[i], face2[(i + 1) % face2.size()], o) !=
+                CGAL::orientation(face2[0], face2[1], face2[2]);
+    if (!outside || CGAL::collinear(c0, c1, o)) continue;
+    // The face's extreme corners seen from Q bound the lines from Q that meet it.
+    std::size_t right = 0, left = 0;
+    for (std::size_t i = 1; i < face2.size(); ++i) {
+      if (CGAL::orientation(o, face2[right], face2[i]) == CGAL::RIGHT_TURN) right = i;
+      if (CGAL::orientation(o, face2[left], face2[i]) == CGAL::LEFT_TURN) left = i;
+    }
+    if (right == left) continue;
+    const ExactKernel::Vector_2 toRight = face2[right] - o, toLeft = face2[left] - o;
+    auto meetsFace = [&](const ExactFT& t) {  // the line from Q through the chord's point t
+      const ExactKernel::Vector_2 w = (c0 - o) + along * t;
+      const ExactKernel::Vector_2 back = -w;
+      for (const ExactKernel::Vector_2& d : {w, back})
+        if (CGAL::sign(cross2(toRight, d)) != CGAL::NEGATIVE && CGAL::sign(cross2(d, toLeft)) != CGAL::NEGATIVE)
+          return true;
+      return false;
+    };
+    // Breaks: where the wedge's sides and E's faces' planes meet the chord.
+    std::vector<ExactFT> ts{ExactFT(0), ExactFT(1)};
+    for (const ExactKernel::Vector_2& side : {toRight, toLeft}) {
+      const ExactFT denominator = cross2(side, along);
+      if (CGAL::sign(denominator) == CGAL::ZERO) continue;
+      const ExactFT t = -cross2(side, c0 - o) / denominator;
+      if (CGAL::sign(t) == CGAL::POSITIVE && t < 1) ts.push_back(t);
+    }
+    for (int polygonId : edge.polygons) {
+      const auto& v = frame.polygons[polygonId].vertices;
+      const ExactPlane3 facePlane(toExact(v[0]), toExact(v[1]), toExact(v[2]));
+      if (facePlane.is_degenerate()) continue;
+      const ExactAffine g = affineOf(facePlane);
+      const ExactFT g0 = g(chordFrom), g1 = g(chordTo);
+      if (CGAL::sign(g0) * CGAL::sign(g1) == CGAL::NEGATIVE) ts.push_back(g0 / (g0 - g1));
+    }
+    std::sort(ts.begin(), ts.end());
+    ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+    std::vector<std::pair<ExactFT, ExactFT>> runs;
+    for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+      const ExactFT mid = (ts[i] + ts[i + 1]) / 2;
+      if (!meetsFace(mid) || !planeTangentAtEdge(topology, frame, e, lerp(chordFrom, chordTo, mid))) continue;
+      if (!runs.empty() && runs.back().second == ts[i]) runs.back().second = ts[i + 1];
+      else runs.emplace_back(ts[i], ts[i + 1]);
+    }
+    for (const auto& [t0, t1] : runs) {
+      DiscontinuitySurface surface;
+      surface.lightId = lightId;
+      surface.type = EventType::EeeLightEdge;
+      for (int j = 0; j < topology.polygonSize(polygon.id); ++j)
+        surface.generators.edges.push_back(topology.polygonEdge(polygon.id, j));
+      surface.generators.edges.push_back(e);
+      Pencil pencil;
+      pencil.apex = crossing;
+      pencil.from = lerp(chordFrom, chordTo, t0);
+      pencil.to = lerp(chordFrom, chordTo, t1);
+      pencil.light = Pencil::Light::AtParameter;
+      const Vec3 apex = toVec3(crossing), v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
+      std::vector<std::vector<Vec3>> fan = fanRegion(apex, v0, v1, reach, true);
+      fan.push_back({v0, v1, apex});
+      cast(std::move(surface), pencil, fan, polygon.id);
     }
   }
 }

@@ -41,6 +41,12 @@ enum class BackprojectionMethod {
   /// (meshing/BackprojectionPropagation.h): the cost per face follows the
   /// occluders around the face, not the scene.
   Propagate,
+  /// As Propagate, but across an event of a light the clipping only of the
+  /// objects labelling the neighbour's backprojection and generating the
+  /// edge's events (BackprojectionPropagation.h). Equal to Propagate where
+  /// every edge carries all its events, which the tests use it to check; not
+  /// faster (nearly every occluder in a face's shaft labels its region).
+  Reclip,
   /// The whole reference clipping at every face's interior point: the slow
   /// path, independent of the mesh's completeness (used for checks, and for
   /// boundariesOnly, whose faces are not complete).

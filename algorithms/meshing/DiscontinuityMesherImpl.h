@@ -386,6 +386,10 @@ struct DiscontinuityMesher::Impl {
   /// the outline swaps F's edges where the light meets them. (EEE with a light
   /// edge and two edges of one face, or EV at a light vertex in F's plane.)
   void castFacePlaneSurfaces(int lightId);
+  /// castFacePlaneSurfaces' events of an edge crossing the face's plane: see there.
+  void castFacePlaneCrossings(int lightId, const ScenePolygon& polygon, const std::vector<ExactPoint3>& face,
+                              const ExactPoint3& chordFrom, const ExactPoint3& chordTo, const ExactAffine& plane,
+                              bool faceMoved);
 
   /// Horizon events (contract: where a receiver's plane cuts a light, the
   /// cutting line counts as a light edge and its ends as light vertices).

@@ -64,7 +64,8 @@ struct ShadowSolution::Impl {
   }
 
   BackprojectionPropagation propagation() const {
-    return BackprojectionPropagation(scene, frame, *reference);
+    return BackprojectionPropagation(scene, frame, *reference, mesher.surfaces(),
+                                     options.backprojection == BackprojectionMethod::Reclip);
   }
 
   /// Which lights a receiver's faces need: unseen (proven: nothing of the

@@ -236,7 +236,9 @@ int runRun(const RunOptions& options) {
     const BackprojectionCounts& b = solution.backprojectionCounts();
     f["backprojection"] = {{"method", options.seedBackprojections || options.boundariesOnly ? "seed" : "propagate"},
                            {"clipped", b.clipped},
-                           {"carried", b.carried}};
+                           {"carried", b.carried},
+                           {"reclipped", b.reclipped},
+                           {"hidden_parts", b.hiddenParts}};
     const RefinementStats& r = lit.stats;
     f["refinement"] = {{"tolerance", options.tolerance},
                        {"maximum_irradiance", r.maximumIrradiance},

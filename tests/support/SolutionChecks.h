@@ -20,6 +20,43 @@
 
 namespace penumbra::test {
 
+/// Every face's backprojections against the whole clipping at its interior point.
+struct Comparison {
+  int aspects = 0;
+  int keyDifferences = 0;
+  int valueDifferences = 0;
+  std::string examples;
+};
+
+inline Comparison compareWithWholeClipping(const Scene& scene, const ShadowSolution& solution) {
+  const ReferenceIrradiance reference(scene, solution.frame());
+  std::map<std::pair<int, int>, Vec3> points;
+  for (const ReceiverMesh& mesh : solution.mesher().meshes())
+    for (const MeshFace& face : mesh.faces())
+      points[{mesh.polygonId(), face.faceId}] = toVec3(mesh.chart().lift(face.interiorPoint));
+  double maximum = 0.0;
+  for (const SolvedFace& face : solution.faces())
+    for (const VisibleRegion& aspect : face.aspects) maximum = std::max(maximum, aspect.irradiance);
+  Comparison c;
+  for (const SolvedFace& face : solution.faces()) {
+    const Vec3 p = points.at({face.polygonId, face.faceId});
+    for (const VisibleRegion& aspect : face.aspects) {
+      const VisibleRegion whole = reference.visibleRegion(p, face.polygonId, aspect.lightIndex);
+      ++c.aspects;
+      const bool sameKey = whole.aspectKey() == aspect.aspectKey();
+      const bool sameValue = std::fabs(whole.irradiance - aspect.irradiance) <= 1e-9 * maximum;
+      c.keyDifferences += !sameKey;
+      c.valueDifferences += !sameValue;
+      if ((!sameKey || !sameValue) && c.examples.size() < 2000)
+        c.examples += "polygon " + std::to_string(face.polygonId) + " face " + std::to_string(face.faceId) +
+                      " light " + std::to_string(aspect.lightIndex) + ": propagated " +
+                      std::to_string(aspect.irradiance) + ", whole clipping " + std::to_string(whole.irradiance) + "\n";
+    }
+  }
+  return c;
+}
+
+
 inline void expectSameAsFullRecompute(const Scene& scene, const ShadowSolution& incremental,
                                       const std::string& what) {
   const ShadowSolution full(scene, incremental.frame());

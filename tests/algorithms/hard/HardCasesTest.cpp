@@ -101,6 +101,9 @@ struct HardCaseSpec {
   bool touchesWithinRounding = false;
   /// The frame where the case is the case (`feature` is checked there).
   int featureFrame = 0;
+  /// EveryEdgeCarriesItsEvents does not hold yet (open: an edge lacks an
+  /// event, or reclipping misses a case; docs/robustness.md).
+  bool reclipOpen = false;
 };
 
 std::ostream& operator<<(std::ostream& os, const HardCaseSpec& c) { return os << c.scene; }
@@ -148,6 +151,26 @@ std::string caseName(const ::testing::TestParamInfo<HardCaseSpec>& info) {
 class HardCase : public ::testing::TestWithParam<HardCaseSpec> {};
 TEST_P(HardCase, ValidFiniteExactAndIncrementalEqualsFull) { expectStableThroughEveryFrame(GetParam()); }
 
+// Every edge carries all its events (provenance): across an event, the
+// neighbour's backprojection clipped again among the objects of its labels
+// and of the edge's surfaces gives the whole clipping's value on every face,
+// in every frame (BackprojectionMethod::Reclip; a missing source on an edge
+// whose curve another surface also made shows as a wrong value there).
+TEST_P(HardCase, EveryEdgeCarriesItsEvents) {
+  if (GetParam().reclipOpen) GTEST_SKIP() << "open: docs/robustness.md";
+  const Scene scene = loadHardScene(GetParam().scene);
+  MesherOptions options;
+  options.backprojection = BackprojectionMethod::Reclip;
+  ShadowSolution solution(scene, scene.frame(0), options);
+  for (int k = 0; k < scene.frameCount(); ++k) {
+    if (k > 0) solution.update(scene.frame(k));
+    const test::Comparison c = test::compareWithWholeClipping(scene, solution);
+    EXPECT_EQ(c.valueDifferences, 0) << GetParam().scene << " frame " << k << "\n" << c.examples;
+    std::printf("%s frame %d: %d of %d backprojections with other values, %d with another labelled aspect\n",
+                GetParam().scene, k, c.valueDifferences, c.aspects, c.keyDifferences);
+  }
+}
+
 
 
 const HardCaseSpec kPassing[] = {
@@ -183,14 +206,14 @@ const HardCaseSpec kPassing[] = {
     // overhanging bottom face covers a top edge of the middle box's sides,
     // that stretch of their outline is a contact edge (addOutlineContactEdges),
     // and where it ends irradiance has no limit.
-    {"box-stack", hasContactEdgesAndEee},
+    {"box-stack", hasContactEdgesAndEee, false, 0, true},
     // Frame 1: the dynamic box's face x = -0.45 + 0.3 lies 2.8e-17 from the
     // static box's face x = -0.15: no contact in exact terms, so no contact
     // edge, but irradiance jumps within rounding of the touching rectangle's
     // corners, where the exact mesh vertices round to double points whose
     // reference value is not theirs (5 corner values left out; every other
     // scene has none). Frame 2 is half inside (crossing edges).
-    {"dynamic-through-static", nullptr, true},
+    {"dynamic-through-static", nullptr, true, 0, true},
     // Two boxes sharing an edge, a third touching one at a vertex: a face
     // whose first interior point lay within rounding of a corner between
     // nearly coincident vertices, so its aspect was solved on the wrong side
@@ -219,10 +242,10 @@ const HardCaseSpec kPassing[] = {
     // penumbra band under the far wall (2.7e-12 m above the floor) lacked its
     // EV surfaces (cut ends × the far wall's bottom edge): 88 corners off,
     // worst 3.9e-3 of the maximum.
-    {"wall-in-light-edge-plane-nudged", hasLightCutSurfaces},
+    {"wall-in-light-edge-plane-nudged", hasLightCutSurfaces, false, 0, true},
     // A dynamic wall whose side edge pierces the light: its cut ends inside
     // the light there; the cut moves, shrinks and goes (incremental == full).
-    {"wall-cutting-light-moves", hasLightCutSurfaces},
+    {"wall-cutting-light-moves", hasLightCutSurfaces, false, 0, true},
     // Found by the geometry fuzzer: a dynamic box rising through the light's
     // plane. An update finds the non-emitter pairs of moved edges in the box
     // of the lines from the light through them; the far points of the light
@@ -230,7 +253,7 @@ const HardCaseSpec kPassing[] = {
     // directions spreads to half the sphere): 6 EV and 4 EEE surfaces were
     // missing, incremental != full. The box is now pushed out by the cone's
     // spread, a cube of the reach where it is wide or the point is behind.
-    {"box-rising-through-light-plane"},
+    {"box-rising-through-light-plane", nullptr, false, 0, true},
     // Found by the geometry fuzzer: a dynamic box turned 60° under the light
     // edge x = 0.5 rises until its top face lies in the light's plane,
     // covering a corner of the light. Seen from the floor the box hides that
@@ -292,7 +315,7 @@ const HardCaseSpec kPassing[] = {
     // to the receiver behind (scene/HidingRule, reachedHits). (The fuzzer's
     // check of triangle centroids still finds 21 off in frame 1, under the
     // second box's corner: open, docs/robustness.md.)
-    {"coincident-boxes-nudged"},
+    {"coincident-boxes-nudged", nullptr, false, 0, true},
     // Found by the geometry fuzzer: coincident-boxes-nudged with the second
     // box moved 1e-4 m, hovering 5.3e-5 m over the floor, where the third box
     // rests 8.5e-13 m over it. An EEE family of a light edge and an edge
@@ -302,7 +325,7 @@ const HardCaseSpec kPassing[] = {
     // re-cast: incremental != full). Facet normals of slivers are now exact
     // (MotionVolumeBuilder). Under the third box's edge the reference jumps
     // by 1e-4 of the value within 1e-15 m of three corners: not compared.
-    {"coincident-boxes-apart", nullptr, true},
+    {"coincident-boxes-apart", nullptr, true, 0, true},
 };
 
 INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase, ::testing::ValuesIn(kPassing), caseName);

@@ -218,6 +218,42 @@ TEST(ReferenceIrradiance, AspectIsStableInsideAFaceAndChangesAcrossAnEvent) {
   EXPECT_NE(a, far);
 }
 
+// Clipping among some objects only: with every object it is the whole
+// clipping; without the one hiding a part, that part is kept when it is
+// known and dropped (counted) when not.
+TEST(ReferenceIrradiance, ClippingAmongObjectsKeepsKnownPartsAndDropsHiddenOnes) {
+  SceneBuilder b = lightOverFloor();
+  b.object({test::horizontalRect(-0.05, -2, 0.05, 2, 0.5, true)});  // 1: splits the light in two
+  b.object({test::horizontalRect(0.0, -2, 2, 2, 0.75, true)});      // 2: hides the right part whole
+  const Scene scene = b.build();
+  const FrameGeometry frame = scene.frame(0);
+  ReferenceIrradiance reference(scene, frame);
+  const Vec3 p{0.0, 0.1, 0.0};
+  const VisibleRegion whole = reference.visibleRegion(p, 0, 0);
+  ASSERT_EQ(whole.loops.size(), 1u) << "only the left part is lit";
+  int hidden = 0;
+  const auto nothingKnown = [](const std::string&) { return false; };
+  const VisibleRegion all = reference.visibleRegionAmong(p, 0, 0, {0, 1, 2}, nothingKnown, hidden);
+  EXPECT_EQ(all.aspectKey(), whole.aspectKey());
+  EXPECT_EQ(all.irradiance, whole.irradiance);
+  EXPECT_EQ(hidden, 0);
+  // Without the plate: both parts are left; the right one is hidden whole.
+  const VisibleRegion dropped = reference.visibleRegionAmong(p, 0, 0, {1}, nothingKnown, hidden);
+  EXPECT_EQ(dropped.aspectKey(), whole.aspectKey());
+  EXPECT_NEAR(dropped.irradiance, whole.irradiance, 1e-12 * whole.irradiance);
+  EXPECT_EQ(hidden, 1);
+  // A known part is kept without looking (what the caller vouches for).
+  std::string rightKey;
+  const auto rightKnown = [&](const std::string& key) {
+    if (key != loopKey(whole.loops[0])) rightKey = key;
+    return key != loopKey(whole.loops[0]);
+  };
+  const VisibleRegion kept = reference.visibleRegionAmong(p, 0, 0, {1}, rightKnown, hidden);
+  EXPECT_EQ(kept.loops.size(), 2u);
+  EXPECT_FALSE(rightKey.empty());
+  EXPECT_GT(kept.irradiance, 1.5 * whole.irradiance);
+}
+
 TEST(ReferenceIrradiance, InvariantUnderTranslatingTheScene) {
   SceneBuilder b = lightOverFloor();
   b.object(test::boxFaces({-0.3, -0.2, 0.3}, {0.1, 0.25, 0.5}));

@@ -10,48 +10,15 @@
 #include <string>
 
 #include "SceneBuilders.h"
+#include "SolutionChecks.h"
 #include "meshing/ShadowSolution.h"
 
 namespace penumbra {
 namespace {
 
 using test::SceneBuilder;
-
-struct Comparison {
-  int aspects = 0;
-  int keyDifferences = 0;
-  int valueDifferences = 0;
-  std::string examples;
-};
-
-/// Every face's backprojections against the whole clipping at its interior point.
-Comparison compareWithWholeClipping(const Scene& scene, const ShadowSolution& solution) {
-  const ReferenceIrradiance reference(scene, solution.frame());
-  std::map<std::pair<int, int>, Vec3> points;
-  for (const ReceiverMesh& mesh : solution.mesher().meshes())
-    for (const MeshFace& face : mesh.faces())
-      points[{mesh.polygonId(), face.faceId}] = toVec3(mesh.chart().lift(face.interiorPoint));
-  double maximum = 0.0;
-  for (const SolvedFace& face : solution.faces())
-    for (const VisibleRegion& aspect : face.aspects) maximum = std::max(maximum, aspect.irradiance);
-  Comparison c;
-  for (const SolvedFace& face : solution.faces()) {
-    const Vec3 p = points.at({face.polygonId, face.faceId});
-    for (const VisibleRegion& aspect : face.aspects) {
-      const VisibleRegion whole = reference.visibleRegion(p, face.polygonId, aspect.lightIndex);
-      ++c.aspects;
-      const bool sameKey = whole.aspectKey() == aspect.aspectKey();
-      const bool sameValue = std::fabs(whole.irradiance - aspect.irradiance) <= 1e-9 * maximum;
-      c.keyDifferences += !sameKey;
-      c.valueDifferences += !sameValue;
-      if ((!sameKey || !sameValue) && c.examples.size() < 2000)
-        c.examples += "polygon " + std::to_string(face.polygonId) + " face " + std::to_string(face.faceId) +
-                      " light " + std::to_string(aspect.lightIndex) + ": propagated " +
-                      std::to_string(aspect.irradiance) + ", whole clipping " + std::to_string(whole.irradiance) + "\n";
-    }
-  }
-  return c;
-}
+using test::compareWithWholeClipping;
+using test::Comparison;
 
 // Two lights over a floor with two boxes, one resting on the floor: edges of
 // either light, contacts, overlapping shadows.
@@ -71,8 +38,50 @@ TEST(BackprojectionPropagation, EqualsTheWholeClippingOnEveryFaceWithTwoLights) 
   const BackprojectionCounts& counts = solution.backprojectionCounts();
   EXPECT_GT(counts.carried, 100) << "edges of one light leave the other light's backprojection as it is";
   EXPECT_GT(counts.clipped, 100);
+  EXPECT_EQ(counts.reclipped, 0);
   const Comparison c = compareWithWholeClipping(scene, solution);
   EXPECT_GT(c.aspects, 200);
+  EXPECT_EQ(c.keyDifferences, 0) << c.examples;
+  EXPECT_EQ(c.valueDifferences, 0) << c.examples;
+}
+
+// Reclipping across an event clips only the neighbour's and the event's
+// objects again; a part of the light they leave visible that another object hides
+// whole must then be dropped. A tilted bar splits the light in two as seen
+// from the floor below it; a plate nearer the light, whose edge hides behind
+// the bar, covers the right part whole: the floor's events are the bar's
+// with the light's left side, and the plate never labels those faces' light.
+MesherOptions reclipping() {
+  MesherOptions options;
+  options.backprojection = BackprojectionMethod::Reclip;
+  return options;
+}
+
+TEST(BackprojectionPropagation, ReclippingAcrossEventsEqualsTheWholeClipping) {
+  const Scene scene = twoLightsTwoBoxes();
+  const ShadowSolution solution(scene, scene.frame(0), reclipping());
+  const BackprojectionCounts& counts = solution.backprojectionCounts();
+  EXPECT_GT(counts.carried, 100);
+  EXPECT_GT(counts.reclipped, 100) << "across events of a light, its backprojection is clipped among fewer objects";
+  EXPECT_GT(counts.clipped, 0) << "seeds, and faces across contacts";
+  const Comparison c = compareWithWholeClipping(scene, solution);
+  EXPECT_EQ(c.keyDifferences, 0) << c.examples;
+  EXPECT_EQ(c.valueDifferences, 0) << c.examples;
+}
+
+TEST(BackprojectionPropagation, DropsPartsAnotherObjectHidesWhole) {
+  SceneBuilder b;
+  b.light(test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 2.0, false), 100.0);
+  b.object({test::horizontalRect(-3, -3, 3, 3, 0.0, true)});
+  // The bar, and the plate (its edge not parallel to the bar's).
+  b.object({{{-0.03125, -0.65625, 1.0}, {0.28125, -0.59375, 1.0}, {0.03125, 0.65625, 1.0}, {-0.28125, 0.59375, 1.0}}});
+  b.object({{{0.25, -1.25, 1.5}, {1.5, -1.25, 1.5}, {1.5, 1.25, 1.5}, {-0.125, 1.25, 1.5}}});  // the plate
+  const Scene scene = b.build();
+  const ShadowSolution solution(scene, scene.frame(0), reclipping());
+  const BackprojectionCounts& counts = solution.backprojectionCounts();
+  EXPECT_GT(counts.reclipped, 20);
+  EXPECT_GT(counts.hiddenParts, 0) << "the plate's part of the light is clipped again and dropped";
+  const Comparison c = compareWithWholeClipping(scene, solution);
   EXPECT_EQ(c.keyDifferences, 0) << c.examples;
   EXPECT_EQ(c.valueDifferences, 0) << c.examples;
 }
@@ -113,14 +122,17 @@ TEST(BackprojectionPropagation, EqualsTheWholeClippingAfterIncrementalUpdates) {
   scene.objects[2].dynamic = true;
   scene.objects[2].poses = poses;
   scene.size = scene.computeSize();
-  ShadowSolution solution(scene, scene.frame(0));
-  for (int k = 1; k < 4; ++k) {
-    const UpdateReport& report = solution.update(scene.frame(k));
-    ASSERT_TRUE(report.incremental) << "frame " << k;
-    EXPECT_GT(solution.backprojectionCounts().carried, 0) << "frame " << k;
-    const Comparison c = compareWithWholeClipping(scene, solution);
-    EXPECT_EQ(c.keyDifferences, 0) << "frame " << k << "\n" << c.examples;
-    EXPECT_EQ(c.valueDifferences, 0) << "frame " << k << "\n" << c.examples;
+  for (const MesherOptions& options : {MesherOptions{}, reclipping()}) {
+    ShadowSolution solution(scene, scene.frame(0), options);
+    const std::string method = options.backprojection == BackprojectionMethod::Reclip ? "reclip" : "propagate";
+    for (int k = 1; k < 4; ++k) {
+      const UpdateReport& report = solution.update(scene.frame(k));
+      ASSERT_TRUE(report.incremental) << "frame " << k;
+      EXPECT_GT(solution.backprojectionCounts().carried, 0) << method << " frame " << k;
+      const Comparison c = compareWithWholeClipping(scene, solution);
+      EXPECT_EQ(c.keyDifferences, 0) << method << " frame " << k << "\n" << c.examples;
+      EXPECT_EQ(c.valueDifferences, 0) << method << " frame " << k << "\n" << c.examples;
+    }
   }
 }
 
