@@ -85,14 +85,20 @@ bool BackprojectionPropagation::changesLocally(const std::vector<EdgeSource>& so
   return true;
 }
 
-std::vector<int> BackprojectionPropagation::objectsToReclip(const VisibleRegion& aspect,
-                                                            const std::vector<const MeshEdge*>& edges) const {
+std::optional<std::vector<int>> BackprojectionPropagation::objectsToReclip(
+    const VisibleRegion& aspect, const std::vector<const MeshEdge*>& edges) const {
   std::vector<int> objects;
+  using Kind = RegionVertexLabel::Kind;
   for (const RegionLoop& loop : aspect.loops)
-    for (const RegionVertexLabel& label : loop.labels)
+    for (const RegionVertexLabel& label : loop.labels) {
+      // A boundary no occluder feature names (a polygon cut by the light's
+      // plane, clipped there): which object made it is not known.
+      const bool occluderKind = label.kind != Kind::LightVertex && label.kind != Kind::HorizonVertex;
+      if (occluderKind && label.features.empty()) return std::nullopt;
       for (const Vec3& feature : label.features)
         if (const auto it = objectsAt_.find(feature); it != objectsAt_.end())
           objects.insert(objects.end(), it->second.begin(), it->second.end());
+    }
   for (const MeshEdge* edge : edges)
     for (const EdgeSource& source : edge->sources)
       if (source.surfaceId >= 0 && (source.lightId < 0 || source.lightId == aspect.lightIndex)) {
@@ -160,7 +166,9 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
           break;
         }
       }
-      if (!other) {
+      const std::optional<std::vector<int>> objects =
+          other ? objectsToReclip(other->aspects[l], *sharedEdges) : std::nullopt;
+      if (!objects) {
         ++counts.clipped;
         return reference_.visibleRegion(point, mesh.polygonId(), l);
       }
@@ -168,7 +176,7 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
       std::set<std::string> knownLoops;
       for (const RegionLoop& loop : from.loops) knownLoops.insert(loopKey(loop));
       ++counts.reclipped;
-      return reference_.visibleRegionAmong(point, mesh.polygonId(), l, objectsToReclip(from, *sharedEdges),
+      return reference_.visibleRegionAmong(point, mesh.polygonId(), l, *objects,
                                            [&](const std::string& key) { return knownLoops.count(key) > 0; },
                                            counts.hiddenParts);
     });

@@ -22,7 +22,9 @@
 // box, the other front face takes over hiding it with no visual event (the
 // two-box scene of DiscontinuityMesherTest; clipping the named polygons got
 // it wrong by 0.04 % of the maximum). Contacts and traces of the light's
-// plane change everything at once: across those it clips whole too.
+// plane change everything at once: across those it clips whole too, and
+// where a label names no feature to find its object by (the boundary of a
+// polygon cut by the light's plane, clipped there).
 //
 // Why it is not the default: it is not faster (session 10, office-145: 2.26
 // against 2.36 ms per face; clutter-2000: 3.76 against 3.19), since nearly
@@ -42,6 +44,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "events/DiscontinuitySurface.h"
@@ -103,8 +106,10 @@ class BackprojectionPropagation {
   /// nothing tells which other objects shade the outside) nor a trace of a
   /// light's plane (behind the light nothing is seen).
   bool changesLocally(const std::vector<EdgeSource>& sources) const;
-  /// S for a face across `edges` from a neighbour with backprojection `aspect`.
-  std::vector<int> objectsToReclip(const VisibleRegion& aspect, const std::vector<const MeshEdge*>& edges) const;
+  /// S for a face across `edges` from a neighbour with backprojection
+  /// `aspect`; nothing when a label names no feature to find an object by.
+  std::optional<std::vector<int>> objectsToReclip(const VisibleRegion& aspect,
+                                                  const std::vector<const MeshEdge*>& edges) const;
 };
 
 }  // namespace penumbra

@@ -20,7 +20,7 @@
 
 namespace penumbra::test {
 
-/// Every face's backprojections against the whole clipping at its interior point.
+/// Every face's backprojections against the whole clipping at the point it was solved at.
 struct Comparison {
   int aspects = 0;
   int keyDifferences = 0;
@@ -33,7 +33,7 @@ inline Comparison compareWithWholeClipping(const Scene& scene, const ShadowSolut
   std::map<std::pair<int, int>, Vec3> points;
   for (const ReceiverMesh& mesh : solution.mesher().meshes())
     for (const MeshFace& face : mesh.faces())
-      points[{mesh.polygonId(), face.faceId}] = toVec3(mesh.chart().lift(face.interiorPoint));
+      points[{mesh.polygonId(), face.faceId}] = mesh.solvePoint(face);  // where the solution solved it
   double maximum = 0.0;
   for (const SolvedFace& face : solution.faces())
     for (const VisibleRegion& aspect : face.aspects) maximum = std::max(maximum, aspect.irradiance);

@@ -101,9 +101,6 @@ struct HardCaseSpec {
   bool touchesWithinRounding = false;
   /// The frame where the case is the case (`feature` is checked there).
   int featureFrame = 0;
-  /// EveryEdgeCarriesItsEvents does not hold yet (open: an edge lacks an
-  /// event, or reclipping misses a case; docs/robustness.md).
-  bool reclipOpen = false;
 };
 
 std::ostream& operator<<(std::ostream& os, const HardCaseSpec& c) { return os << c.scene; }
@@ -157,7 +154,6 @@ TEST_P(HardCase, ValidFiniteExactAndIncrementalEqualsFull) { expectStableThrough
 // in every frame (BackprojectionMethod::Reclip; a missing source on an edge
 // whose curve another surface also made shows as a wrong value there).
 TEST_P(HardCase, EveryEdgeCarriesItsEvents) {
-  if (GetParam().reclipOpen) GTEST_SKIP() << "open: docs/robustness.md";
   const Scene scene = loadHardScene(GetParam().scene);
   MesherOptions options;
   options.backprojection = BackprojectionMethod::Reclip;
@@ -206,14 +202,14 @@ const HardCaseSpec kPassing[] = {
     // overhanging bottom face covers a top edge of the middle box's sides,
     // that stretch of their outline is a contact edge (addOutlineContactEdges),
     // and where it ends irradiance has no limit.
-    {"box-stack", hasContactEdgesAndEee, false, 0, true},
+    {"box-stack", hasContactEdgesAndEee},
     // Frame 1: the dynamic box's face x = -0.45 + 0.3 lies 2.8e-17 from the
     // static box's face x = -0.15: no contact in exact terms, so no contact
     // edge, but irradiance jumps within rounding of the touching rectangle's
     // corners, where the exact mesh vertices round to double points whose
     // reference value is not theirs (5 corner values left out; every other
     // scene has none). Frame 2 is half inside (crossing edges).
-    {"dynamic-through-static", nullptr, true, 0, true},
+    {"dynamic-through-static", nullptr, true},
     // Two boxes sharing an edge, a third touching one at a vertex: a face
     // whose first interior point lay within rounding of a corner between
     // nearly coincident vertices, so its aspect was solved on the wrong side
@@ -242,10 +238,10 @@ const HardCaseSpec kPassing[] = {
     // penumbra band under the far wall (2.7e-12 m above the floor) lacked its
     // EV surfaces (cut ends × the far wall's bottom edge): 88 corners off,
     // worst 3.9e-3 of the maximum.
-    {"wall-in-light-edge-plane-nudged", hasLightCutSurfaces, false, 0, true},
+    {"wall-in-light-edge-plane-nudged", hasLightCutSurfaces},
     // A dynamic wall whose side edge pierces the light: its cut ends inside
     // the light there; the cut moves, shrinks and goes (incremental == full).
-    {"wall-cutting-light-moves", hasLightCutSurfaces, false, 0, true},
+    {"wall-cutting-light-moves", hasLightCutSurfaces},
     // Found by the geometry fuzzer: a dynamic box rising through the light's
     // plane. An update finds the non-emitter pairs of moved edges in the box
     // of the lines from the light through them; the far points of the light
@@ -253,7 +249,7 @@ const HardCaseSpec kPassing[] = {
     // directions spreads to half the sphere): 6 EV and 4 EEE surfaces were
     // missing, incremental != full. The box is now pushed out by the cone's
     // spread, a cube of the reach where it is wide or the point is behind.
-    {"box-rising-through-light-plane", nullptr, false, 0, true},
+    {"box-rising-through-light-plane"},
     // Found by the geometry fuzzer: a dynamic box turned 60° under the light
     // edge x = 0.5 rises until its top face lies in the light's plane,
     // covering a corner of the light. Seen from the floor the box hides that
@@ -315,7 +311,7 @@ const HardCaseSpec kPassing[] = {
     // to the receiver behind (scene/HidingRule, reachedHits). (The fuzzer's
     // check of triangle centroids still finds 21 off in frame 1, under the
     // second box's corner: open, docs/robustness.md.)
-    {"coincident-boxes-nudged", nullptr, false, 0, true},
+    {"coincident-boxes-nudged"},
     // Found by the geometry fuzzer: coincident-boxes-nudged with the second
     // box moved 1e-4 m, hovering 5.3e-5 m over the floor, where the third box
     // rests 8.5e-13 m over it. An EEE family of a light edge and an edge
@@ -325,7 +321,7 @@ const HardCaseSpec kPassing[] = {
     // re-cast: incremental != full). Facet normals of slivers are now exact
     // (MotionVolumeBuilder). Under the third box's edge the reference jumps
     // by 1e-4 of the value within 1e-15 m of three corners: not compared.
-    {"coincident-boxes-apart", nullptr, true, 0, true},
+    {"coincident-boxes-apart", nullptr, true},
 };
 
 INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase, ::testing::ValuesIn(kPassing), caseName);
