@@ -1,6 +1,7 @@
 #include "meshing/BackprojectionPropagation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <map>
 #include <optional>
@@ -152,18 +153,26 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
           return std::move(*aspect);
         }
       }
-      // Across an event: from the first neighbour the edges to which change
-      // the light locally, clipping S again.
+      // Across an event: from the neighbour with the longest shared boundary
+      // among those the edges to which change the light locally, clipping S
+      // again. (Near a point where EEE curves cross, their polylines, chords
+      // within the tolerance, can leave a sliver of one curve between faces
+      // the other curve separates in exact terms: not a crossing to trust.)
       const SolvedFace* other = nullptr;
       const std::vector<const MeshEdge*>* sharedEdges = nullptr;
+      double longest = 0.0;
       for (const auto& [neighbourId, neighbour] : between) {
         if (!reclipAcrossEvents_) break;
         bool local = true;
-        for (const MeshEdge* edge : neighbour.second) local = local && changesLocally(edge->sources);
-        if (local) {
+        double length = 0.0;
+        for (const MeshEdge* edge : neighbour.second) {
+          local = local && changesLocally(edge->sources);
+          length += std::sqrt(CGAL::to_double(CGAL::squared_distance(edge->a, edge->b)));
+        }
+        if (local && length > longest) {
           other = neighbour.first;
           sharedEdges = &neighbour.second;
-          break;
+          longest = length;
         }
       }
       const std::optional<std::vector<int>> objects =
