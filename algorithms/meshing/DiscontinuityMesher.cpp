@@ -1254,6 +1254,11 @@ void DiscontinuityMesher::Impl::castFacePlaneCrossings(int lightId, const SceneP
   Box3 region = linesBeyondBox({toVec3(chordFrom), toVec3(chordTo)}, facePoints, reach, false);
   region.add(toVec3(chordFrom));
   region.add(toVec3(chordTo));
+  // The face's turn (the clipping can leave collinear corners).
+  CGAL::Orientation turn = CGAL::COLLINEAR;
+  for (std::size_t i = 0; i < face2.size() && turn == CGAL::COLLINEAR; ++i)
+    turn = CGAL::orientation(face2[i], face2[(i + 1) % face2.size()], face2[(i + 2) % face2.size()]);
+  if (turn == CGAL::COLLINEAR) return;
   const ExactPoint2 c0 = chart.toChart(chordFrom), c1 = chart.toChart(chordTo);
   const ExactKernel::Vector_2 along = c1 - c0;
   auto cross2 = [](const ExactKernel::Vector_2& u, const ExactKernel::Vector_2& v) { return u.x() * v.y() - u.y() * v.x(); };
@@ -1271,8 +1276,7 @@ void DiscontinuityMesher::Impl::castFacePlaneCrossings(int lightId, const SceneP
     // Q on the face or its outline (E pierces or touches it): not this event.
     bool outside = false;
     for (std::size_t i = 0; i < face2.size() && !outside; ++i)
-      outside = CGAL::orientation(face2[i], face2[(i + 1) % face2.size()], o) !=
-                CGAL::orientation(face2[0], face2[1], face2[2]);
+      outside = CGAL::orientation(face2[i], face2[(i + 1) % face2.size()], o) != turn;
     if (!outside || CGAL::collinear(c0, c1, o)) continue;
     // The face's extreme corners seen from Q bound the lines from Q that meet it.
     std::size_t right = 0, left = 0;
