@@ -24,6 +24,7 @@ BackprojectionPropagation::BackprojectionPropagation(const Scene& scene, const F
                                                      const std::vector<DiscontinuitySurface>& surfaces,
                                                      bool reclipAcrossEvents)
     : scene_(scene), frame_(frame), reference_(reference), surfaces_(surfaces), reclipAcrossEvents_(reclipAcrossEvents) {
+  if (!reclipAcrossEvents_) return;  // only reclipping looks objects up by their vertices
   for (const ScenePolygon& polygon : frame.polygons)
     for (const Vec3& v : polygon.vertices) {
       std::vector<int>& objects = objectsAt_[v];
