@@ -130,10 +130,10 @@ void expectStableThroughEveryFrame(const HardCaseSpec& spec) {
     EXPECT_GT(c.corners, 0) << what;
     EXPECT_GT(c.maximum, 0.0) << what;
     // For docs/robustness.md: how close to the reference the hard cases are.
-    std::printf("%s: %d corners (%d on EEE chords, %d on contact edges, %d values matching the limit from inside, %d singular not compared), %d faces near contact ends not compared, %d corner values unresolved by doubles, "
+    std::printf("%s: %d corners (%d on EEE chords, %d on contact edges, %d values matching the limit from inside, %d singular not compared), %d faces near contact ends not compared, %d faces rounding out of themselves across a jump, %d corner values unresolved by doubles, "
                 "%d faces, worst |mesh - reference| %.2e of the maximum (%.2e on EEE chords), %d corners off; "
                 "%d values by the exact clipping so far (ill-conditioned or invalid rebuilds), %d nudged\n",
-                what.c_str(), c.corners, c.eeeCorners, c.contactCorners, c.limitCorners, c.singularCorners, c.singularFaces, c.unresolvedCorners, c.faces, c.worstDeviation,
+                what.c_str(), c.corners, c.eeeCorners, c.contactCorners, c.limitCorners, c.singularCorners, c.singularFaces, c.subRoundingFaces, c.unresolvedCorners, c.faces, c.worstDeviation,
                 c.worstOnEee, c.failures, solution.referenceFallbacks(), solution.nudgedCorners());
   }
 }
@@ -322,6 +322,14 @@ const HardCaseSpec kPassing[] = {
     // (MotionVolumeBuilder). Under the third box's edge the reference jumps
     // by 1e-4 of the value within 1e-15 m of three corners: not compared.
     {"coincident-boxes-apart", nullptr, true},
+    // Found by the geometry fuzzer: a random scene. Frame 0 lacked the events
+    // of the slab's edge crossing the plane of the leaning quad, which cuts
+    // the light (castFacePlaneCrossings, session 10). In frame 1 the quad,
+    // planar only to within rounding once turned, sinks into the floor: its
+    // face-plane events and its two triangles' crossings of the floor are
+    // lines a hair apart: faces between them whose interior point rounds
+    // across the jump and corners within rounding of it are not compared.
+    {"turned-slab-over-leaning-quad", nullptr, true},
 };
 
 INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase, ::testing::ValuesIn(kPassing), caseName);
