@@ -12,10 +12,6 @@ namespace {
 
 const std::vector<int> kNoVoxels;
 
-double maxAbs(const Vec3& p) {
-  return std::fmax(std::fabs(p.x), std::fmax(std::fabs(p.y), std::fabs(p.z)));
-}
-
 Vec3 newellNormal(const std::vector<Vec3>& polygon) {
   Vec3 n;
   const std::size_t count = polygon.size();

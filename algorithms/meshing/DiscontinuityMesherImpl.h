@@ -114,8 +114,12 @@ using EeeKey = std::array<int, 4>;
 /// The points whose convex hull holds an EEE family's lines over a short run
 /// of its parameter, and their box (a cheap first test).
 struct EeeRun {
+  /// The crossings of the run's end lines with the light, E1 and E2 (three
+  /// at each end) or, where an end's line is undefined, the run of the light
+  /// edge and both edges' ends.
   std::vector<Vec3> points;
   Box3 box;
+  bool crossingsKnown = false;  ///< points are the six crossings
 };
 
 /// (light, E0, E1, E2) with E0 < E1 < E2: an EEE family of three occluder edges.

@@ -409,7 +409,8 @@ class IncrementalUpdate {
       for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
         const ExactFT &ta = ts[i], &tb = ts[i + 1];
         EeeRun run;
-        if (!crossings(ta, run.points) || !crossings(tb, run.points)) {
+        run.crossingsKnown = crossings(ta, run.points) && crossings(tb, run.points);
+        if (!run.crossingsKnown) {
           // A degenerate end (the line is undefined there): the run's lines
           // lie in the hull of the run of the light edge and both edges.
           run.points = {toVec3(lerp(family.lightFrom, family.lightTo, ta)),
@@ -432,9 +433,8 @@ class IncrementalUpdate {
     bool near = false;
     for (const Box3& box : report_.movedBoxes) near = near || widened.overlaps(box);
     if (!near) return false;
-    const MotionVolume hull = convexHullVolume(points);
     for (const Box3& box : report_.movedBoxes)
-      if (mayIntersect(hull, box, margin)) return true;
+      if (hullMayMeetBox(points, box, margin)) return true;
     return false;
   }
 
@@ -443,7 +443,7 @@ class IncrementalUpdate {
   /// the hull of the lines' crossings at the run's ends (on a run the
   /// crossings with the light edge and both edges move monotonically, so
   /// each line's segment lies in that hull); beyond the generators, inside
-  /// the hull of the edges and the run's pieces (each line ends on its piece,
+  /// the hull of the run's crossings with the edges and its pieces (each line ends on its piece,
   /// within the chord tolerance). A line with no piece is blocked before the
   /// generators, or ends on no lit front (then this is not asked). Nothing
   /// when the pieces do not know their runs.
@@ -492,7 +492,12 @@ class IncrementalUpdate {
       }
       for (std::size_t r = 0; r < meets.size(); ++r) {
         if (meets[r] || piecesOfRun[r].empty()) continue;
-        std::vector<Vec3> points = edgeEnds;
+        // The run's lines leave the edges between their crossings at the
+        // run's ends (eeeRuns: origin, E1, E2 at each end; the crossings move
+        // monotonically along a run), else anywhere on the edges.
+        const EeeRun& run = (*runs)[r];
+        std::vector<Vec3> points = run.crossingsKnown ? std::vector<Vec3>{run.points[1], run.points[2], run.points[4], run.points[5]}
+                                                      : edgeEnds;
         points.insert(points.end(), piecesOfRun[r].begin(), piecesOfRun[r].end());
         meets[r] = hullMeetsMovedBox(points, boxOf(points), margin);
       }
@@ -526,6 +531,15 @@ class IncrementalUpdate {
     std::vector<int> voxels;
     for (std::size_t l = 0; l < m_.lights.size(); ++l) {
       if (!lightTouched_[l]) continue;
+      // The stored horizon lines of static receivers, per receiver, in id
+      // order: each is filed in the voxels of its receiver's horizon region
+      // (fixed while the receiver and the light stay), so one pass finds what
+      // the union of those voxels' long lists would.
+      std::map<int, std::vector<int>> storedLines;
+      for (const DiscontinuitySurface& s : m_.surfaces)
+        if (!s.removed && s.receiverPlane >= 0 && !movedPolygon_[s.receiverPlane] && s.lightId == static_cast<int>(l) &&
+            s.type != EventType::Contact && !s.generators.edges.empty() && !involvesMoved(s))
+          storedLines[s.receiverPlane].push_back(s.id);
       for (const ScenePolygon& receiver : m_.frame.polygons) {
         const std::optional<Box3> region = m_.horizonRegion(static_cast<int>(l), receiver);
         if (!region) continue;
@@ -535,14 +549,8 @@ class IncrementalUpdate {
         if (!near) continue;
         ++report_.horizonReceiversRecomputed;
         std::vector<DiscontinuitySurface> fresh = m_.horizonLines(static_cast<int>(l), receiver, voxels);
-        std::vector<int> stored;
-        if (!receiverMoved)
-          for (int id : m_.grid.surfacesNear(voxels)) {
-            const DiscontinuitySurface& s = m_.surfaces[id];
-            if (!s.removed && s.receiverPlane == receiver.id && s.lightId == static_cast<int>(l) &&
-                s.type != EventType::Contact && !s.generators.edges.empty() && !involvesMoved(s))
-              stored.push_back(id);
-          }
+        const auto found = storedLines.find(receiver.id);
+        const std::vector<int> stored = found == storedLines.end() ? std::vector<int>{} : found->second;
         std::vector<char> kept(stored.size(), 0);
         for (DiscontinuitySurface& line : fresh) {
           bool found = false;

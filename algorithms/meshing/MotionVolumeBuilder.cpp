@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "geometry/Kernel.h"
@@ -112,6 +113,50 @@ MotionVolume convexHullVolume(const std::vector<Vec3>& given) {
     volume.volume += dot(corners[0], cross(corners[1], corners[2])) / 6.0;
   }
   return volume;
+}
+
+bool hullMayMeetBox(const std::vector<Vec3>& points, const Box3& box, double margin) {
+  if (points.empty() || box.empty()) return true;
+  double magnitude = std::fmax(maxAbs(box.lo), maxAbs(box.hi));
+  double extent = 0.0;
+  Vec3 centroid{0, 0, 0};
+  for (const Vec3& p : points) {
+    if (!isFinite(p)) return true;
+    magnitude = std::fmax(magnitude, maxAbs(p));
+    extent = std::fmax(extent, norm(p - points.front()));
+    centroid = centroid + p;
+  }
+  centroid = centroid / static_cast<double>(points.size());
+  // What convexHullVolume's widened points add along any unit direction
+  // (at most √3 hairs), and the rounding of the dot products below.
+  const double hair = 1e-6 * std::fmax(extent, 1e-9);
+  const double threshold = margin + 2.0 * hair + 64 * std::numeric_limits<double>::epsilon() * magnitude;
+  auto farthestCorner = [&](const Vec3& u) {
+    return Vec3{u.x >= 0 ? box.hi.x : box.lo.x, u.y >= 0 ? box.hi.y : box.lo.y, u.z >= 0 ? box.hi.z : box.lo.z};
+  };
+  // x: a point of D = hull − box (a convex set), stepped towards D's point
+  // nearest the origin. Along u = x / |x|, D's lowest point s certifies a
+  // separation when u · s exceeds the threshold.
+  Vec3 x = centroid - (box.lo + box.hi) * 0.5;
+  for (int step = 0; step < 64; ++step) {
+    const double length = norm(x);
+    if (!(length > threshold)) return true;  // a point of the hull that near the box
+    const Vec3 u = x / length;
+    const Vec3* lowest = &points.front();
+    for (const Vec3& p : points)
+      if (dot(u, p) < dot(u, *lowest)) lowest = &p;
+    const Vec3 s = *lowest - farthestCorner(u);
+    if (dot(u, s) > threshold) return false;
+    const Vec3 d = s - x;
+    const double dd = dot(d, d);
+    if (!(dd > 0)) return true;
+    const double gamma = std::clamp(-dot(x, d) / dd, 0.0, 1.0);
+    if (!(gamma > 0)) break;
+    x = x + d * gamma;
+  }
+  // Undecided (the steps converge slowly where the nearest point lies on a
+  // facet): the hull's own half-spaces decide.
+  return mayIntersect(convexHullVolume(points), box, margin);
 }
 
 bool mayIntersect(const MotionVolume& volume, const Box3& box, double margin) {

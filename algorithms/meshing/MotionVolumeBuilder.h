@@ -27,6 +27,18 @@ MotionVolume buildMotionVolume(int lightId, const std::vector<Vec3>& lightPolygo
 /// without half-spaces, which holds everything.
 MotionVolume convexHullVolume(const std::vector<Vec3>& points);
 
+/// Whether the convex hull of `points` may come within `margin` of an
+/// axis-aligned box, without building the hull: false only with a
+/// certificate, a direction along which every point lies more than `margin`
+/// (plus the hair convexHullVolume widens points by, plus rounding) beyond
+/// the box. The direction comes from Frank–Wolfe steps towards the point of
+/// hull − box nearest the origin; true as soon as they reach a point of the
+/// hull that near the box. Where a few dozen steps decide neither, the hull
+/// is built (convexHullVolume, mayIntersect): the answer is then that of the
+/// hull, and never false where the hull meets the box. No points, or a
+/// non-finite one: true.
+bool hullMayMeetBox(const std::vector<Vec3>& points, const Box3& box, double margin);
+
 /// Whether an axis-aligned box may meet the volume (false only when the box
 /// lies wholly outside one of its half-spaces).
 bool mayIntersect(const MotionVolume& volume, const Box3& box, double margin);
