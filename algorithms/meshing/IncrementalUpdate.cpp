@@ -549,8 +549,9 @@ class IncrementalUpdate {
         if (!near) continue;
         ++report_.horizonReceiversRecomputed;
         std::vector<DiscontinuitySurface> fresh = m_.horizonLines(static_cast<int>(l), receiver, voxels);
-        const auto found = storedLines.find(receiver.id);
-        const std::vector<int> stored = found == storedLines.end() ? std::vector<int>{} : found->second;
+        const auto linesOfReceiver = storedLines.find(receiver.id);
+        const std::vector<int> stored =
+            linesOfReceiver == storedLines.end() ? std::vector<int>{} : linesOfReceiver->second;
         std::vector<char> kept(stored.size(), 0);
         for (DiscontinuitySurface& line : fresh) {
           bool found = false;
