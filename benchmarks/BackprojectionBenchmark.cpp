@@ -1,7 +1,9 @@
-// Backprojections of every face of one built mesh, in one run: carried
-// across the mesh where an edge has no event of a light (the default,
-// meshing/BackprojectionPropagation.h) against the whole reference clipping
-// at every face. Per-face cost, and how it grows with the scene.
+// Backprojections of every face of one built mesh, in one run: propagated
+// across the mesh (meshing/BackprojectionPropagation.h: carried where an
+// edge has no event of a light, edited by the event where it has one, the
+// default), propagated with the whole clipping across every event (no
+// edits), and the whole reference clipping at every face. Per-face cost, and
+// how it grows with the scene.
 
 #include <benchmark/benchmark.h>
 
@@ -47,21 +49,28 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 void BM_Backprojections(benchmark::State& state, const std::string& sceneFile) {
   const Built& b = built(sceneFile);
-  const BackprojectionPropagation solver(b.scene, b.frame, *b.reference, b.mesher->surfaces());
+  const BackprojectionPropagation solver(b.scene, b.frame, b.mesher->topology(), *b.reference, b.mesher->surfaces());
+  const BackprojectionPropagation clipper(b.scene, b.frame, b.mesher->topology(), *b.reference, b.mesher->surfaces(),
+                                          /*editAcrossEvents=*/false);
   const std::vector<bool> allLights(b.scene.lights.size(), true);
   for (auto _ : state) {
-    BackprojectionCounts propagated, seeded;
+    BackprojectionCounts propagated, clipped, seeded;
     std::size_t faces = 0;
-    auto start = std::chrono::steady_clock::now();
-    for (std::size_t m = 0; m < b.faces.size(); ++m) {
-      std::vector<int> wanted;
-      for (const MeshFace& face : b.faces[m]) wanted.push_back(face.faceId);
-      faces += wanted.size();
-      benchmark::DoNotOptimize(solver.propagate(b.mesher->meshes()[m], b.faces[m], wanted,
-                                                [](int) { return nullptr; }, allLights, propagated));
-    }
-    const double propagateSeconds = secondsSince(start);
-    start = std::chrono::steady_clock::now();
+    auto propagateAll = [&](const BackprojectionPropagation& with, BackprojectionCounts& counts) {
+      const auto start = std::chrono::steady_clock::now();
+      faces = 0;
+      for (std::size_t m = 0; m < b.faces.size(); ++m) {
+        std::vector<int> wanted;
+        for (const MeshFace& face : b.faces[m]) wanted.push_back(face.faceId);
+        faces += wanted.size();
+        benchmark::DoNotOptimize(with.propagate(b.mesher->meshes()[m], b.faces[m], wanted,
+                                                [](int) { return nullptr; }, allLights, counts));
+      }
+      return secondsSince(start);
+    };
+    const double propagateSeconds = propagateAll(solver, propagated);
+    const double clipSeconds = propagateAll(clipper, clipped);
+    const auto start = std::chrono::steady_clock::now();
     for (std::size_t m = 0; m < b.faces.size(); ++m)
       for (const MeshFace& face : b.faces[m])
         benchmark::DoNotOptimize(solver.seed(b.mesher->meshes()[m], face, allLights, seeded));
@@ -71,10 +80,17 @@ void BM_Backprojections(benchmark::State& state, const std::string& sceneFile) {
     state.counters["faces"] = static_cast<double>(faces);
     state.counters["propagate_ms_per_face"] = propagateSeconds * perFace;
     state.counters["seed_ms_per_face"] = seedSeconds * perFace;
+    state.counters["clip_across_events_ms_per_face"] = clipSeconds * perFace;
     state.counters["seed_over_propagate"] = seedSeconds / propagateSeconds;
+    state.counters["clip_over_propagate"] = clipSeconds / propagateSeconds;
     state.counters["lights"] = static_cast<double>(b.scene.lights.size());
     state.counters["clipped"] = propagated.clipped;
     state.counters["carried"] = propagated.carried;
+    state.counters["edited"] = propagated.edited;
+    static const char* const kRefusals[] = {"", "refused_kind", "refused_degenerate", "refused_not_separating",
+                                            "refused_no_match", "refused_occupied", "refused_invalid"};
+    for (std::size_t r = 1; r < propagated.editRefused.size(); ++r)
+      state.counters[kRefusals[r]] = propagated.editRefused[r];
     state.counters["reclipped"] = propagated.reclipped;
     state.counters["hidden_parts"] = propagated.hiddenParts;
   }

@@ -8,22 +8,33 @@
 #include <set>
 
 #include "irradiance/AspectEvaluation.h"
+#include "meshing/AspectEdit.h"
 
 namespace penumbra {
 
 BackprojectionCounts& BackprojectionCounts::operator+=(const BackprojectionCounts& o) {
   clipped += o.clipped;
   carried += o.carried;
+  edited += o.edited;
+  for (std::size_t i = 0; i < editRefused.size(); ++i) editRefused[i] += o.editRefused[i];
   reclipped += o.reclipped;
   hiddenParts += o.hiddenParts;
   return *this;
 }
 
 BackprojectionPropagation::BackprojectionPropagation(const Scene& scene, const FrameGeometry& frame,
+                                                     const SceneTopology& topology,
                                                      const ReferenceIrradiance& reference,
                                                      const std::vector<DiscontinuitySurface>& surfaces,
-                                                     bool reclipAcrossEvents)
-    : scene_(scene), frame_(frame), reference_(reference), surfaces_(surfaces), reclipAcrossEvents_(reclipAcrossEvents) {
+                                                     bool editAcrossEvents, bool reclipAcrossEvents)
+    : scene_(scene),
+      frame_(frame),
+      topology_(topology),
+      reference_(reference),
+      surfaces_(surfaces),
+      editAcrossEvents_(editAcrossEvents),
+      reclipAcrossEvents_(reclipAcrossEvents) {
+  if (editAcrossEvents_) editContext_ = std::make_unique<AspectEditContext>(frame, topology, 1e-9 * scene.size);
   if (!reclipAcrossEvents_) return;  // only reclipping looks objects up by their vertices
   for (const ScenePolygon& polygon : frame.polygons)
     for (const Vec3& v : polygon.vertices) {
@@ -72,6 +83,19 @@ bool hasEventOfLight(const std::vector<EdgeSource>& sources, int l) {
   for (const EdgeSource& source : sources)
     if (source.surfaceId >= 0 && (source.lightId < 0 || source.lightId == l)) return true;
   return false;
+}
+
+/// The one surface of light l the edges hold events of, if one (a contact,
+/// of no light, or several surfaces: none).
+std::optional<int> soleEventOfLight(const std::vector<const MeshEdge*>& edges, int l) {
+  std::optional<int> sole;
+  for (const MeshEdge* edge : edges)
+    for (const EdgeSource& source : edge->sources) {
+      if (source.surfaceId < 0 || (source.lightId >= 0 && source.lightId != l)) continue;
+      if (source.lightId < 0 || (sole && *sole != source.surfaceId)) return std::nullopt;
+      sole = source.surfaceId;
+    }
+  return sole;
 }
 
 }  // namespace
@@ -153,6 +177,26 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
           ++counts.carried;
           return std::move(*aspect);
         }
+      }
+      // Across one event of the light: the neighbour's aspect edited by it.
+      for (const auto& [neighbourId, neighbour] : between) {
+        if (!editAcrossEvents_) break;
+        const std::optional<int> event = soleEventOfLight(neighbour.second, l);
+        if (!event) {  // none (carrying failed), a contact, or several events between them
+          bool any = false;
+          for (const MeshEdge* edge : neighbour.second) any = any || hasEventOfLight(edge->sources, l);
+          if (any) ++counts.editRefused[static_cast<std::size_t>(AspectEditRefusal::EventKind)];
+          continue;
+        }
+        const AspectEditResult edit =
+            editAspectAcrossEvent(neighbour.first->aspects[l], mesh.solvePoint(*faceById.at(neighbourId)),
+                                  surfaces_.at(static_cast<std::size_t>(*event)), scene_.lights[l], *editContext_,
+                                  point, normal);
+        if (edit.aspect) {
+          ++counts.edited;
+          return std::move(*edit.aspect);
+        }
+        ++counts.editRefused[static_cast<std::size_t>(edit.refusal)];
       }
       // Across an event: from the neighbour with the longest shared boundary
       // among those the edges to which change the light locally, clipping S

@@ -42,15 +42,19 @@
 // tests compare every face with the whole clipping. MesherOptions::
 // backprojection = Seed clips every face whole.
 
+#include <array>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "events/DiscontinuitySurface.h"
 #include "irradiance/ReferenceIrradiance.h"
 #include "mesh/ReceiverMesh.h"
+#include "meshing/AspectEdit.h"
 #include "scene/Scene.h"
+#include "topology/SceneTopology.h"
 
 namespace penumbra {
 
@@ -64,6 +68,9 @@ struct SolvedFace {
 struct BackprojectionCounts {
   int clipped = 0;    ///< the whole reference clipping (a seed)
   int carried = 0;    ///< from a neighbour: no event of the light between them
+  int edited = 0;     ///< across one event: the neighbour's edited by it (AspectEdit.h)
+  /// Edits tried and refused, by AspectEditRefusal (index 0 unused).
+  std::array<int, 7> editRefused{};
   int reclipped = 0;  ///< across an event: the neighbour's and the event's objects clipped
   int hiddenParts = 0;  ///< parts of a light those left visible that another object hides whole
 
@@ -74,8 +81,9 @@ class BackprojectionPropagation {
  public:
   /// The references must outlive the object; `surfaces` are the mesher's
   /// (an edge's sources name them by index).
-  BackprojectionPropagation(const Scene& scene, const FrameGeometry& frame, const ReferenceIrradiance& reference,
-                            const std::vector<DiscontinuitySurface>& surfaces, bool reclipAcrossEvents = false);
+  BackprojectionPropagation(const Scene& scene, const FrameGeometry& frame, const SceneTopology& topology,
+                            const ReferenceIrradiance& reference, const std::vector<DiscontinuitySurface>& surfaces,
+                            bool editAcrossEvents = true, bool reclipAcrossEvents = false);
 
   /// The face's backprojections by the whole clipping at its interior point;
   /// empty for the lights `solveLight` says no to.
@@ -94,9 +102,12 @@ class BackprojectionPropagation {
  private:
   const Scene& scene_;
   const FrameGeometry& frame_;
+  const SceneTopology& topology_;
   const ReferenceIrradiance& reference_;
   const std::vector<DiscontinuitySurface>& surfaces_;
+  bool editAcrossEvents_;
   bool reclipAcrossEvents_;
+  std::unique_ptr<AspectEditContext> editContext_;
   /// Occluder vertex → the objects having it (labels name features by position).
   std::map<Vec3, std::vector<int>> objectsAt_;
 

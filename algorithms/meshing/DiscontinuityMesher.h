@@ -38,10 +38,15 @@ namespace penumbra {
 /// How ShadowSolution gives each face its backprojection.
 enum class BackprojectionMethod {
   /// Seed one face, propagate across the mesh by the events on its edges
-  /// (meshing/BackprojectionPropagation.h): the cost per face follows the
-  /// occluders around the face, not the scene.
+  /// (meshing/BackprojectionPropagation.h): carried across edges without an
+  /// event of the light, edited by the event across one (meshing/
+  /// AspectEdit.h), clipped whole where the edit does not apply. The cost
+  /// per face follows the occluders around the face, not the scene.
   Propagate,
-  /// As Propagate, but across an event of a light the clipping only of the
+  /// As Propagate without the edits: the whole clipping across every event
+  /// (what sessions before 12 did; kept to measure the edits against).
+  Clip,
+  /// As Clip, but across an event of a light the clipping only of the
   /// objects labelling the neighbour's backprojection and generating the
   /// edge's events (BackprojectionPropagation.h). Equal to Propagate where
   /// every edge carries all its events, which the tests use it to check; not

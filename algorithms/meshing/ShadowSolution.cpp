@@ -64,7 +64,8 @@ struct ShadowSolution::Impl {
   }
 
   BackprojectionPropagation propagation() const {
-    return BackprojectionPropagation(scene, frame, *reference, mesher.surfaces(),
+    return BackprojectionPropagation(scene, frame, mesher.topology(), *reference, mesher.surfaces(),
+                                     options.backprojection == BackprojectionMethod::Propagate,
                                      options.backprojection == BackprojectionMethod::Reclip);
   }
 

@@ -237,6 +237,7 @@ int runRun(const RunOptions& options) {
     f["backprojection"] = {{"method", options.seedBackprojections || options.boundariesOnly ? "seed" : "propagate"},
                            {"clipped", b.clipped},
                            {"carried", b.carried},
+                           {"edited", b.edited},
                            {"reclipped", b.reclipped},
                            {"hidden_parts", b.hiddenParts}};
     const RefinementStats& r = lit.stats;

@@ -37,10 +37,26 @@ TEST(BackprojectionPropagation, EqualsTheWholeClippingOnEveryFaceWithTwoLights) 
   const ShadowSolution solution(scene, scene.frame(0));
   const BackprojectionCounts& counts = solution.backprojectionCounts();
   EXPECT_GT(counts.carried, 100) << "edges of one light leave the other light's backprojection as it is";
-  EXPECT_GT(counts.clipped, 100);
+  EXPECT_GT(counts.edited, 30) << "across one event of a light its backprojection is edited by the event";
+  EXPECT_GT(counts.clipped, 0) << "seeds, faces across contacts and where the edit refuses";
   EXPECT_EQ(counts.reclipped, 0);
   const Comparison c = compareWithWholeClipping(scene, solution);
   EXPECT_GT(c.aspects, 200);
+  EXPECT_EQ(c.keyDifferences, 0) << c.examples;
+  EXPECT_EQ(c.valueDifferences, 0) << c.examples;
+}
+
+// Without the edits every face across an event is clipped whole: the same result.
+TEST(BackprojectionPropagation, ClippingAcrossEveryEventEqualsTheWholeClipping) {
+  const Scene scene = twoLightsTwoBoxes();
+  MesherOptions options;
+  options.backprojection = BackprojectionMethod::Clip;
+  const ShadowSolution solution(scene, scene.frame(0), options);
+  const BackprojectionCounts& counts = solution.backprojectionCounts();
+  EXPECT_EQ(counts.edited, 0);
+  EXPECT_GT(counts.carried, 100);
+  EXPECT_GT(counts.clipped, 100);
+  const Comparison c = compareWithWholeClipping(scene, solution);
   EXPECT_EQ(c.keyDifferences, 0) << c.examples;
   EXPECT_EQ(c.valueDifferences, 0) << c.examples;
 }
@@ -129,6 +145,7 @@ TEST(BackprojectionPropagation, EqualsTheWholeClippingAfterIncrementalUpdates) {
       const UpdateReport& report = solution.update(scene.frame(k));
       ASSERT_TRUE(report.incremental) << "frame " << k;
       EXPECT_GT(solution.backprojectionCounts().carried, 0) << method << " frame " << k;
+      if (method == "propagate") EXPECT_GT(solution.backprojectionCounts().edited, 0) << "frame " << k;
       const Comparison c = compareWithWholeClipping(scene, solution);
       EXPECT_EQ(c.keyDifferences, 0) << method << " frame " << k << "\n" << c.examples;
       EXPECT_EQ(c.valueDifferences, 0) << method << " frame " << k << "\n" << c.examples;

@@ -1,0 +1,959 @@
+#include "meshing/AspectEdit.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+#include "geometry/PlaneChart.h"
+#include "irradiance/AspectEvaluation.h"
+#include "scene/PolygonPlane.h"
+
+namespace penumbra {
+
+namespace {
+
+using Label = RegionVertexLabel;
+using Kind = RegionVertexLabel::Kind;
+
+/// Below this |sine| two lines of the local picture count as parallel (or a
+/// line as through a point): the picture is then not trusted.
+constexpr double kSmallestSine = 1e-9;
+
+struct P2 {
+  double x = 0, y = 0;
+};
+P2 operator+(P2 a, P2 b) { return {a.x + b.x, a.y + b.y}; }
+P2 operator-(P2 a, P2 b) { return {a.x - b.x, a.y - b.y}; }
+P2 operator*(P2 a, double s) { return {a.x * s, a.y * s}; }
+double dot2(P2 a, P2 b) { return a.x * b.x + a.y * b.y; }
+double cross2(P2 a, P2 b) { return a.x * b.y - a.y * b.x; }
+double length2(P2 a) { return std::hypot(a.x, a.y); }
+/// `a` turned a quarter turn counter-clockwise.
+P2 perp(P2 a) { return {-a.y, a.x}; }
+
+/// A line of the light plane a label can name: a light edge (k from vertex k
+/// to k+1), the horizon (the receiver's plane), or an occluder edge's image.
+struct Carrier {
+  static constexpr int kOccluder = -1, kHorizon = -2;
+  int lightEdge = kOccluder;
+  std::vector<Vec3> edge;  ///< an occluder edge's sorted endpoints, as labels name it
+  bool operator==(const Carrier& o) const { return lightEdge == o.lightEdge && edge == o.edge; }
+  bool operator<(const Carrier& o) const {
+    return lightEdge != o.lightEdge ? lightEdge < o.lightEdge : edge < o.edge;
+  }
+};
+
+Carrier lightCarrier(int k) { return {k, {}}; }
+Carrier occluderCarrier(const Vec3& a, const Vec3& b) {
+  return {Carrier::kOccluder, a < b ? std::vector<Vec3>{a, b} : std::vector<Vec3>{b, a}};
+}
+
+/// The light plane's chart: origin at the light's centroid, turned so that
+/// outer loops turn counter-clockwise as the reference's do (in its own
+/// chart, which drops an axis and may mirror): the visible region lies left
+/// of every boundary piece.
+struct Chart {
+  Vec3 origin, u, w, n;
+  P2 of(const Vec3& q) const {
+    const Vec3 d = q - origin;
+    return {dot(d, u), dot(d, w)};
+  }
+  Vec3 lift(P2 y) const { return origin + u * y.x + w * y.y; }
+};
+
+/// `mirrored`: outer loops turn clockwise about the light's normal.
+Chart chartOf(const Light& light, bool mirrored) {
+  const PolygonPlane plane = polygonPlane(light.polygon);
+  Chart c;
+  c.origin = plane.centroid;
+  c.n = plane.normal;
+  c.u = normalized(light.polygon[1] - light.polygon[0]);
+  c.w = cross(c.n, c.u) * (mirrored ? -1.0 : 1.0);
+  return c;
+}
+
+/// Twice the signed area of a loop in the chart.
+double signedArea(const std::vector<Vec3>& loop, const Chart& chart);
+
+/// Whether the aspect's outer loops turn clockwise about the light's normal:
+/// from its loops where it has any, else from the reference's chart.
+bool mirroredLoops(const VisibleRegion& aspect, const Light& light) {
+  const Chart plain = chartOf(light, false);
+  for (const RegionLoop& loop : aspect.loops) {
+    const double area = signedArea(loop.vertices, plain);
+    if (area != 0) return (area < 0) != loop.hole;
+  }
+  const PolygonPlane plane = polygonPlane(light.polygon);
+  return !PlaneChart(plane.normal, plane.centroid).preservesOrientation();
+}
+
+/// A line of the chart, g·y + h = 0 with |g| = 1, and the sign its value has
+/// on the blocked side (outside the light, or the occluder's side).
+struct SidedLine {
+  P2 g;
+  double h = 0;
+  int bad = 0;
+};
+
+/// The chart line of the plane through x, a and b (its image from x), with
+/// `planeNormal` set to cross(a − x, b − x), whose sign at a point of the
+/// light plane is the line's.
+std::optional<SidedLine> lineSeenFrom(const Chart& c, const Vec3& x, const Vec3& a, const Vec3& b, Vec3& planeNormal) {
+  planeNormal = cross(a - x, b - x);
+  const P2 g{dot(planeNormal, c.u), dot(planeNormal, c.w)};
+  const double size = length2(g);
+  if (!(size > kSmallestSine * norm(planeNormal))) return std::nullopt;  // the plane nearly the light's
+  SidedLine line;
+  line.g = g * (1 / size);
+  line.h = dot(planeNormal, c.origin - x) / size;
+  return line;
+}
+
+/// Where two chart lines meet; nothing where they are nearly parallel.
+std::optional<P2> meetLines(const SidedLine& a, const SidedLine& b) {
+  const double det = cross2(a.g, b.g);
+  if (!(std::fabs(det) > kSmallestSine)) return std::nullopt;
+  return P2{(-a.h * b.g.y + b.h * a.g.y) / det, (-b.h * a.g.x + a.h * b.g.x) / det};
+}
+
+/// Where the ray from x through q meets the light plane.
+std::optional<P2> projected(const Chart& c, const Vec3& x, const Vec3& q) {
+  const Vec3 d = q - x;
+  const double along = dot(c.n, d);  // negative: towards the light
+  if (!(along < -kSmallestSine * norm(d))) return std::nullopt;
+  return c.of(x + d * (dot(c.n, c.origin - x) / along));
+}
+
+/// The feature the event moves across a line, and the lines of the local
+/// picture: c1, c2 through P (rays along edges ending there, or whole lines
+/// crossing there) and L. Built at one point of a face.
+struct LocalPicture {
+  enum class Point { LightVertex, OccluderVertex, Crossing } point = Point::LightVertex;
+  Label label;                    ///< the point feature's region label
+  std::array<Carrier, 3> carriers;  ///< c1, c2, L
+  std::array<SidedLine, 3> lines;
+  std::array<P2, 2> rays;         ///< c1's, c2's direction away from P (rays); along the line otherwise
+  bool lIsLightEdge = false;
+  P2 p;                           ///< P in the chart
+  int side = 0;                   ///< the sign of L's value at P
+};
+
+using Refusal = AspectEditRefusal;
+
+struct PictureOrRefusal {
+  std::optional<LocalPicture> picture;
+  Refusal refusal = Refusal::None;
+};
+
+class PictureBuilder {
+ public:
+  PictureBuilder(const Light& light, const FrameGeometry& frame, const SceneTopology& topology, bool mirrored)
+      : light_(light), frame_(frame), topology_(topology), chart_(chartOf(light, mirrored)) {}
+
+  const Chart& chart() const { return chart_; }
+
+  PictureOrRefusal build(const DiscontinuitySurface& event, const Vec3& x) const {
+    const SurfaceGenerators& g = event.generators;
+    if (event.receiverPlane >= 0 || g.cutPolygon >= 0) return refuse(Refusal::EventKind);
+    LocalPicture pic;
+    bool ok = false;
+    const auto nVertices = g.vertices.size(), nEdges = g.edges.size();
+    switch (event.type) {
+      case EventType::EvLightVertex:
+        ok = g.lightVertex >= 0 && g.lightEdge < 0 && nVertices == 0 && nEdges == 1 &&
+             lightVertexPoint(pic, g.lightVertex, x) && occluderL(pic, g.edges[0], x);
+        break;
+      case EventType::EvLightEdge:
+        ok = g.lightEdge >= 0 && g.lightVertex < 0 && nVertices == 1 && nEdges == 0 &&
+             occluderVertexPoint(pic, g.vertices[0], x) && lightEdgeL(pic, g.lightEdge, x);
+        break;
+      case EventType::EvNonEmitter:
+        ok = g.lightEdge < 0 && g.lightVertex < 0 && nVertices == 1 && nEdges == 1 &&
+             occluderVertexPoint(pic, g.vertices[0], x) && occluderL(pic, g.edges[0], x);
+        break;
+      case EventType::EeeLightEdge:
+        ok = g.lightEdge >= 0 && g.lightVertex < 0 && nVertices == 0 && nEdges == 2 &&
+             crossingPoint(pic, g.edges[0], g.edges[1], x) && lightEdgeL(pic, g.lightEdge, x);
+        break;
+      case EventType::EeeOccluders:
+        ok = g.lightEdge < 0 && g.lightVertex < 0 && nVertices == 0 && nEdges == 3 &&
+             crossingPoint(pic, g.edges[0], g.edges[1], x) && occluderL(pic, g.edges[2], x);
+        break;
+      default:
+        return refuse(Refusal::EventKind);
+    }
+    if (!ok) return refuse(Refusal::Degenerate);
+    const SidedLine& l = pic.lines[2];
+    const double value = dot2(l.g, pic.p) + l.h;
+    // P on L to within rounding of the picture's size: no side to trust.
+    if (!(std::fabs(value) > 1e-12 * (length2(pic.p) + std::fabs(l.h) + 1))) return refuse(Refusal::Degenerate);
+    pic.side = value > 0 ? 1 : -1;
+    return {std::move(pic), Refusal::None};
+  }
+
+ private:
+  const Light& light_;
+  const FrameGeometry& frame_;
+  const SceneTopology& topology_;
+  Chart chart_;
+
+  static PictureOrRefusal refuse(Refusal r) { return {std::nullopt, r}; }
+
+  Vec3 position(int vertex) const { return topology_.vertices()[static_cast<std::size_t>(vertex)].position; }
+
+  /// The light edge's line, blocked outside the light.
+  std::optional<SidedLine> lightEdgeLine(int k, const Vec3& x) const {
+    const std::size_t n = light_.polygon.size();
+    Vec3 planeNormal;
+    std::optional<SidedLine> line =
+        lineSeenFrom(chart_, x, light_.polygon[k % n], light_.polygon[(k + 1) % n], planeNormal);
+    if (!line || line->h == 0) return std::nullopt;  // the centroid is inside: h ≠ 0
+    line->bad = line->h > 0 ? -1 : 1;
+    return line;
+  }
+
+  /// An occluder edge's image, blocked on its polygons' side; nothing unless
+  /// it is a silhouette seen from x with both polygons clearly on one side.
+  std::optional<SidedLine> occluderEdgeLine(int edge, const Vec3& x) const {
+    const TopologyEdge& e = topology_.edges()[static_cast<std::size_t>(edge)];
+    Vec3 planeNormal;
+    std::optional<SidedLine> line = lineSeenFrom(chart_, x, position(e.v0), position(e.v1), planeNormal);
+    if (!line || !topology_.isSilhouette(edge, x)) return std::nullopt;
+    int bad = 0;
+    for (int polygonId : e.polygons) {
+      const ScenePolygon& polygon = frame_.polygons[static_cast<std::size_t>(polygonId)];
+      const int size = topology_.polygonSize(polygonId);
+      int i = 0;
+      while (i < size && topology_.polygonEdge(polygonId, i) != edge) ++i;
+      if (i == size) return std::nullopt;
+      const Vec3 along = polygon.vertices[(i + 1) % size] - polygon.vertices[i];
+      const Vec3 inward = cross(polygon.normal, along);  // into the polygon (Newell winding)
+      const double s = dot(planeNormal, inward);
+      if (!(std::fabs(s) > kSmallestSine * norm(planeNormal) * norm(inward))) return std::nullopt;
+      const int sign = s > 0 ? 1 : -1;
+      if (bad != 0 && sign != bad) return std::nullopt;
+      bad = sign;
+    }
+    if (bad == 0) return std::nullopt;
+    line->bad = bad;
+    return line;
+  }
+
+  Carrier carrierOf(int edge) const {
+    const TopologyEdge& e = topology_.edges()[static_cast<std::size_t>(edge)];
+    return occluderCarrier(position(e.v0), position(e.v1));
+  }
+
+  /// The direction along `line` that points the way `towards` does.
+  static std::optional<P2> along(const SidedLine& line, P2 towards) {
+    P2 d = perp(line.g);
+    const double s = dot2(d, towards);
+    if (!(std::fabs(s) > kSmallestSine * length2(towards))) return std::nullopt;
+    return s > 0 ? d : d * -1.0;
+  }
+
+  bool lightVertexPoint(LocalPicture& pic, int v, const Vec3& x) const {
+    const int n = static_cast<int>(light_.polygon.size());
+    pic.point = LocalPicture::Point::LightVertex;
+    pic.label.kind = Kind::LightVertex;
+    pic.label.a = v;
+    pic.p = chart_.of(light_.polygon[v]);
+    const int before = (v + n - 1) % n;
+    for (int i = 0; i < 2; ++i) {
+      const int k = i == 0 ? before : v;
+      const std::optional<SidedLine> line = lightEdgeLine(k, x);
+      if (!line) return false;
+      pic.carriers[i] = lightCarrier(k);
+      pic.lines[i] = *line;
+      const Vec3& other = light_.polygon[i == 0 ? before : (v + 1) % n];
+      const std::optional<P2> d = along(*line, chart_.of(other) - pic.p);
+      if (!d) return false;
+      pic.rays[i] = *d;
+    }
+    return true;
+  }
+
+  bool occluderVertexPoint(LocalPicture& pic, int w, const Vec3& x) const {
+    pic.point = LocalPicture::Point::OccluderVertex;
+    pic.label.kind = Kind::OccluderVertex;
+    const Vec3 pw = position(w);
+    pic.label.features = {pw};
+    const std::optional<P2> p = projected(chart_, x, pw);
+    if (!p) return false;
+    pic.p = *p;
+    std::vector<int> silhouette;
+    for (int e : topology_.vertices()[static_cast<std::size_t>(w)].edges)
+      if (topology_.isSilhouette(e, x)) silhouette.push_back(e);
+    if (silhouette.size() != 2) return false;
+    for (int i = 0; i < 2; ++i) {
+      const std::optional<SidedLine> line = occluderEdgeLine(silhouette[i], x);
+      if (!line) return false;
+      pic.carriers[i] = carrierOf(silhouette[i]);
+      pic.lines[i] = *line;
+      // Which way the edge leaves w's image: a point a little along it.
+      const TopologyEdge& e = topology_.edges()[static_cast<std::size_t>(silhouette[i])];
+      const Vec3 other = position(e.v0 == w ? e.v1 : e.v0);
+      const std::optional<P2> q = projected(chart_, x, pw + (other - pw) * 1e-3);
+      if (!q) return false;
+      const std::optional<P2> d = along(*line, *q - pic.p);
+      if (!d) return false;
+      pic.rays[i] = *d;
+    }
+    return true;
+  }
+
+  bool crossingPoint(LocalPicture& pic, int e1, int e2, const Vec3& x) const {
+    pic.point = LocalPicture::Point::Crossing;
+    pic.label.kind = Kind::OccluderEdgeCrossing;
+    for (int i = 0; i < 2; ++i) {
+      const std::optional<SidedLine> line = occluderEdgeLine(i == 0 ? e1 : e2, x);
+      if (!line) return false;
+      pic.carriers[i] = carrierOf(i == 0 ? e1 : e2);
+      pic.lines[i] = *line;
+      pic.rays[i] = perp(line->g);
+    }
+    const std::optional<P2> p = meetLines(pic.lines[0], pic.lines[1]);
+    if (!p) return false;
+    pic.p = *p;
+    std::vector<std::vector<Vec3>> keys{pic.carriers[0].edge, pic.carriers[1].edge};
+    std::sort(keys.begin(), keys.end());
+    for (const auto& key : keys) pic.label.features.insert(pic.label.features.end(), key.begin(), key.end());
+    return true;
+  }
+
+  bool occluderL(LocalPicture& pic, int edge, const Vec3& x) const {
+    const std::optional<SidedLine> line = occluderEdgeLine(edge, x);
+    if (!line) return false;
+    pic.carriers[2] = carrierOf(edge);
+    pic.lines[2] = *line;
+    pic.lIsLightEdge = false;
+    return true;
+  }
+
+  bool lightEdgeL(LocalPicture& pic, int k, const Vec3& x) const {
+    const std::optional<SidedLine> line = lightEdgeLine(k, x);
+    if (!line) return false;
+    pic.carriers[2] = lightCarrier(k);
+    pic.lines[2] = *line;
+    pic.lIsLightEdge = true;
+    return true;
+  }
+};
+
+double angleCcw(P2 from, P2 to) {
+  double a = std::atan2(cross2(from, to), dot2(from, to));
+  return a < 0 ? a + 2 * M_PI : a;
+}
+
+/// The boundary of the visible region near the event, for P on one side of
+/// L, in coordinates centred on P with L at distance 1: directed pieces of
+/// c1, c2 and L, visible on their left, chained from where they enter the
+/// disc to where they leave it (or closed).
+struct LocalBoundary {
+  /// Nodes: 0 = P, 1 = L ∩ c1, 2 = L ∩ c2; exits 3 + 2·line + (1 at the
+  /// line's far end along its direction, 0 at the near end).
+  struct Path {
+    int entry = -1, exit = -1;  ///< exit nodes; -1 for a closed loop
+    std::vector<int> nodes;     ///< vertex nodes in order
+  };
+  std::vector<Path> paths;
+  std::array<Label, 3> labels;  ///< of the vertex nodes
+};
+
+bool isExit(int node) { return node >= 3; }
+int exitOf(int line, bool far) { return 3 + 2 * line + (far ? 1 : 0); }
+int lineOfExit(int node) { return (node - 3) / 2; }
+
+Label meetingLabel(const Carrier& a, const Carrier& b) {
+  Label label;
+  if (a.lightEdge >= 0 || b.lightEdge >= 0) {
+    label.kind = Kind::LightEdgeOccluderEdge;
+    label.a = a.lightEdge >= 0 ? a.lightEdge : b.lightEdge;
+    label.features = a.lightEdge >= 0 ? b.edge : a.edge;
+  } else {
+    label.kind = Kind::OccluderEdgeCrossing;
+    std::vector<std::vector<Vec3>> keys{a.edge, b.edge};
+    std::sort(keys.begin(), keys.end());
+    for (const auto& key : keys) label.features.insert(label.features.end(), key.begin(), key.end());
+  }
+  return label;
+}
+
+/// What is visible near the event in the local picture, P on `side` of L
+/// (coordinates centred on P, L at distance 1).
+class LocalVisibility {
+ public:
+  using Point = LocalPicture::Point;
+
+  static std::optional<LocalVisibility> of(const LocalPicture& pic, int side) {
+    LocalVisibility v(pic, side);
+    // The occluder vertex's image: the sector from `first` counter-clockwise
+    // to `second` is blocked, the one starting on c1's blocked side ...
+    if (pic.point == Point::OccluderVertex) {
+      const bool fromC1 = dot2(pic.lines[0].g, perp(pic.rays[0])) * pic.lines[0].bad > 0;
+      if (!fromC1) std::swap(v.first_, v.second_);
+      // ... and c2's blocked side must face into it (else the edges
+      // disagree): its clockwise side where the sector ends there,
+      // counter-clockwise where it starts there.
+      const P2 inside = fromC1 ? perp(pic.rays[1]) * -1.0 : perp(pic.rays[1]);
+      if (!(dot2(pic.lines[1].g, inside) * pic.lines[1].bad > 0)) return std::nullopt;
+      v.sectorWidth_ = angleCcw(v.first_, v.second_);
+    }
+    return v;
+  }
+
+  /// Line i's value at y (0: through P; L: at distance 1 on P's `side`).
+  double value(int i, P2 y) const { return dot2(pic_.lines[i].g, y) + (i == 2 ? offset_ : 0.0); }
+
+  bool visible(P2 y) const {
+    bool lit = true, blocked = false;
+    switch (pic_.point) {
+      case Point::LightVertex: lit = !bad(0, y) && !bad(1, y); break;
+      case Point::OccluderVertex: blocked = angleCcw(first_, y) < sectorWidth_; break;
+      case Point::Crossing: blocked = bad(0, y) || bad(1, y); break;
+    }
+    if (pic_.lIsLightEdge) lit = lit && !bad(2, y);
+    else blocked = blocked || bad(2, y);
+    return lit && !blocked;
+  }
+
+  double offset() const { return offset_; }
+
+ private:
+  LocalVisibility(const LocalPicture& pic, int side)
+      : pic_(pic), offset_(side), first_(pic.rays[0]), second_(pic.rays[1]) {}
+  bool bad(int i, P2 y) const { return value(i, y) * pic_.lines[i].bad > 0; }
+
+  const LocalPicture& pic_;
+  double offset_;
+  P2 first_, second_;
+  double sectorWidth_ = 0;
+};
+
+std::optional<LocalBoundary> localBoundary(const LocalPicture& pic, int side) {
+  using Point = LocalPicture::Point;
+  const std::array<SidedLine, 3>& lines = pic.lines;
+  const std::optional<LocalVisibility> seen = LocalVisibility::of(pic, side);
+  if (!seen) return std::nullopt;
+  const double offset = seen->offset();
+  auto value = [&](int i, P2 y) { return seen->value(i, y); };
+  auto visible = [&](P2 y) { return seen->visible(y); };
+
+  LocalBoundary out;
+  out.labels[0] = pic.label;
+  // The meetings of L with c1 and c2, as points and as parameters along each.
+  const P2 foot = lines[2].g * -offset, dirL = perp(lines[2].g);
+  std::array<std::optional<P2>, 2> meeting;
+  for (int i = 0; i < 2; ++i) {
+    const double along = dot2(lines[2].g, pic.rays[i]);
+    if (!(std::fabs(along) > kSmallestSine)) return std::nullopt;  // parallel to L
+    const double t = -offset / along;
+    const bool ray = pic.point != Point::Crossing;
+    if (!ray || t > 0) meeting[i] = pic.rays[i] * t;
+    out.labels[1 + i] = meetingLabel(pic.carriers[2], pic.carriers[i]);
+  }
+  double reach = 1;
+  for (const auto& m : meeting)
+    if (m) reach = std::max(reach, length2(*m));
+  reach *= 4;
+
+  struct Piece {
+    int from, to;  // nodes, in the direction of visible-on-the-left
+  };
+  std::vector<Piece> pieces;
+  auto addPieces = [&](int line, P2 origin, P2 dir, bool wholeLine, std::vector<std::pair<double, int>> nodes) {
+    std::sort(nodes.begin(), nodes.end());
+    // Pieces between consecutive stops; the ends are exits (or P for a ray).
+    std::vector<std::pair<double, int>> stops;
+    if (wholeLine) stops.push_back({-std::numeric_limits<double>::infinity(), exitOf(line, false)});
+    stops.insert(stops.end(), nodes.begin(), nodes.end());
+    stops.push_back({std::numeric_limits<double>::infinity(), exitOf(line, true)});
+    for (std::size_t k = 0; k + 1 < stops.size(); ++k) {
+      const double t0 = stops[k].first, t1 = stops[k + 1].first;
+      double mid;
+      if (std::isfinite(t0) && std::isfinite(t1)) mid = 0.5 * (t0 + t1);
+      else if (std::isfinite(t0)) mid = t0 + reach;
+      else if (std::isfinite(t1)) mid = t1 - reach;
+      else mid = 0;
+      const P2 m = origin + dir * mid;
+      double clearance = std::numeric_limits<double>::infinity();
+      for (int other = 0; other < 3; ++other)
+        if (other != line) clearance = std::min(clearance, std::fabs(value(other, m)));
+      if (!(clearance > 1e-9 * reach)) return false;
+      const P2 step = perp(dir) * (0.25 * clearance);
+      const bool left = visible(m + step), right = visible(m - step);
+      if (left == right) continue;
+      if (left) pieces.push_back({stops[k].second, stops[k + 1].second});
+      else pieces.push_back({stops[k + 1].second, stops[k].second});
+    }
+    return true;
+  };
+  const bool rays = pic.point != Point::Crossing;
+  for (int i = 0; i < 2; ++i) {
+    std::vector<std::pair<double, int>> nodes{{0.0, 0}};
+    if (meeting[i]) nodes.push_back({dot2(*meeting[i], pic.rays[i]), 1 + i});
+    if (!addPieces(i, {0, 0}, pic.rays[i], !rays, nodes)) return std::nullopt;
+  }
+  {
+    std::vector<std::pair<double, int>> nodes;
+    for (int i = 0; i < 2; ++i)
+      if (meeting[i]) nodes.push_back({dot2(*meeting[i] - foot, dirL), 1 + i});
+    if (nodes.size() == 2 && nodes[0].first == nodes[1].first) return std::nullopt;
+    if (!addPieces(2, foot, dirL, true, nodes)) return std::nullopt;
+  }
+
+  // Chain: every vertex node has one piece in and one out, or none.
+  std::array<int, 3> entering{}, leavingCount{};
+  std::map<int, std::size_t> leaving;  // node → piece
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    if (!isExit(pieces[k].from)) ++leavingCount[pieces[k].from];
+    if (!isExit(pieces[k].to)) ++entering[pieces[k].to];
+    if (leaving.count(pieces[k].from)) return std::nullopt;
+    leaving[pieces[k].from] = k;
+  }
+  for (int v = 0; v < 3; ++v)
+    if (entering[v] != leavingCount[v] || entering[v] > 1) return std::nullopt;
+  std::vector<bool> used(pieces.size(), false);
+  auto follow = [&](std::size_t k, LocalBoundary::Path& path) {
+    while (true) {
+      used[k] = true;
+      const int to = pieces[k].to;
+      if (isExit(to)) {
+        path.exit = to;
+        return true;
+      }
+      if (path.entry < 0 && to == path.nodes.front()) return true;  // closed
+      path.nodes.push_back(to);
+      const auto it = leaving.find(to);
+      if (it == leaving.end() || used[it->second]) return false;
+      k = it->second;
+    }
+  };
+  for (std::size_t k = 0; k < pieces.size(); ++k)
+    if (isExit(pieces[k].from)) {
+      LocalBoundary::Path path;
+      path.entry = pieces[k].from;
+      if (!follow(k, path)) return std::nullopt;
+      out.paths.push_back(std::move(path));
+    }
+  for (std::size_t k = 0; k < pieces.size(); ++k)
+    if (!used[k]) {
+      LocalBoundary::Path path;
+      path.nodes.push_back(pieces[k].from);
+      if (!follow(k, path)) return std::nullopt;
+      out.paths.push_back(std::move(path));
+    }
+  return out;
+}
+
+/// The lines a label's vertex lies on; an occluder vertex's image lies on
+/// every edge ending there (`wildcard`).
+struct LabelLines {
+  std::vector<Carrier> lines;
+  const Vec3* wildcard = nullptr;
+};
+
+LabelLines linesOf(const Label& label, int lightSize) {
+  LabelLines out;
+  const auto& f = label.features;
+  switch (label.kind) {
+    case Kind::LightVertex:
+      out.lines = {lightCarrier((label.a + lightSize - 1) % lightSize), lightCarrier(label.a)};
+      break;
+    case Kind::HorizonVertex:
+      out.lines = {lightCarrier(label.a), Carrier{Carrier::kHorizon, {}}};
+      break;
+    case Kind::LightEdgeOccluderEdge:
+      if (f.size() == 2) out.lines = {lightCarrier(label.a), occluderCarrier(f[0], f[1])};
+      break;
+    case Kind::HorizonOccluderEdge:
+      if (f.size() == 2) out.lines = {Carrier{Carrier::kHorizon, {}}, occluderCarrier(f[0], f[1])};
+      break;
+    case Kind::OccluderVertex:
+      if (f.size() == 1) out.wildcard = &f[0];
+      break;
+    case Kind::OccluderEdgeCrossing:
+      if (f.size() == 4) out.lines = {occluderCarrier(f[0], f[1]), occluderCarrier(f[2], f[3])};
+      break;
+  }
+  return out;
+}
+
+/// The one line a loop edge from label a to label b runs along.
+std::optional<Carrier> lineBetween(const Label& a, const Label& b, int lightSize) {
+  const LabelLines la = linesOf(a, lightSize), lb = linesOf(b, lightSize);
+  auto onWildcard = [](const Carrier& c, const Vec3* w) {
+    return c.lightEdge == Carrier::kOccluder && (c.edge[0] == *w || c.edge[1] == *w);
+  };
+  std::vector<Carrier> common;
+  if (la.wildcard && lb.wildcard) return std::nullopt;
+  if (la.wildcard || lb.wildcard) {
+    const LabelLines& known = la.wildcard ? lb : la;
+    const Vec3* w = la.wildcard ? la.wildcard : lb.wildcard;
+    for (const Carrier& c : known.lines)
+      if (onWildcard(c, w)) common.push_back(c);
+  } else {
+    for (const Carrier& c : la.lines)
+      if (std::find(lb.lines.begin(), lb.lines.end(), c) != lb.lines.end()) common.push_back(c);
+  }
+  if (common.size() != 1) return std::nullopt;
+  return common.front();
+}
+
+/// Twice the signed area of a loop in the chart.
+double signedArea(const std::vector<Vec3>& loop, const Chart& chart) {
+  double sum = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    sum += cross2(chart.of(loop[i]), chart.of(loop[(i + 1) % loop.size()]));
+  return sum;
+}
+
+/// The triangle the three lines make seen from x, and whether the scene
+/// can change what the after-picture says of it. The event moves L across
+/// P, so the triangle is what changes between the faces. Where the mesh
+/// lacks an event (two events on one curve, one not recorded, as in
+/// degenerate contacts and alignments) another feature lies in it at x's
+/// scale: an object the neighbour's labels do not name in a part that
+/// becomes visible, or the hiding object's own outline in a part that
+/// becomes hidden. Conservative, in doubles with a margin: true only where
+/// every polygon is clearly out of the way. (The triangle can reach past the
+/// region where other named objects bound it: those are not tested.)
+class ChangedTriangle {
+ public:
+  ChangedTriangle(const AspectEditContext& context, const Chart& chart, const Vec3& x)
+      : context_(context), chart_(chart), x_(x) {}
+
+  void addGenerators(const SurfaceGenerators& g) {
+    const SceneTopology& topology = context_.topology;
+    for (int v : g.vertices) {
+      const TopologyVertex& vertex = topology.vertices()[static_cast<std::size_t>(v)];
+      generatorObjects_.insert(vertex.object);
+      generatorEdges_.insert(vertex.edges.begin(), vertex.edges.end());
+    }
+    for (int e : g.edges) {
+      generatorObjects_.insert(topology.edges()[static_cast<std::size_t>(e)].object);
+      generatorEdges_.insert(e);
+    }
+  }
+
+  void addNamedObjects(const VisibleRegion& aspect) {
+    for (const RegionLoop& loop : aspect.loops)
+      for (const Label& label : loop.labels)
+        for (const Vec3& feature : label.features)
+          if (const auto it = context_.objectsAt.find(feature); it != context_.objectsAt.end())
+            namedObjects_.insert(it->second.begin(), it->second.end());
+  }
+
+  /// `corners` on the light plane (chart); `visibleAfter`: what the
+  /// after-picture says of the triangle's inside.
+  bool holds(const std::array<P2, 3>& corners, bool visibleAfter) const {
+    const double margin = context_.margin;
+    std::array<Vec3, 3> t;
+    Box3 box;
+    box.add(x_);
+    for (int i = 0; i < 3; ++i) {
+      t[i] = chart_.lift(corners[i]);
+      box.add(t[i]);
+    }
+    box.lo -= Vec3{margin, margin, margin};
+    box.hi += Vec3{margin, margin, margin};
+    std::array<Vec3, 3> sideNormals;
+    for (int i = 0; i < 3; ++i) {
+      Vec3 n = cross(t[i] - x_, t[(i + 1) % 3] - x_);
+      const double size = norm(n);
+      if (!(size > 0)) return false;
+      n = n / size;
+      if (dot(n, t[(i + 2) % 3] - x_) < 0) n = n * -1.0;
+      sideNormals[i] = n;
+    }
+    // Values positive inside: the three sides, the light's plane (beyond it
+    // nothing hides the light), x's level (behind it nothing hides either).
+    auto outside = [&](const Vec3* points, std::size_t count, bool touching) {
+      const double limit = touching ? margin : -margin;
+      auto allBelow = [&](auto value, double bound) {
+        for (std::size_t k = 0; k < count; ++k)
+          if (!(value(points[k]) < bound)) return false;
+        return true;
+      };
+      for (const Vec3& n : sideNormals)
+        if (allBelow([&](const Vec3& q) { return dot(n, q - x_); }, limit)) return true;
+      if (allBelow([&](const Vec3& q) { return dot(chart_.n, q - chart_.origin); }, limit)) return true;
+      return allBelow([&](const Vec3& q) { return -dot(chart_.n, q - x_); }, margin);
+    };
+    const SceneTopology& topology = context_.topology;
+    if (visibleAfter) {
+      // Nothing the neighbour's labels do not name may hide any of it.
+      for (const ScenePolygon& polygon : context_.frame.polygons) {
+        if (namedObjects_.count(polygon.objectIndex) || !polygon.bounds.overlaps(box)) continue;
+        const bool generator = generatorObjects_.count(polygon.objectIndex) > 0;
+        if (!outside(polygon.vertices.data(), polygon.vertices.size(), generator)) return false;
+      }
+      return true;
+    }
+    // Hidden whole: no outline edge of the hiding objects may cross it.
+    for (int object : generatorObjects_)
+      for (int polygonId : topology.objectPolygons(object)) {
+        if (!context_.frame.polygons[static_cast<std::size_t>(polygonId)].bounds.overlaps(box)) continue;
+        for (int i = 0; i < topology.polygonSize(polygonId); ++i) {
+          const int e = topology.polygonEdge(polygonId, i);
+          if (!topology.isSilhouette(e, x_)) continue;
+          const TopologyEdge& edge = topology.edges()[static_cast<std::size_t>(e)];
+          const std::array<Vec3, 2> ends{topology.vertices()[static_cast<std::size_t>(edge.v0)].position,
+                                         topology.vertices()[static_cast<std::size_t>(edge.v1)].position};
+          if (!outside(ends.data(), 2, generatorEdges_.count(e) > 0)) return false;
+        }
+      }
+    return true;
+  }
+
+ private:
+  const AspectEditContext& context_;
+  const Chart& chart_;
+  Vec3 x_;
+  std::set<int> generatorObjects_, generatorEdges_, namedObjects_;
+};
+
+/// How many features a label of each kind names (more: a degenerate vertex
+/// on several features at once, whose naming depends on the point).
+std::size_t featuresOf(Kind kind) {
+  switch (kind) {
+    case Kind::LightVertex:
+    case Kind::HorizonVertex: return 0;
+    case Kind::OccluderVertex: return 1;
+    case Kind::LightEdgeOccluderEdge:
+    case Kind::HorizonOccluderEdge: return 2;
+    case Kind::OccluderEdgeCrossing: return 4;
+  }
+  return 0;
+}
+
+}  // namespace
+
+AspectEditContext::AspectEditContext(const FrameGeometry& frame, const SceneTopology& topology, double margin)
+    : frame(frame), topology(topology), margin(margin) {
+  for (const TopologyVertex& v : topology.vertices()) {
+    std::vector<int>& objects = objectsAt[v.position];
+    if (std::find(objects.begin(), objects.end(), v.object) == objects.end()) objects.push_back(v.object);
+  }
+}
+
+AspectEditResult editAspectAcrossEvent(const VisibleRegion& from, const Vec3& fromPoint,
+                                       const DiscontinuitySurface& event, const Light& light,
+                                       const AspectEditContext& context, const Vec3& x, const Vec3& normal) {
+  auto refuse = [](Refusal r) { return AspectEditResult{std::nullopt, r}; };
+  const PictureBuilder builder(light, context.frame, context.topology, mirroredLoops(from, light));
+  // Faces narrower than this (slivers at a contact's end) meet events the
+  // doubles of the pictures cannot tell apart.
+  if (!(norm(x - fromPoint) > 1e3 * context.margin)) return refuse(Refusal::Degenerate);
+  const PictureOrRefusal after = builder.build(event, x), before = builder.build(event, fromPoint);
+  if (!after.picture) return refuse(after.refusal);
+  if (!before.picture) return refuse(before.refusal);
+  if (after.picture->side == before.picture->side) return refuse(Refusal::NotSeparating);
+  // Both pictures from the face's point: the event is crossed there, and
+  // sides and directions change nowhere between (no other event).
+  const std::optional<LocalBoundary> was = localBoundary(*after.picture, before.picture->side);
+  const std::optional<LocalBoundary> now = localBoundary(*after.picture, after.picture->side);
+  if (!was || !now) return refuse(Refusal::Degenerate);
+  const LocalPicture& pic = *after.picture;
+  const Chart& chart = builder.chart();
+  const int lightSize = static_cast<int>(light.polygon.size());
+  for (const RegionLoop& loop : from.loops)
+    for (const Label& label : loop.labels)
+      if (label.features.size() != featuresOf(label.kind)) return refuse(Refusal::Degenerate);
+
+  // What changes is the triangle of the three lines: checked against the scene at x.
+  {
+    const std::optional<LocalVisibility> seen = LocalVisibility::of(pic, pic.side);
+    const std::optional<P2> q1 = meetLines(pic.lines[0], pic.lines[2]), q2 = meetLines(pic.lines[1], pic.lines[2]);
+    if (!seen || !q1 || !q2) return refuse(Refusal::Degenerate);
+    std::array<P2, 2> canonical;
+    for (int i = 0; i < 2; ++i) canonical[i] = pic.rays[i] * (-seen->offset() / dot2(pic.lines[2].g, pic.rays[i]));
+    const bool visibleAfter = seen->visible((canonical[0] + canonical[1]) * (1.0 / 3));
+    ChangedTriangle triangle(context, chart, x);
+    triangle.addGenerators(event.generators);
+    triangle.addNamedObjects(from);
+    if (!triangle.holds({pic.p, *q1, *q2}, visibleAfter)) return refuse(Refusal::Occupied);
+  }
+
+  // The neighbour's loops; `taken` marks labels that belong to the local
+  // boundary before the event.
+  const std::vector<RegionLoop>& loops = from.loops;
+  for (const RegionLoop& loop : loops)
+    if (loop.labels.size() != loop.vertices.size() || loop.labels.size() < 3) return refuse(Refusal::NoMatch);
+  std::map<Label, std::pair<std::size_t, std::size_t>> where;  // label → (loop, position)
+  for (std::size_t l = 0; l < loops.size(); ++l)
+    for (std::size_t i = 0; i < loops[l].labels.size(); ++i)
+      if (!where.emplace(loops[l].labels[i], std::make_pair(l, i)).second) return refuse(Refusal::NoMatch);
+  auto labelAt = [&](std::size_t l, long i) -> const Label& {
+    const long n = static_cast<long>(loops[l].labels.size());
+    return loops[l].labels[static_cast<std::size_t>(((i % n) + n) % n)];
+  };
+  auto lineCarrier = [&](int exitNode) -> const Carrier& { return pic.carriers[lineOfExit(exitNode)]; };
+
+  struct Cut {
+    long start = 0;  ///< first position removed (or the position after the gap)
+    long count = 0;
+    int entry = -1, exit = -1;
+  };
+  std::map<std::size_t, std::vector<Cut>> cuts;
+  std::set<std::size_t> removedLoops;
+  std::set<std::pair<std::size_t, long>> takenPositions;
+  // Where the after-picture's vertices on L lie at x: what finds the
+  // stretch of L a vertex-free piece of the before-picture was (the
+  // neighbour's loops rebuilt at x hold their stretches there; seen from
+  // the neighbour's point, P can be far from L).
+  const std::vector<std::vector<Vec3>> fromAtX = rebuildAspect(from, light, x, normal);
+  std::vector<P2> newOnL;
+  for (const LocalBoundary::Path& path : now->paths)
+    for (int node : path.nodes)
+      if (node == 1 || node == 2) {
+        const std::optional<P2> q = meetLines(pic.lines[static_cast<std::size_t>(node - 1)], pic.lines[2]);
+        if (!q) return refuse(Refusal::Degenerate);
+        newOnL.push_back(*q);
+      }
+  for (const LocalBoundary::Path& path : was->paths) {
+    if (path.nodes.empty()) {
+      // A piece of L passing the event with no vertex: the loop edge along L
+      // the same way whose stretch at x holds the new vertices on L.
+      if (newOnL.empty()) return refuse(Refusal::NoMatch);
+      const Carrier& carrier = pic.carriers[2];
+      const P2 dirL = perp(pic.lines[2].g) * (path.entry == exitOf(2, false) ? 1.0 : -1.0);
+      std::optional<std::pair<std::size_t, long>> found;
+      int candidates = 0;
+      for (std::size_t l = 0; l < loops.size(); ++l)
+        for (long i = 0; i < static_cast<long>(loops[l].labels.size()); ++i) {
+          const std::optional<Carrier> c = lineBetween(labelAt(l, i), labelAt(l, i + 1), lightSize);
+          if (!c || !(*c == carrier)) continue;
+          const std::size_t n = loops[l].vertices.size();
+          const P2 a = chart.of(fromAtX[l][static_cast<std::size_t>(i)]);
+          const P2 b = chart.of(fromAtX[l][static_cast<std::size_t>(i + 1) % n]);
+          const P2 e = b - a;
+          if (!(dot2(e, dirL) > 0)) continue;
+          bool holds = true;
+          for (const P2& q : newOnL) {
+            const double t = dot2(q - a, e) / dot2(e, e);
+            holds = holds && t > 0 && t < 1;
+          }
+          if (holds) {
+            found = std::make_pair(l, (i + 1) % static_cast<long>(n));
+            ++candidates;
+          }
+        }
+      if (candidates != 1) return refuse(Refusal::NoMatch);
+      cuts[found->first].push_back({found->second, 0, path.entry, path.exit});
+      continue;
+    }
+    const auto it = where.find(was->labels[static_cast<std::size_t>(path.nodes.front())]);
+    if (it == where.end()) return refuse(Refusal::NoMatch);
+    const auto [l, first] = it->second;
+    const long count = static_cast<long>(path.nodes.size()), size = static_cast<long>(loops[l].labels.size());
+    if (count > size || (path.entry < 0 && count != size)) return refuse(Refusal::NoMatch);
+    for (long k = 0; k < count; ++k) {
+      if (!(labelAt(l, static_cast<long>(first) + k) == was->labels[static_cast<std::size_t>(path.nodes[k])]))
+        return refuse(Refusal::NoMatch);
+      if (!takenPositions.insert({l, (static_cast<long>(first) + k) % size}).second) return refuse(Refusal::NoMatch);
+    }
+    if (path.entry < 0) {  // a whole loop that vanishes
+      removedLoops.insert(l);
+      continue;
+    }
+    const long start = static_cast<long>(first);
+    const std::optional<Carrier> in = lineBetween(labelAt(l, start - 1), labelAt(l, start), lightSize);
+    const std::optional<Carrier> out = lineBetween(labelAt(l, start + count - 1), labelAt(l, start + count), lightSize);
+    if (!in || !out || !(*in == lineCarrier(path.entry)) || !(*out == lineCarrier(path.exit)))
+      return refuse(Refusal::NoMatch);
+    cuts[l].push_back({start, count, path.entry, path.exit});
+  }
+  // The after-picture's vertices must be new (or come back where they were cut).
+  for (const LocalBoundary::Path& path : now->paths)
+    for (int node : path.nodes) {
+      const auto it = where.find(now->labels[static_cast<std::size_t>(node)]);
+      if (it != where.end() && !takenPositions.count({it->second.first, static_cast<long>(it->second.second)}))
+        return refuse(Refusal::NoMatch);
+    }
+
+  // Loops with cuts fall apart into chains, each from the exit of one cut
+  // to the entry of the next; the after-picture's paths join them again.
+  struct Chain {
+    std::vector<Label> labels;
+    int startExit = -1, endEntry = -1;
+  };
+  std::vector<Chain> chains;
+  for (auto& [l, loopCuts] : cuts) {
+    const long size = static_cast<long>(loops[l].labels.size());
+    std::sort(loopCuts.begin(), loopCuts.end(), [](const Cut& a, const Cut& b) { return a.start < b.start; });
+    for (std::size_t j = 0; j < loopCuts.size(); ++j) {
+      const Cut& cut = loopCuts[j];
+      const Cut& next = loopCuts[(j + 1) % loopCuts.size()];
+      long length = next.start - (cut.start + cut.count);
+      if (loopCuts.size() == 1) length = size - cut.count;
+      else length = ((length % size) + size) % size;
+      if (length <= 0) return refuse(Refusal::NoMatch);
+      Chain chain;
+      chain.startExit = cut.exit;
+      chain.endEntry = next.entry;
+      for (long k = 0; k < length; ++k) chain.labels.push_back(labelAt(l, cut.start + cut.count + k));
+      chains.push_back(std::move(chain));
+    }
+  }
+  std::map<int, std::size_t> chainFrom, pathFrom;
+  for (std::size_t c = 0; c < chains.size(); ++c)
+    if (!chainFrom.emplace(chains[c].startExit, c).second) return refuse(Refusal::NoMatch);
+  for (std::size_t p = 0; p < now->paths.size(); ++p)
+    if (now->paths[p].entry >= 0 && !pathFrom.emplace(now->paths[p].entry, p).second) return refuse(Refusal::NoMatch);
+
+  VisibleRegion edited;
+  edited.lightIndex = from.lightIndex;
+  for (std::size_t l = 0; l < loops.size(); ++l)
+    if (!cuts.count(l) && !removedLoops.count(l)) {
+      RegionLoop loop;
+      loop.labels = loops[l].labels;
+      edited.loops.push_back(std::move(loop));
+    }
+  std::vector<bool> chainUsed(chains.size(), false);
+  std::size_t pathsUsed = 0;
+  for (std::size_t c0 = 0; c0 < chains.size(); ++c0) {
+    if (chainUsed[c0]) continue;
+    RegionLoop loop;
+    std::size_t c = c0;
+    while (!chainUsed[c]) {
+      chainUsed[c] = true;
+      loop.labels.insert(loop.labels.end(), chains[c].labels.begin(), chains[c].labels.end());
+      const auto p = pathFrom.find(chains[c].endEntry);
+      if (p == pathFrom.end()) return refuse(Refusal::NoMatch);
+      ++pathsUsed;
+      const LocalBoundary::Path& path = now->paths[p->second];
+      for (int node : path.nodes) loop.labels.push_back(now->labels[static_cast<std::size_t>(node)]);
+      const auto next = chainFrom.find(path.exit);
+      if (next == chainFrom.end()) return refuse(Refusal::NoMatch);
+      c = next->second;
+    }
+    if (c != c0) return refuse(Refusal::NoMatch);
+    edited.loops.push_back(std::move(loop));
+  }
+  if (pathsUsed != pathFrom.size()) return refuse(Refusal::NoMatch);
+  for (const LocalBoundary::Path& path : now->paths)
+    if (path.entry < 0) {  // a loop that appears
+      RegionLoop loop;
+      for (int node : path.nodes) loop.labels.push_back(now->labels[static_cast<std::size_t>(node)]);
+      edited.loops.push_back(std::move(loop));
+    }
+
+  // Geometry at x: outer loops turn counter-clockwise in the chart, holes the other way.
+  const std::vector<std::vector<Vec3>> rebuilt = rebuildAspect(edited, light, x, normal);
+  for (std::size_t l = 0; l < edited.loops.size(); ++l) {
+    if (edited.loops[l].labels.size() < 3) return refuse(Refusal::Invalid);
+    edited.loops[l].vertices = rebuilt[l];
+    const double area = signedArea(rebuilt[l], chart);
+    if (!(std::fabs(area) > 0)) return refuse(Refusal::Invalid);
+    edited.loops[l].hole = area < 0;
+  }
+  std::optional<VisibleRegion> moved = moveAspect(edited, light, x, normal);
+  if (!moved) return refuse(Refusal::Invalid);
+  return {std::move(moved), Refusal::None};
+}
+
+}  // namespace penumbra

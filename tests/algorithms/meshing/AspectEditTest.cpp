@@ -1,0 +1,188 @@
+// Drettakis–Fiume's edit of a backprojection across one event
+// (meshing/AspectEdit.h), against the whole reference clipping: for every
+// interior edge of every receiver that carries exactly one event of a light,
+// the aspect of the face on either side edited from the other's must be the
+// clipping's, labels and value. Where the edit refuses, nothing is returned.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include <filesystem>
+
+#include "SceneBuilders.h"
+#include "scene/SceneError.h"
+#include "scene/SceneLoader.h"
+#include "irradiance/ReferenceIrradiance.h"
+#include "meshing/AspectEdit.h"
+#include "meshing/ShadowSolution.h"
+
+namespace penumbra {
+namespace {
+
+using test::SceneBuilder;
+
+struct EditTally {
+  std::map<EventType, int> edited, refused;
+  std::map<AspectEditRefusal, int> reasons;
+  int wrong = 0;
+  std::string examples;
+};
+
+/// Every crossing of a single-event edge, both ways, on frame k of `scene`.
+EditTally editEveryEventEdge(const Scene& scene, int k = 0) {
+  MesherOptions options;
+  options.backprojection = BackprojectionMethod::Seed;  // the solution only provides the mesh
+  const ShadowSolution solution(scene, scene.frame(k), options);
+  const ReferenceIrradiance reference(scene, solution.frame());
+  const auto& surfaces = solution.mesher().surfaces();
+  double maximum = 0;
+  for (const SolvedFace& face : solution.faces())
+    for (const VisibleRegion& aspect : face.aspects) maximum = std::max(maximum, aspect.irradiance);
+  const AspectEditContext context(solution.frame(), solution.mesher().topology(), 1e-9 * scene.size);
+  EditTally tally;
+  for (const ReceiverMesh& mesh : solution.mesher().meshes()) {
+    const Vec3& normal = solution.frame().polygons[static_cast<std::size_t>(mesh.polygonId())].normal;
+    std::map<int, Vec3> points;
+    for (const MeshFace& face : mesh.faces()) points[face.faceId] = mesh.solvePoint(face);
+    for (const MeshEdge& edge : mesh.edges()) {
+      if (edge.leftFaceId < 0 || edge.rightFaceId < 0 || edge.leftFaceId == edge.rightFaceId) continue;
+      for (int l = 0; l < static_cast<int>(scene.lights.size()); ++l) {
+        int surfaceId = -1, events = 0;
+        for (const EdgeSource& source : edge.sources)
+          if (source.surfaceId >= 0 && source.lightId == l) {
+            surfaceId = source.surfaceId;
+            ++events;
+          }
+        if (events != 1) continue;
+        const DiscontinuitySurface& event = surfaces.at(static_cast<std::size_t>(surfaceId));
+        for (const auto& [fromFace, toFace] : {std::pair{edge.leftFaceId, edge.rightFaceId},
+                                               std::pair{edge.rightFaceId, edge.leftFaceId}}) {
+          const Vec3 from = points.at(fromFace), to = points.at(toFace);
+          const VisibleRegion before = reference.visibleRegion(from, mesh.polygonId(), l);
+          const VisibleRegion after = reference.visibleRegion(to, mesh.polygonId(), l);
+          const AspectEditResult edit = editAspectAcrossEvent(before, from, event, scene.lights[l], context, to, normal);
+          if (!edit.aspect) {
+            EXPECT_NE(edit.refusal, AspectEditRefusal::None);
+            ++tally.refused[event.type];
+            ++tally.reasons[edit.refusal];
+            continue;
+          }
+          ++tally.edited[event.type];
+          const bool sameKey = edit.aspect->aspectKey() == after.aspectKey();
+          const bool sameValue = std::fabs(edit.aspect->irradiance - after.irradiance) <= 1e-9 * maximum;
+          if (!sameKey || !sameValue) {
+            ++tally.wrong;
+            if (tally.examples.size() < 3000)
+              tally.examples += std::string(eventTypeName(event.type)) + " surface " + std::to_string(surfaceId) +
+                                " polygon " +
+                                std::to_string(mesh.polygonId()) + " face " + std::to_string(fromFace) + " -> " +
+                                std::to_string(toFace) + ": from\n" + before.aspectKey() + "edited\n" +
+                                edit.aspect->aspectKey() + "clipping\n" + after.aspectKey();
+          }
+        }
+      }
+    }
+  }
+  return tally;
+}
+
+std::string describe(const EditTally& tally) {
+  std::string out = "edited";
+  for (const auto& [type, n] : tally.edited) out += std::string(" ") + eventTypeName(type) + " " + std::to_string(n);
+  out += "; refused";
+  for (const auto& [type, n] : tally.refused) out += std::string(" ") + eventTypeName(type) + " " + std::to_string(n);
+  out += "; why";
+  for (const auto& [reason, n] : tally.reasons)
+    out += " " + std::to_string(static_cast<int>(reason)) + ":" + std::to_string(n);
+  return out;
+}
+
+int total(const std::map<EventType, int>& counts) {
+  int sum = 0;
+  for (const auto& [type, n] : counts) sum += n;
+  return sum;
+}
+
+TEST(AspectEdit, EqualsTheClippingAcrossEveryEventOfTwoBoxesAndTwoLights) {
+  SceneBuilder b;
+  b.light(test::horizontalRect(-1.2, -0.3, -0.6, 0.3, 2.0, false), 50.0);
+  b.light(test::horizontalRect(0.5, -0.4, 1.1, 0.2, 2.2, false), 80.0);
+  b.object({test::horizontalRect(-3, -3, 3, 3, 0.0, true)});
+  b.object(test::boxFaces({-0.5, -0.4, 0.0}, {0.1, 0.3, 0.5}));
+  b.object(test::boxFaces({0.0, -0.2, 0.8}, {0.4, 0.5, 1.0}));
+  EditTally tally = editEveryEventEdge(b.build());
+  EXPECT_EQ(tally.wrong, 0) << tally.examples;
+  for (EventType type : {EventType::EvLightVertex, EventType::EvLightEdge, EventType::EeeLightEdge})
+    EXPECT_GT(tally.edited[type], 20) << eventTypeName(type);
+  // Refused (then clipped): edges not separating their faces' points, an
+  // edge not a silhouette from a face's point, another object in the
+  // changed triangle.
+  EXPECT_GT(total(tally.edited), total(tally.refused)) << describe(tally);
+}
+
+// Three bars crossing at three heights: EEE of three occluder edges and
+// non-emitter EV events on the floor.
+TEST(AspectEdit, EqualsTheClippingAcrossEventsAmongOccluders) {
+  SceneBuilder b;
+  b.light(test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 2.0, false), 100.0);
+  b.object({test::horizontalRect(-2, -2, 2, 2, 0.0, true)});
+  b.object(test::boxFaces({-1.0, -0.04, 1.2}, {1.0, 0.04, 1.25}));
+  RigidScaleTransform turned;
+  turned.rotationDegrees = 35;
+  b.object(test::boxFaces({-0.04, -1.0, 0.8}, {0.04, 1.0, 0.85}));
+  b.object(test::boxFaces({-1.0, -0.04, 0.4}, {1.0, 0.04, 0.45}));
+  Scene scene = b.build();
+  scene.objects[3].transform = turned;
+  scene.size = scene.computeSize();
+  EditTally tally = editEveryEventEdge(scene);
+  EXPECT_EQ(tally.wrong, 0) << tally.examples;
+  EXPECT_GT(tally.edited[EventType::EvNonEmitter], 5) << describe(tally);
+  EXPECT_GT(tally.edited[EventType::EeeOccluders], 5) << describe(tally);
+  EXPECT_GT(total(tally.edited), 300) << describe(tally);
+}
+
+// Every frame of the hard cases (data/hard/) where the edit went wrong
+// before its guards: contacts between stacked boxes, shared edges and
+// vertices, parallel edges, a label naming several features, slivers at a
+// contact's end. Left out: light-below-horizon (frame 0) and
+// box-top-up-to-light-plane-nudged (frame 1), where one pair of faces
+// across an event differs by a second change far from the event (a light
+// corner uncovered; a box 1e-5 above the floor whose image sweeps a second
+// light edge): the mesh lacks an event there, which no edit can see. The
+// whole-solution tests of the hard cases (HardCase.*) show what that costs
+// where the propagation actually crosses those edges.
+class AspectEditHard : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(AspectEditHard, EqualsTheClippingAcrossEveryEvent) {
+  const MeshFileReader noMeshes = [](const std::string& mesh, std::vector<std::string>&) -> std::vector<std::vector<Vec3>> {
+    throw SceneError(mesh + ": the hard cases have inline polygons only");
+  };
+  const Scene scene =
+      loadScene(std::string(PENUMBRA_SOURCE_DATA_DIR) + "/hard/" + GetParam() + ".scene.json", noMeshes).scene;
+  int edited = 0, refused = 0;
+  for (int k = 0; k < scene.frameCount(); ++k) {
+    const EditTally tally = editEveryEventEdge(scene, k);
+    EXPECT_EQ(tally.wrong, 0) << GetParam() << " frame " << k << "\n" << tally.examples;
+    edited += total(tally.edited);
+    refused += total(tally.refused);
+  }
+  EXPECT_GT(edited, 0);
+  std::printf("%s: %d edits, %d refused\n", GetParam(), edited, refused);
+}
+
+INSTANTIATE_TEST_SUITE_P(HardCases, AspectEditHard,
+                         ::testing::Values("box-stack", "shared-edge-and-vertex", "parallel-in-decimals",
+                                           "nearly-parallel-edges", "dynamic-through-static",
+                                           "coincident-boxes-nudged", "two-boxes", "contact-on-receiver"),
+                         [](const ::testing::TestParamInfo<const char*>& info) {
+                           std::string name = info.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace penumbra
