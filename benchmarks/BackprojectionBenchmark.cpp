@@ -101,6 +101,8 @@ BENCHMARK_CAPTURE(BM_Backprojections, office_307, std::string("office-307.scene.
     ->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Backprojections, office_475, std::string("office-475.scene.json"))
     ->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Backprojections, clutter_1000, std::string("clutter-1000.scene.json"))
+    ->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Backprojections, clutter_2000, std::string("clutter-2000.scene.json"))
     ->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Backprojections, clutter_10000, std::string("clutter-10000.scene.json"))

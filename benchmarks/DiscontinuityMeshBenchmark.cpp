@@ -32,5 +32,8 @@ BENCHMARK_CAPTURE(BM_FullMesh, known_full_block, std::string("known/full-block.s
 BENCHMARK_CAPTURE(BM_FullMesh, office_145, std::string("office-145.scene.json"))->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_FullMesh, office_307, std::string("office-307.scene.json"))->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_FullMesh, office_475, std::string("office-475.scene.json"))->Unit(benchmark::kSecond)->Iterations(1);
+// The two ends of issue 3's growth goal (10,000 polygons under 15x the time of 1,000), same room, two lights.
+BENCHMARK_CAPTURE(BM_FullMesh, clutter_1000, std::string("clutter-1000.scene.json"))->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_FullMesh, clutter_10000, std::string("clutter-10000.scene.json"))->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
