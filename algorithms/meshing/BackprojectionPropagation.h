@@ -3,8 +3,12 @@
 // edges (Drettakis & Fiume 1994). Per light, a face whose edges to a solved
 // neighbour carry no event of that light has the neighbour's backprojection,
 // moved to the face's own point (the labelled loops rebuilt there: nothing
-// is clipped). Across an event of the light the default is the whole
-// reference clipping at the face's point.
+// is clipped). Across edges holding one event of the light, the neighbour's
+// backprojection is edited by that event (meshing/AspectEdit.h: the
+// default); where the edit refuses (contacts, several coincident events,
+// degenerate pictures, something else in the changed triangle) and with
+// MesherOptions::backprojection = Clip, the whole reference clipping at the
+// face's point.
 //
 // Reclipping (MesherOptions::backprojection = Reclip): across an event only
 // the objects that can change the region are clipped again, those whose
@@ -34,8 +38,7 @@
 // cast) it gives a wrong value where the whole clipping does not. That makes
 // it a check: a face whose reclipped backprojection differs from the whole
 // clipping names an edge that lacks an event (it found the face-plane events
-// of crossing edges, castFacePlaneCrossings). Neither is Drettakis–Fiume's
-// structural edit of the labelled region by the event's type, not written.
+// of crossing edges, castFacePlaneCrossings). Reclip makes no edits.
 //
 // Sound where the mesh is complete (a face's aspect is constant; an edge
 // without an event of a light leaves that light's aspect unchanged); the
