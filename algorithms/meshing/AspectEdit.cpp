@@ -51,6 +51,15 @@ Carrier occluderCarrier(const Vec3& a, const Vec3& b) {
   return {Carrier::kOccluder, a < b ? std::vector<Vec3>{a, b} : std::vector<Vec3>{b, a}};
 }
 
+/// How a crossing label names two occluder edges: their keys in order.
+std::vector<Vec3> crossingFeatures(const Carrier& a, const Carrier& b) {
+  const bool inOrder = a.edge < b.edge;
+  std::vector<Vec3> features = inOrder ? a.edge : b.edge;
+  const std::vector<Vec3>& second = inOrder ? b.edge : a.edge;
+  features.insert(features.end(), second.begin(), second.end());
+  return features;
+}
+
 /// The light plane's chart: origin at the light's centroid, turned so that
 /// outer loops turn counter-clockwise as the reference's do (in its own
 /// chart, which drops an axis and may mirror): the visible region lies left
@@ -318,27 +327,23 @@ class PictureBuilder {
     const std::optional<P2> p = meetLines(pic.lines[0], pic.lines[1]);
     if (!p) return false;
     pic.p = *p;
-    std::vector<std::vector<Vec3>> keys{pic.carriers[0].edge, pic.carriers[1].edge};
-    std::sort(keys.begin(), keys.end());
-    for (const auto& key : keys) pic.label.features.insert(pic.label.features.end(), key.begin(), key.end());
+    pic.label.features = crossingFeatures(pic.carriers[0], pic.carriers[1]);
     return true;
   }
 
   bool occluderL(LocalPicture& pic, int edge, const Vec3& x) const {
-    const std::optional<SidedLine> line = occluderEdgeLine(edge, x);
-    if (!line) return false;
-    pic.carriers[2] = carrierOf(edge);
-    pic.lines[2] = *line;
-    pic.lIsLightEdge = false;
-    return true;
+    return setL(pic, occluderEdgeLine(edge, x), carrierOf(edge), false);
   }
 
   bool lightEdgeL(LocalPicture& pic, int k, const Vec3& x) const {
-    const std::optional<SidedLine> line = lightEdgeLine(k, x);
+    return setL(pic, lightEdgeLine(k, x), lightCarrier(k), true);
+  }
+
+  static bool setL(LocalPicture& pic, const std::optional<SidedLine>& line, Carrier carrier, bool lightEdge) {
     if (!line) return false;
-    pic.carriers[2] = lightCarrier(k);
+    pic.carriers[2] = std::move(carrier);
     pic.lines[2] = *line;
-    pic.lIsLightEdge = true;
+    pic.lIsLightEdge = lightEdge;
     return true;
   }
 };
@@ -375,9 +380,7 @@ Label meetingLabel(const Carrier& a, const Carrier& b) {
     label.features = a.lightEdge >= 0 ? b.edge : a.edge;
   } else {
     label.kind = Kind::OccluderEdgeCrossing;
-    std::vector<std::vector<Vec3>> keys{a.edge, b.edge};
-    std::sort(keys.begin(), keys.end());
-    for (const auto& key : keys) label.features.insert(label.features.end(), key.begin(), key.end());
+    label.features = crossingFeatures(a, b);
   }
   return label;
 }

@@ -110,4 +110,16 @@ inline double quadratureIrradiance(const Vec3& x, const Vec3& n, const Vec3& ori
   return radiance * sum * area / (panels * panels);
 }
 
+/// Two lights over a floor with two boxes, one resting on the floor: edges of
+/// either light, contacts, overlapping shadows.
+inline Scene twoLightsTwoBoxes() {
+  SceneBuilder b;
+  b.light(horizontalRect(-1.2, -0.3, -0.6, 0.3, 2.0, false), 50.0);
+  b.light(horizontalRect(0.5, -0.4, 1.1, 0.2, 2.2, false), 80.0);
+  b.object({horizontalRect(-3, -3, 3, 3, 0.0, true)});
+  b.object(boxFaces({-0.5, -0.4, 0.0}, {0.1, 0.3, 0.5}));
+  b.object(boxFaces({0.0, -0.2, 0.8}, {0.4, 0.5, 1.0}));
+  return b.build();
+}
+
 }  // namespace penumbra::test

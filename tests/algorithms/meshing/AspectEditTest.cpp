@@ -108,13 +108,7 @@ int total(const std::map<EventType, int>& counts) {
 }
 
 TEST(AspectEdit, EqualsTheClippingAcrossEveryEventOfTwoBoxesAndTwoLights) {
-  SceneBuilder b;
-  b.light(test::horizontalRect(-1.2, -0.3, -0.6, 0.3, 2.0, false), 50.0);
-  b.light(test::horizontalRect(0.5, -0.4, 1.1, 0.2, 2.2, false), 80.0);
-  b.object({test::horizontalRect(-3, -3, 3, 3, 0.0, true)});
-  b.object(test::boxFaces({-0.5, -0.4, 0.0}, {0.1, 0.3, 0.5}));
-  b.object(test::boxFaces({0.0, -0.2, 0.8}, {0.4, 0.5, 1.0}));
-  EditTally tally = editEveryEventEdge(b.build());
+  EditTally tally = editEveryEventEdge(test::twoLightsTwoBoxes());
   EXPECT_EQ(tally.wrong, 0) << tally.examples;
   for (EventType type : {EventType::EvLightVertex, EventType::EvLightEdge, EventType::EeeLightEdge})
     EXPECT_GT(tally.edited[type], 20) << eventTypeName(type);

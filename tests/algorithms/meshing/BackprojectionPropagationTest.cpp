@@ -20,17 +20,7 @@ using test::SceneBuilder;
 using test::compareWithWholeClipping;
 using test::Comparison;
 
-// Two lights over a floor with two boxes, one resting on the floor: edges of
-// either light, contacts, overlapping shadows.
-Scene twoLightsTwoBoxes() {
-  SceneBuilder b;
-  b.light(test::horizontalRect(-1.2, -0.3, -0.6, 0.3, 2.0, false), 50.0);
-  b.light(test::horizontalRect(0.5, -0.4, 1.1, 0.2, 2.2, false), 80.0);
-  b.object({test::horizontalRect(-3, -3, 3, 3, 0.0, true)});
-  b.object(test::boxFaces({-0.5, -0.4, 0.0}, {0.1, 0.3, 0.5}));
-  b.object(test::boxFaces({0.0, -0.2, 0.8}, {0.4, 0.5, 1.0}));
-  return b.build();
-}
+using test::twoLightsTwoBoxes;
 
 TEST(BackprojectionPropagation, EqualsTheWholeClippingOnEveryFaceWithTwoLights) {
   const Scene scene = twoLightsTwoBoxes();
