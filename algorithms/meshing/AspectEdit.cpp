@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <set>
 
+#include "geometry/Kernel.h"
 #include "geometry/PlaneChart.h"
 #include "irradiance/AspectEvaluation.h"
 #include "scene/PolygonPlane.h"
@@ -157,6 +159,36 @@ struct PictureOrRefusal {
   Refusal refusal = Refusal::None;
 };
 
+/// An occluder edge parallel to a light edge: their common plane holds
+/// every EV surface of E's ends with e and of e's ends with E, one event.
+/// Seen from either side of it, e's image runs parallel to E's line, and
+/// crossing it moves the image across that line (a line passing a line).
+struct StripEvent {
+  int lightEdge = -1;
+  int occluderEdge = -1;
+};
+
+/// The local picture of a strip event at one point: the two parallel lines
+/// along the stretch where both are (E between its vertices, e's image
+/// between its ends' images), closed at either end by the line through the
+/// inner end feature: the light's next edge at a light vertex, the other
+/// outline edge at an occluder vertex. Coordinates: t along E's line from
+/// the strip's start to its end, s across it (E's g).
+struct StripPicture {
+  std::array<SidedLine, 4> lines;  ///< E's line, e's image, the lines at the start and at the end
+  std::array<Carrier, 4> carriers;
+  std::array<P2, 4> forward;       ///< each line's direction to its far exit
+  std::array<bool, 2> lightEnd{};  ///< the start's (end's) feature is a light vertex, else an occluder vertex
+  std::array<Label, 2> endLabels;
+  P2 along, across;
+  double start = 0, end = 0;  ///< the strip's ends along t
+  double reach = 0;           ///< how far the picture extends past them along t
+  double offset = 0;          ///< e's image's s minus E's line's s, at the point
+  double pictureOffset = 0;   ///< |e's image's s − E's line's s| in the picture (at most |offset|)
+  double lightS = 0;          ///< E's line's s
+  std::array<P2, 4> quad;     ///< e ∩ start line, E ∩ start line, E ∩ end line, e ∩ end line, at the point
+};
+
 class PictureBuilder {
  public:
   PictureBuilder(const Light& light, const FrameGeometry& frame, const SceneTopology& topology, bool mirrored)
@@ -203,6 +235,133 @@ class PictureBuilder {
     return {std::move(pic), Refusal::None};
   }
 
+  /// The strip picture at x; nothing where it is degenerate there (e not an
+  /// outline edge, an end feature at the other line's end, a reflex corner,
+  /// the lines' order along the strip not that of the picture, other
+  /// features of the light or of e's outline within it).
+  std::optional<StripPicture> strip(const StripEvent& event, const Vec3& x) const {
+    const int n = static_cast<int>(light_.polygon.size());
+    const int k = event.lightEdge;
+    StripPicture pic;
+    const std::optional<SidedLine> lightLine = lightEdgeLine(k, x), image = occluderEdgeLine(event.occluderEdge, x);
+    if (!lightLine || !image) return std::nullopt;
+    if (!(std::fabs(cross2(lightLine->g, image->g)) < kSmallestSine)) return std::nullopt;
+    pic.lines[0] = *lightLine;
+    pic.lines[1] = *image;
+    pic.carriers[0] = lightCarrier(k);
+    pic.carriers[1] = carrierOf(event.occluderEdge);
+    pic.across = lightLine->g;
+    pic.along = perp(pic.across);
+    const double sigma = dot2(image->g, pic.across) > 0 ? 1.0 : -1.0;
+    pic.lightS = -lightLine->h;
+    pic.offset = -sigma * image->h - pic.lightS;
+
+    // The two spans along t, each end with its feature.
+    struct End {
+      double t;
+      bool light;
+      int index;  // light vertex, or topology vertex
+    };
+    auto lightVertex = [&](int v) { return light_.polygon[static_cast<std::size_t>(v % n)]; };
+    std::array<End, 2> lightSpan{{{dot2(pic.along, chart_.of(lightVertex(k))), true, k},
+                                  {dot2(pic.along, chart_.of(lightVertex(k + 1))), true, (k + 1) % n}}};
+    const TopologyEdge& e = topology_.edges()[static_cast<std::size_t>(event.occluderEdge)];
+    std::array<End, 2> occluderSpan;
+    for (int i = 0; i < 2; ++i) {
+      const int w = i == 0 ? e.v0 : e.v1;
+      const std::optional<P2> q = projected(chart_, x, position(w));
+      if (!q) return std::nullopt;
+      occluderSpan[static_cast<std::size_t>(i)] = {dot2(pic.along, *q), false, w};
+    }
+    for (std::array<End, 2>* span : {&lightSpan, &occluderSpan})
+      if ((*span)[0].t > (*span)[1].t) std::swap((*span)[0], (*span)[1]);
+    const bool lightStartsInside = lightSpan[0].t > occluderSpan[0].t;
+    const bool lightEndsInside = lightSpan[1].t < occluderSpan[1].t;
+    const std::array<End, 2> inner{lightStartsInside ? lightSpan[0] : occluderSpan[0],
+                                   lightEndsInside ? lightSpan[1] : occluderSpan[1]};
+    const std::array<End, 2> outer{lightStartsInside ? occluderSpan[0] : lightSpan[0],
+                                   lightEndsInside ? occluderSpan[1] : lightSpan[1]};
+    pic.start = inner[0].t;
+    pic.end = inner[1].t;
+    const double length = pic.end - pic.start;
+    if (!(length > 0)) return std::nullopt;
+    pic.reach = 0.45 * std::min({length, inner[0].t - outer[0].t, outer[1].t - inner[1].t});
+    if (!(pic.reach > 1e-6 * length)) return std::nullopt;  // ends nearly together: another event
+    if (!(std::fabs(pic.offset) > 1e-9 * length)) return std::nullopt;
+
+    // The lines through the inner ends.
+    std::array<std::optional<Vec3>, 2> farEnds;  // the inner end lines' other ends (occluder)
+    std::array<std::optional<P2>, 2> lightFarEnds;
+    double steepest = 1;  // the largest |cot| of an end line's angle with the strip
+    for (std::size_t i = 0; i < 2; ++i) {
+      const End& end = inner[i];
+      const std::size_t slot = 2 + i;
+      pic.lightEnd[i] = end.light;
+      Label& label = pic.endLabels[i];
+      if (end.light) {
+        const int other = end.index == k ? (k + n - 1) % n : (k + 1) % n;
+        const std::optional<SidedLine> line = lightEdgeLine(other, x);
+        if (!line) return std::nullopt;
+        pic.lines[slot] = *line;
+        pic.carriers[slot] = lightCarrier(other);
+        label.kind = Kind::LightVertex;
+        label.a = end.index;
+        lightFarEnds[i] = chart_.of(lightVertex(end.index == k ? other : other + 1));
+      } else {
+        const std::optional<OutlineCorner> corner = outlineCorner(end.index, event.occluderEdge, x, pic.along * (i == 0 ? 1.0 : -1.0));
+        if (!corner) return std::nullopt;
+        pic.lines[slot] = corner->line;
+        pic.carriers[slot] = carrierOf(corner->edge);
+        label.kind = Kind::OccluderVertex;
+        label.features = {position(end.index)};
+        farEnds[i] = corner->farEnd;
+      }
+      const SidedLine& line = pic.lines[slot];
+      const double alongG = dot2(line.g, pic.along);
+      if (!(std::fabs(alongG) > kSmallestSine)) return std::nullopt;
+      steepest = std::max(steepest, std::fabs(dot2(line.g, pic.across) / alongG));
+      pic.forward[slot] = perp(line.g);
+    }
+    pic.forward[0] = pic.along;
+    pic.forward[1] = pic.along;
+    // The picture's width: the end lines cross it within `reach` of their ends.
+    pic.pictureOffset = std::min(std::fabs(pic.offset), 0.2 * pic.reach / steepest);
+
+    // The quadrilateral the event changes at x (e's image to E's line along
+    // the strip) must be convex with the picture's order of corners.
+    const std::array<std::pair<int, int>, 4> corners{{{1, 2}, {0, 2}, {0, 3}, {1, 3}}};
+    for (std::size_t c = 0; c < 4; ++c) {
+      const std::optional<P2> q = meetLines(pic.lines[static_cast<std::size_t>(corners[c].first)],
+                                            pic.lines[static_cast<std::size_t>(corners[c].second)]);
+      if (!q) return std::nullopt;
+      pic.quad[c] = *q;
+    }
+    for (std::size_t c = 0; c < 4; ++c) {
+      const P2 a = pic.quad[c], b = pic.quad[(c + 1) % 4], d = pic.quad[(c + 2) % 4];
+      if (!(cross2(b - a, d - b) * (pic.offset > 0 ? -1 : 1) > 0)) return std::nullopt;
+    }
+    // Other features of the light and of e's outline: clear of the picture
+    // and of the quadrilateral (the outer ends' lines clear of both: their
+    // edges then are too).
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (lightFarEnds[i] && touchesStrip(pic, *lightFarEnds[i])) return std::nullopt;
+      // (A far end not towards the light from x: the edge's image is a ray
+      // from the corner away to infinity.)
+      if (farEnds[i])
+        if (const std::optional<P2> q = projected(chart_, x, *farEnds[i]); q && touchesStrip(pic, *q))
+          return std::nullopt;
+      std::optional<SidedLine> outerLine;
+      if (outer[i].light) {
+        outerLine = lightEdgeLine(outer[i].index == k ? (k + n - 1) % n : (k + 1) % n, x);
+      } else if (const std::optional<OutlineCorner> corner =
+                     outlineCorner(outer[i].index, event.occluderEdge, x, pic.along * (i == 0 ? 1.0 : -1.0))) {
+        outerLine = corner->line;
+      }
+      if (!outerLine || crossesStrip(pic, *outerLine)) return std::nullopt;
+    }
+    return pic;
+  }
+
  private:
   const Light& light_;
   const FrameGeometry& frame_;
@@ -210,6 +369,81 @@ class PictureBuilder {
   Chart chart_;
 
   static PictureOrRefusal refuse(Refusal r) { return {std::nullopt, r}; }
+
+  /// The strip picture's rectangle and the quadrilateral at x, as polygons.
+  static std::array<std::array<P2, 4>, 2> stripRegions(const StripPicture& pic) {
+    const double band = 2 * pic.pictureOffset;
+    std::array<P2, 4> rectangle;
+    std::size_t c = 0;
+    for (double t : {pic.start - pic.reach, pic.end + pic.reach})
+      for (double s : {pic.lightS - band, pic.lightS + band}) rectangle[c++] = pic.along * t + pic.across * s;
+    std::swap(rectangle[2], rectangle[3]);  // in order around it
+    return {rectangle, pic.quad};
+  }
+
+  /// Whether chart point y lies in (or nearly in) the picture or the quadrilateral.
+  static bool touchesStrip(const StripPicture& pic, P2 y) {
+    const double slack = 1e-9 * (pic.end - pic.start);
+    for (const std::array<P2, 4>& region : stripRegions(pic)) {
+      int signs = 0;
+      for (std::size_t c = 0; c < 4; ++c) {
+        const double side = cross2(region[(c + 1) % 4] - region[c], y - region[c]) /
+                            std::max(length2(region[(c + 1) % 4] - region[c]), slack);
+        signs |= side > slack ? 1 : side < -slack ? 2 : 3;
+      }
+      if (signs != 3) return true;  // never strictly outside a side of it
+    }
+    return false;
+  }
+
+  /// Whether a line meets (or nearly) the picture or the quadrilateral.
+  static bool crossesStrip(const StripPicture& pic, const SidedLine& line) {
+    const double slack = 1e-9 * (pic.end - pic.start);
+    for (const std::array<P2, 4>& region : stripRegions(pic)) {
+      int signs = 0;
+      for (const P2& corner : region) {
+        const double value = dot2(line.g, corner) + line.h;
+        if (!(std::fabs(value) > slack)) return true;
+        signs |= value > 0 ? 1 : 2;
+      }
+      if (signs == 3) return true;
+    }
+    return false;
+  }
+
+  /// An occluder vertex's corner of its outline seen from x: the outline
+  /// edge there other than `edge`, its image line and its far end.
+  struct OutlineCorner {
+    int edge = -1;
+    SidedLine line;
+    Vec3 farEnd;
+  };
+
+  /// The corner at occluder vertex w, if w has exactly two outline edges
+  /// from x, one of them `edge`, and the corner of its image is convex (the
+  /// occluder's side of each edge holds the other edge). `leaving`: the
+  /// way `edge`'s image leaves w's.
+  std::optional<OutlineCorner> outlineCorner(int w, int edge, const Vec3& x, P2 leaving) const {
+    std::vector<int> silhouette;
+    for (int f : topology_.vertices()[static_cast<std::size_t>(w)].edges)
+      if (topology_.isSilhouette(f, x)) silhouette.push_back(f);
+    if (silhouette.size() != 2 || (silhouette[0] != edge && silhouette[1] != edge)) return std::nullopt;
+    OutlineCorner corner;
+    corner.edge = silhouette[0] == edge ? silhouette[1] : silhouette[0];
+    const std::optional<SidedLine> line = occluderEdgeLine(corner.edge, x), image = occluderEdgeLine(edge, x);
+    if (!line || !image) return std::nullopt;
+    corner.line = *line;
+    const TopologyEdge& f = topology_.edges()[static_cast<std::size_t>(corner.edge)];
+    const Vec3 pw = position(w);
+    corner.farEnd = position(f.v0 == w ? f.v1 : f.v0);
+    const std::optional<P2> at = projected(chart_, x, pw), near = projected(chart_, x, pw + (corner.farEnd - pw) * 1e-3);
+    if (!at || !near) return std::nullopt;
+    const P2 alongF = *near - *at;
+    const double fHoldsE = dot2(line->g, leaving) * line->bad;
+    const double eHoldsF = dot2(image->g, alongF) * image->bad;
+    if (!(fHoldsE > kSmallestSine && eHoldsF > kSmallestSine * length2(alongF))) return std::nullopt;
+    return corner;
+  }
 
   Vec3 position(int vertex) const { return topology_.vertices()[static_cast<std::size_t>(vertex)].position; }
 
@@ -353,24 +587,99 @@ double angleCcw(P2 from, P2 to) {
   return a < 0 ? a + 2 * M_PI : a;
 }
 
-/// The boundary of the visible region near the event, for P on one side of
-/// L, in coordinates centred on P with L at distance 1: directed pieces of
-/// c1, c2 and L, visible on their left, chained from where they enter the
-/// disc to where they leave it (or closed).
+/// The boundary of the visible region near the event, on one side of it:
+/// directed pieces of the picture's lines, visible on their left, chained
+/// from where they enter the picture to where they leave it (or closed).
+/// Nodes below `exitBase` are vertices (a label each); above, the exits:
+/// exitBase + 2·line + (1 at the line's far end along its direction).
 struct LocalBoundary {
-  /// Nodes: 0 = P, 1 = L ∩ c1, 2 = L ∩ c2; exits 3 + 2·line + (1 at the
-  /// line's far end along its direction, 0 at the near end).
   struct Path {
     int entry = -1, exit = -1;  ///< exit nodes; -1 for a closed loop
     std::vector<int> nodes;     ///< vertex nodes in order
   };
   std::vector<Path> paths;
-  std::array<Label, 3> labels;  ///< of the vertex nodes
+  std::vector<Label> labels;                  ///< of the vertex nodes
+  std::vector<std::array<int, 2>> nodeLines;  ///< the two lines through each vertex node
+  std::vector<std::optional<P2>> nodeAt;      ///< each vertex node in the chart at the face's point
+  int exitBase = 0;
+
+  bool isExit(int node) const { return node >= exitBase; }
+  int exitOf(int line, bool far) const { return exitBase + 2 * line + (far ? 1 : 0); }
+  int lineOfExit(int node) const { return (node - exitBase) / 2; }
 };
 
-bool isExit(int node) { return node >= 3; }
-int exitOf(int line, bool far) { return 3 + 2 * line + (far ? 1 : 0); }
-int lineOfExit(int node) { return (node - 3) / 2; }
+/// The lines of a picture as the splice needs them: what each is, and the
+/// way to its far exit in the chart at the face's point.
+struct PictureLines {
+  std::vector<Carrier> carriers;
+  std::vector<P2> forward;
+};
+
+/// A piece of a picture's line between two nodes, directed so that the
+/// visible side is on its left.
+struct BoundaryPiece {
+  int from, to, line;
+};
+
+/// Chains pieces into `out`'s paths: every vertex node has one piece in and
+/// one out, or none. A node the boundary passes straight through on one
+/// line (the other line there bounds nothing) is no vertex: its pieces are
+/// joined first.
+bool chainPieces(std::vector<BoundaryPiece> pieces, LocalBoundary& out) {
+  for (int v = 0; v < out.exitBase; ++v) {
+    std::vector<std::size_t> in, outgoing;
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      if (pieces[k].to == v) in.push_back(k);
+      if (pieces[k].from == v) outgoing.push_back(k);
+    }
+    if (in.size() == 1 && outgoing.size() == 1 && in[0] != outgoing[0] &&
+        pieces[in[0]].line == pieces[outgoing[0]].line) {
+      pieces[in[0]].to = pieces[outgoing[0]].to;
+      pieces.erase(pieces.begin() + static_cast<long>(outgoing[0]));
+    }
+  }
+  std::vector<int> entering(static_cast<std::size_t>(out.exitBase), 0), leavingCount(entering);
+  std::map<int, std::size_t> leaving;  // node → piece
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    if (!out.isExit(pieces[k].from)) ++leavingCount[static_cast<std::size_t>(pieces[k].from)];
+    if (!out.isExit(pieces[k].to)) ++entering[static_cast<std::size_t>(pieces[k].to)];
+    if (leaving.count(pieces[k].from)) return false;
+    leaving[pieces[k].from] = k;
+  }
+  for (std::size_t v = 0; v < entering.size(); ++v)
+    if (entering[v] != leavingCount[v] || entering[v] > 1) return false;
+  std::vector<bool> used(pieces.size(), false);
+  auto follow = [&](std::size_t k, LocalBoundary::Path& path) {
+    while (true) {
+      used[k] = true;
+      const int to = pieces[k].to;
+      if (out.isExit(to)) {
+        path.exit = to;
+        return true;
+      }
+      if (path.entry < 0 && to == path.nodes.front()) return true;  // closed
+      path.nodes.push_back(to);
+      const auto it = leaving.find(to);
+      if (it == leaving.end() || used[it->second]) return false;
+      k = it->second;
+    }
+  };
+  for (std::size_t k = 0; k < pieces.size(); ++k)
+    if (out.isExit(pieces[k].from)) {
+      LocalBoundary::Path path;
+      path.entry = pieces[k].from;
+      if (!follow(k, path)) return false;
+      out.paths.push_back(std::move(path));
+    }
+  for (std::size_t k = 0; k < pieces.size(); ++k)
+    if (!used[k]) {
+      LocalBoundary::Path path;
+      path.nodes.push_back(pieces[k].from);
+      if (!follow(k, path)) return false;
+      out.paths.push_back(std::move(path));
+    }
+  return true;
+}
 
 Label meetingLabel(const Carrier& a, const Carrier& b) {
   Label label;
@@ -446,7 +755,11 @@ std::optional<LocalBoundary> localBoundary(const LocalPicture& pic, int side) {
   auto visible = [&](P2 y) { return seen->visible(y); };
 
   LocalBoundary out;
+  out.exitBase = 3;
+  out.labels.resize(3);
   out.labels[0] = pic.label;
+  out.nodeLines = {{{0, 1}}, {{0, 2}}, {{1, 2}}};
+  out.nodeAt = {pic.p, meetLines(pic.lines[0], pic.lines[2]), meetLines(pic.lines[1], pic.lines[2])};
   // The meetings of L with c1 and c2, as points and as parameters along each.
   const P2 foot = lines[2].g * -offset, dirL = perp(lines[2].g);
   std::array<std::optional<P2>, 2> meeting;
@@ -463,17 +776,14 @@ std::optional<LocalBoundary> localBoundary(const LocalPicture& pic, int side) {
     if (m) reach = std::max(reach, length2(*m));
   reach *= 4;
 
-  struct Piece {
-    int from, to;  // nodes, in the direction of visible-on-the-left
-  };
-  std::vector<Piece> pieces;
+  std::vector<BoundaryPiece> pieces;
   auto addPieces = [&](int line, P2 origin, P2 dir, bool wholeLine, std::vector<std::pair<double, int>> nodes) {
     std::sort(nodes.begin(), nodes.end());
     // Pieces between consecutive stops; the ends are exits (or P for a ray).
     std::vector<std::pair<double, int>> stops;
-    if (wholeLine) stops.push_back({-std::numeric_limits<double>::infinity(), exitOf(line, false)});
+    if (wholeLine) stops.push_back({-std::numeric_limits<double>::infinity(), out.exitOf(line, false)});
     stops.insert(stops.end(), nodes.begin(), nodes.end());
-    stops.push_back({std::numeric_limits<double>::infinity(), exitOf(line, true)});
+    stops.push_back({std::numeric_limits<double>::infinity(), out.exitOf(line, true)});
     for (std::size_t k = 0; k + 1 < stops.size(); ++k) {
       const double t0 = stops[k].first, t1 = stops[k + 1].first;
       double mid;
@@ -489,8 +799,8 @@ std::optional<LocalBoundary> localBoundary(const LocalPicture& pic, int side) {
       const P2 step = perp(dir) * (0.25 * clearance);
       const bool left = visible(m + step), right = visible(m - step);
       if (left == right) continue;
-      if (left) pieces.push_back({stops[k].second, stops[k + 1].second});
-      else pieces.push_back({stops[k + 1].second, stops[k].second});
+      if (left) pieces.push_back({stops[k].second, stops[k + 1].second, line});
+      else pieces.push_back({stops[k + 1].second, stops[k].second, line});
     }
     return true;
   };
@@ -508,47 +818,99 @@ std::optional<LocalBoundary> localBoundary(const LocalPicture& pic, int side) {
     if (!addPieces(2, foot, dirL, true, nodes)) return std::nullopt;
   }
 
-  // Chain: every vertex node has one piece in and one out, or none.
-  std::array<int, 3> entering{}, leavingCount{};
-  std::map<int, std::size_t> leaving;  // node → piece
-  for (std::size_t k = 0; k < pieces.size(); ++k) {
-    if (!isExit(pieces[k].from)) ++leavingCount[pieces[k].from];
-    if (!isExit(pieces[k].to)) ++entering[pieces[k].to];
-    if (leaving.count(pieces[k].from)) return std::nullopt;
-    leaving[pieces[k].from] = k;
-  }
-  for (int v = 0; v < 3; ++v)
-    if (entering[v] != leavingCount[v] || entering[v] > 1) return std::nullopt;
-  std::vector<bool> used(pieces.size(), false);
-  auto follow = [&](std::size_t k, LocalBoundary::Path& path) {
-    while (true) {
-      used[k] = true;
-      const int to = pieces[k].to;
-      if (isExit(to)) {
-        path.exit = to;
-        return true;
-      }
-      if (path.entry < 0 && to == path.nodes.front()) return true;  // closed
-      path.nodes.push_back(to);
-      const auto it = leaving.find(to);
-      if (it == leaving.end() || used[it->second]) return false;
-      k = it->second;
+  if (!chainPieces(std::move(pieces), out)) return std::nullopt;
+  return out;
+}
+
+/// The boundary near a strip event with e's image on `side` of E's line
+/// (the after-picture's geometry, e's outline moved across for the other
+/// side). Nodes: 0 = E ∩ start line, 1 = e ∩ start line, 2 = E ∩ end line,
+/// 3 = e ∩ end line; the picture is the rectangle of the strip.
+std::optional<LocalBoundary> stripBoundary(const StripPicture& pic, int side) {
+  // e's outline moved so that its image lies at the picture's offset on
+  // `side` of E's line (nothing moves for the point's own side when the
+  // point's offset is the picture's).
+  std::array<SidedLine, 4> lines = pic.lines;
+  const P2 shift = pic.across * (side * pic.pictureOffset - pic.offset);
+  for (std::size_t i = 1; i < 4; ++i)
+    if (i == 1 || !pic.lightEnd[i - 2]) lines[i].h -= dot2(lines[i].g, shift);
+  auto value = [&](std::size_t i, P2 y) { return dot2(lines[i].g, y) + lines[i].h; };
+  auto bad = [&](std::size_t i, P2 y) { return value(i, y) * lines[i].bad > 0; };
+  auto visible = [&](P2 y) {
+    bool lit = !bad(0, y), occluded = bad(1, y);
+    for (std::size_t end = 0; end < 2; ++end) {
+      if (pic.lightEnd[end]) lit = lit && !bad(2 + end, y);
+      else occluded = occluded && bad(2 + end, y);
     }
+    return lit && !occluded;
   };
-  for (std::size_t k = 0; k < pieces.size(); ++k)
-    if (isExit(pieces[k].from)) {
-      LocalBoundary::Path path;
-      path.entry = pieces[k].from;
-      if (!follow(k, path)) return std::nullopt;
-      out.paths.push_back(std::move(path));
+  const double band = 2 * pic.pictureOffset, length = pic.end - pic.start;
+  const double t0 = pic.start - pic.reach, t1 = pic.end + pic.reach;
+  const double s0 = pic.lightS - band, s1 = pic.lightS + band;
+  auto inside = [&](P2 y, double slack) {
+    const double t = dot2(pic.along, y), s = dot2(pic.across, y);
+    return t > t0 + slack && t < t1 - slack && s > s0 + slack * band / length && s < s1 - slack * band / length;
+  };
+
+  LocalBoundary out;
+  out.exitBase = 4;
+  out.labels.resize(4);
+  out.nodeAt.resize(4);
+  const std::array<std::array<int, 2>, 4> nodeLines{{{0, 2}, {1, 2}, {0, 3}, {1, 3}}};
+  std::array<P2, 4> pictureNodes;
+  out.nodeLines.assign(nodeLines.begin(), nodeLines.end());
+  for (std::size_t node = 0; node < 4; ++node) {
+    const std::size_t end = node / 2;
+    const bool onLight = node % 2 == 0;
+    const auto [a, b] = nodeLines[node];
+    if (onLight == pic.lightEnd[end]) out.labels[node] = pic.endLabels[end];
+    else out.labels[node] = meetingLabel(pic.carriers[static_cast<std::size_t>(a)], pic.carriers[static_cast<std::size_t>(b)]);
+    const std::optional<P2> q = meetLines(lines[static_cast<std::size_t>(a)], lines[static_cast<std::size_t>(b)]);
+    if (!q || !inside(*q, 1e-9 * length)) return std::nullopt;
+    pictureNodes[node] = *q;
+    out.nodeAt[node] = meetLines(pic.lines[static_cast<std::size_t>(a)], pic.lines[static_cast<std::size_t>(b)]);
+  }
+  if (const std::optional<P2> q = meetLines(lines[2], lines[3]); q && inside(*q, -1e-9 * length)) return std::nullopt;
+
+  std::vector<BoundaryPiece> pieces;
+  for (std::size_t line = 0; line < 4; ++line) {
+    const SidedLine& l = lines[line];
+    const P2 foot = l.g * -l.h, dir = pic.forward[line];
+    // The line's stretch in the rectangle: u along dir from foot.
+    double u0 = -std::numeric_limits<double>::infinity(), u1 = std::numeric_limits<double>::infinity();
+    auto clip = [&](P2 axis, double lo, double hi) {
+      const double base = dot2(axis, foot), rate = dot2(axis, dir);
+      if (std::fabs(rate) < kSmallestSine) return base > lo && base < hi;
+      double a = (lo - base) / rate, b = (hi - base) / rate;
+      if (a > b) std::swap(a, b);
+      u0 = std::max(u0, a);
+      u1 = std::min(u1, b);
+      return u0 < u1;
+    };
+    if (!clip(pic.along, t0, t1) || !clip(pic.across, s0, s1)) return std::nullopt;
+    std::vector<std::pair<double, int>> stops{{u0, out.exitOf(static_cast<int>(line), false)}};
+    for (std::size_t node = 0; node < 4; ++node)
+      if (nodeLines[node][0] == static_cast<int>(line) || nodeLines[node][1] == static_cast<int>(line))
+        stops.push_back({dot2(pictureNodes[node] - foot, dir), static_cast<int>(node)});
+    stops.push_back({u1, out.exitOf(static_cast<int>(line), true)});
+    std::sort(stops.begin(), stops.end());
+    if (stops.front().second != out.exitOf(static_cast<int>(line), false) ||
+        stops.back().second != out.exitOf(static_cast<int>(line), true))
+      return std::nullopt;
+    for (std::size_t k = 0; k + 1 < stops.size(); ++k) {
+      const P2 m = foot + dir * (0.5 * (stops[k].first + stops[k + 1].first));
+      double clearance = std::numeric_limits<double>::infinity();
+      for (std::size_t other = 0; other < 4; ++other)
+        if (other != line) clearance = std::min(clearance, std::fabs(value(other, m)));
+      if (!(clearance > 1e-9 * length)) return std::nullopt;
+      const P2 step = perp(dir) * (0.25 * std::min(clearance, 0.5 * band));
+      const bool left = visible(m + step), right = visible(m - step);
+      if (left == right) continue;
+      if (left) pieces.push_back({stops[k].second, stops[k + 1].second, static_cast<int>(line)});
+      else pieces.push_back({stops[k + 1].second, stops[k].second, static_cast<int>(line)});
     }
-  for (std::size_t k = 0; k < pieces.size(); ++k)
-    if (!used[k]) {
-      LocalBoundary::Path path;
-      path.nodes.push_back(pieces[k].from);
-      if (!follow(k, path)) return std::nullopt;
-      out.paths.push_back(std::move(path));
-    }
+  }
+  if (!chainPieces(std::move(pieces), out)) return std::nullopt;
   return out;
 }
 
@@ -614,19 +976,21 @@ double signedArea(const std::vector<Vec3>& loop, const Chart& chart) {
   return sum;
 }
 
-/// The triangle the three lines make seen from x, and whether the scene
-/// can change what the after-picture says of it. The event moves L across
-/// P, so the triangle is what changes between the faces. Where the mesh
+/// The region the event changes seen from x (the triangle of a point's
+/// picture's three lines, the quadrilateral of a strip), and whether the
+/// scene can change what the after-picture says of it. The event moves L
+/// across P (or one line across another), so that region is what changes
+/// between the faces. Where the mesh
 /// lacks an event (two events on one curve, one not recorded, as in
 /// degenerate contacts and alignments) another feature lies in it at x's
 /// scale: an object the neighbour's labels do not name in a part that
 /// becomes visible, or the hiding object's own outline in a part that
 /// becomes hidden. Conservative, in doubles with a margin: true only where
-/// every polygon is clearly out of the way. (The triangle can reach past the
-/// region where other named objects bound it: those are not tested.)
-class ChangedTriangle {
+/// every polygon is clearly out of the way. (The region can reach past
+/// where other named objects bound it: those are not tested.)
+class ChangedRegion {
  public:
-  ChangedTriangle(const AspectEditContext& context, const Chart& chart, const Vec3& x)
+  ChangedRegion(const AspectEditContext& context, const Chart& chart, const Vec3& x)
       : context_(context), chart_(chart), x_(x) {}
 
   void addGenerators(const SurfaceGenerators& g) {
@@ -650,29 +1014,35 @@ class ChangedTriangle {
             namedObjects_.insert(it->second.begin(), it->second.end());
   }
 
-  /// `corners` on the light plane (chart); `visibleAfter`: what the
-  /// after-picture says of the triangle's inside.
-  bool holds(const std::array<P2, 3>& corners, bool visibleAfter) const {
+  /// `corners` (a convex polygon on the light plane, in the chart);
+  /// `visibleAfter`: what the after-picture says of its inside;
+  /// `outlineToo`: where it becomes visible, the hiding objects' outline
+  /// must stay out of it as well (their other edges are in no picture).
+  bool holds(const std::vector<P2>& corners, bool visibleAfter, bool outlineToo = false) const {
     const double margin = context_.margin;
-    std::array<Vec3, 3> t;
+    const std::size_t n = corners.size();
+    std::vector<Vec3> t(n);
     Box3 box;
     box.add(x_);
-    for (int i = 0; i < 3; ++i) {
+    P2 centroid;
+    for (std::size_t i = 0; i < n; ++i) {
       t[i] = chart_.lift(corners[i]);
       box.add(t[i]);
+      centroid = centroid + corners[i] * (1.0 / static_cast<double>(n));
     }
+    const Vec3 middle = chart_.lift(centroid);
     box.lo -= Vec3{margin, margin, margin};
     box.hi += Vec3{margin, margin, margin};
-    std::array<Vec3, 3> sideNormals;
-    for (int i = 0; i < 3; ++i) {
-      Vec3 n = cross(t[i] - x_, t[(i + 1) % 3] - x_);
-      const double size = norm(n);
+    std::vector<Vec3> sideNormals(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec3 normal = cross(t[i] - x_, t[(i + 1) % n] - x_);
+      const double size = norm(normal);
       if (!(size > 0)) return false;
-      n = n / size;
-      if (dot(n, t[(i + 2) % 3] - x_) < 0) n = n * -1.0;
-      sideNormals[i] = n;
+      normal = normal / size;
+      if (dot(normal, middle - x_) < 0) normal = normal * -1.0;
+      sideNormals[i] = normal;
     }
-    // Values positive inside: the three sides, the light's plane (beyond it
+    // Values positive inside: the sides, the light's plane (beyond it
     // nothing hides the light), x's level (behind it nothing hides either).
     auto outside = [&](const Vec3* points, std::size_t count, bool touching) {
       const double limit = touching ? margin : -margin;
@@ -681,9 +1051,17 @@ class ChangedTriangle {
           if (!(value(points[k]) < bound)) return false;
         return true;
       };
+      auto allAtMost = [&](auto value, double bound) {
+        for (std::size_t k = 0; k < count; ++k)
+          if (!(value(points[k]) <= bound)) return false;
+        return true;
+      };
       for (const Vec3& n : sideNormals)
         if (allBelow([&](const Vec3& q) { return dot(n, q - x_); }, limit)) return true;
-      if (allBelow([&](const Vec3& q) { return dot(chart_.n, q - chart_.origin); }, limit)) return true;
+      // (On the light's plane itself, as a ceiling around the light, nothing
+      // hides it either: exactly, in doubles.)
+      auto lightSide = [&](const Vec3& q) { return dot(chart_.n, q - chart_.origin); };
+      if (allBelow(lightSide, limit) || allAtMost(lightSide, 0.0)) return true;
       return allBelow([&](const Vec3& q) { return -dot(chart_.n, q - x_); }, margin);
     };
     const SceneTopology& topology = context_.topology;
@@ -694,7 +1072,7 @@ class ChangedTriangle {
         const bool generator = generatorObjects_.count(polygon.objectIndex) > 0;
         if (!outside(polygon.vertices.data(), polygon.vertices.size(), generator)) return false;
       }
-      return true;
+      if (!outlineToo) return true;
     }
     // Hidden whole: no outline edge of the hiding objects may cross it.
     for (int object : generatorObjects_)
@@ -733,54 +1111,14 @@ std::size_t featuresOf(Kind kind) {
   return 0;
 }
 
-}  // namespace
-
-AspectEditContext::AspectEditContext(const FrameGeometry& frame, const SceneTopology& topology, double margin)
-    : frame(frame), topology(topology), margin(margin) {
-  for (const TopologyVertex& v : topology.vertices()) {
-    std::vector<int>& objects = objectsAt[v.position];
-    if (std::find(objects.begin(), objects.end(), v.object) == objects.end()) objects.push_back(v.object);
-  }
-}
-
-AspectEditResult editAspectAcrossEvent(const VisibleRegion& from, const Vec3& fromPoint,
-                                       const DiscontinuitySurface& event, const Light& light,
-                                       const AspectEditContext& context, const Vec3& x, const Vec3& normal) {
+/// The neighbour's aspect `from` with the local boundary before the event
+/// (`was`, found in its loops by labels) replaced by the one after (`now`);
+/// the result's geometry from the face's point x.
+AspectEditResult splice(const VisibleRegion& from, const LocalBoundary& was, const LocalBoundary& now,
+                        const PictureLines& lines, const Chart& chart, const Light& light, const Vec3& x,
+                        const Vec3& normal) {
   auto refuse = [](Refusal r) { return AspectEditResult{std::nullopt, r}; };
-  const PictureBuilder builder(light, context.frame, context.topology, mirroredLoops(from, light));
-  // Faces narrower than this (slivers at a contact's end) meet events the
-  // doubles of the pictures cannot tell apart.
-  if (!(norm(x - fromPoint) > 1e3 * context.margin)) return refuse(Refusal::Degenerate);
-  const PictureOrRefusal after = builder.build(event, x), before = builder.build(event, fromPoint);
-  if (!after.picture) return refuse(after.refusal);
-  if (!before.picture) return refuse(before.refusal);
-  if (after.picture->side == before.picture->side) return refuse(Refusal::NotSeparating);
-  // Both pictures from the face's point: the event is crossed there, and
-  // sides and directions change nowhere between (no other event).
-  const std::optional<LocalBoundary> was = localBoundary(*after.picture, before.picture->side);
-  const std::optional<LocalBoundary> now = localBoundary(*after.picture, after.picture->side);
-  if (!was || !now) return refuse(Refusal::Degenerate);
-  const LocalPicture& pic = *after.picture;
-  const Chart& chart = builder.chart();
   const int lightSize = static_cast<int>(light.polygon.size());
-  for (const RegionLoop& loop : from.loops)
-    for (const Label& label : loop.labels)
-      if (label.features.size() != featuresOf(label.kind)) return refuse(Refusal::Degenerate);
-
-  // What changes is the triangle of the three lines: checked against the scene at x.
-  {
-    const std::optional<LocalVisibility> seen = LocalVisibility::of(pic, pic.side);
-    const std::optional<P2> q1 = meetLines(pic.lines[0], pic.lines[2]), q2 = meetLines(pic.lines[1], pic.lines[2]);
-    if (!seen || !q1 || !q2) return refuse(Refusal::Degenerate);
-    std::array<P2, 2> canonical;
-    for (int i = 0; i < 2; ++i) canonical[i] = pic.rays[i] * (-seen->offset() / dot2(pic.lines[2].g, pic.rays[i]));
-    const bool visibleAfter = seen->visible((canonical[0] + canonical[1]) * (1.0 / 3));
-    ChangedTriangle triangle(context, chart, x);
-    triangle.addGenerators(event.generators);
-    triangle.addNamedObjects(from);
-    if (!triangle.holds({pic.p, *q1, *q2}, visibleAfter)) return refuse(Refusal::Occupied);
-  }
-
   // The neighbour's loops; `taken` marks labels that belong to the local
   // boundary before the event.
   const std::vector<RegionLoop>& loops = from.loops;
@@ -794,7 +1132,9 @@ AspectEditResult editAspectAcrossEvent(const VisibleRegion& from, const Vec3& fr
     const long n = static_cast<long>(loops[l].labels.size());
     return loops[l].labels[static_cast<std::size_t>(((i % n) + n) % n)];
   };
-  auto lineCarrier = [&](int exitNode) -> const Carrier& { return pic.carriers[lineOfExit(exitNode)]; };
+  auto lineCarrier = [&](int exitNode) -> const Carrier& {
+    return lines.carriers[static_cast<std::size_t>(was.lineOfExit(exitNode))];
+  };
 
   struct Cut {
     long start = 0;  ///< first position removed (or the position after the gap)
@@ -809,21 +1149,25 @@ AspectEditResult editAspectAcrossEvent(const VisibleRegion& from, const Vec3& fr
   // neighbour's loops rebuilt at x hold their stretches there; seen from
   // the neighbour's point, P can be far from L).
   const std::vector<std::vector<Vec3>> fromAtX = rebuildAspect(from, light, x, normal);
-  std::vector<P2> newOnL;
-  for (const LocalBoundary::Path& path : now->paths)
-    for (int node : path.nodes)
-      if (node == 1 || node == 2) {
-        const std::optional<P2> q = meetLines(pic.lines[static_cast<std::size_t>(node - 1)], pic.lines[2]);
-        if (!q) return refuse(Refusal::Degenerate);
-        newOnL.push_back(*q);
-      }
-  for (const LocalBoundary::Path& path : was->paths) {
+  for (const LocalBoundary::Path& path : was.paths) {
     if (path.nodes.empty()) {
-      // A piece of L passing the event with no vertex: the loop edge along L
-      // the same way whose stretch at x holds the new vertices on L.
+      // A piece of a line passing the event with no vertex: the loop edge
+      // along that line the same way whose stretch at x holds the new
+      // vertices on it.
+      const int line = was.lineOfExit(path.entry);
+      std::vector<P2> newOnL;
+      for (const LocalBoundary::Path& added : now.paths)
+        for (int node : added.nodes) {
+          const std::array<int, 2>& on = now.nodeLines[static_cast<std::size_t>(node)];
+          if (on[0] != line && on[1] != line) continue;
+          const std::optional<P2>& q = now.nodeAt[static_cast<std::size_t>(node)];
+          if (!q) return refuse(Refusal::Degenerate);
+          newOnL.push_back(*q);
+        }
       if (newOnL.empty()) return refuse(Refusal::NoMatch);
-      const Carrier& carrier = pic.carriers[2];
-      const P2 dirL = perp(pic.lines[2].g) * (path.entry == exitOf(2, false) ? 1.0 : -1.0);
+      const Carrier& carrier = lines.carriers[static_cast<std::size_t>(line)];
+      const P2 dirL =
+          lines.forward[static_cast<std::size_t>(line)] * (path.entry == was.exitOf(line, false) ? 1.0 : -1.0);
       std::optional<std::pair<std::size_t, long>> found;
       int candidates = 0;
       for (std::size_t l = 0; l < loops.size(); ++l)
@@ -849,13 +1193,13 @@ AspectEditResult editAspectAcrossEvent(const VisibleRegion& from, const Vec3& fr
       cuts[found->first].push_back({found->second, 0, path.entry, path.exit});
       continue;
     }
-    const auto it = where.find(was->labels[static_cast<std::size_t>(path.nodes.front())]);
+    const auto it = where.find(was.labels[static_cast<std::size_t>(path.nodes.front())]);
     if (it == where.end()) return refuse(Refusal::NoMatch);
     const auto [l, first] = it->second;
     const long count = static_cast<long>(path.nodes.size()), size = static_cast<long>(loops[l].labels.size());
     if (count > size || (path.entry < 0 && count != size)) return refuse(Refusal::NoMatch);
     for (long k = 0; k < count; ++k) {
-      if (!(labelAt(l, static_cast<long>(first) + k) == was->labels[static_cast<std::size_t>(path.nodes[k])]))
+      if (!(labelAt(l, static_cast<long>(first) + k) == was.labels[static_cast<std::size_t>(path.nodes[k])]))
         return refuse(Refusal::NoMatch);
       if (!takenPositions.insert({l, (static_cast<long>(first) + k) % size}).second) return refuse(Refusal::NoMatch);
     }
@@ -871,9 +1215,9 @@ AspectEditResult editAspectAcrossEvent(const VisibleRegion& from, const Vec3& fr
     cuts[l].push_back({start, count, path.entry, path.exit});
   }
   // The after-picture's vertices must be new (or come back where they were cut).
-  for (const LocalBoundary::Path& path : now->paths)
+  for (const LocalBoundary::Path& path : now.paths)
     for (int node : path.nodes) {
-      const auto it = where.find(now->labels[static_cast<std::size_t>(node)]);
+      const auto it = where.find(now.labels[static_cast<std::size_t>(node)]);
       if (it != where.end() && !takenPositions.count({it->second.first, static_cast<long>(it->second.second)}))
         return refuse(Refusal::NoMatch);
     }
@@ -905,8 +1249,8 @@ AspectEditResult editAspectAcrossEvent(const VisibleRegion& from, const Vec3& fr
   std::map<int, std::size_t> chainFrom, pathFrom;
   for (std::size_t c = 0; c < chains.size(); ++c)
     if (!chainFrom.emplace(chains[c].startExit, c).second) return refuse(Refusal::NoMatch);
-  for (std::size_t p = 0; p < now->paths.size(); ++p)
-    if (now->paths[p].entry >= 0 && !pathFrom.emplace(now->paths[p].entry, p).second) return refuse(Refusal::NoMatch);
+  for (std::size_t p = 0; p < now.paths.size(); ++p)
+    if (now.paths[p].entry >= 0 && !pathFrom.emplace(now.paths[p].entry, p).second) return refuse(Refusal::NoMatch);
 
   VisibleRegion edited;
   edited.lightIndex = from.lightIndex;
@@ -928,8 +1272,8 @@ AspectEditResult editAspectAcrossEvent(const VisibleRegion& from, const Vec3& fr
       const auto p = pathFrom.find(chains[c].endEntry);
       if (p == pathFrom.end()) return refuse(Refusal::NoMatch);
       ++pathsUsed;
-      const LocalBoundary::Path& path = now->paths[p->second];
-      for (int node : path.nodes) loop.labels.push_back(now->labels[static_cast<std::size_t>(node)]);
+      const LocalBoundary::Path& path = now.paths[p->second];
+      for (int node : path.nodes) loop.labels.push_back(now.labels[static_cast<std::size_t>(node)]);
       const auto next = chainFrom.find(path.exit);
       if (next == chainFrom.end()) return refuse(Refusal::NoMatch);
       c = next->second;
@@ -938,10 +1282,10 @@ AspectEditResult editAspectAcrossEvent(const VisibleRegion& from, const Vec3& fr
     edited.loops.push_back(std::move(loop));
   }
   if (pathsUsed != pathFrom.size()) return refuse(Refusal::NoMatch);
-  for (const LocalBoundary::Path& path : now->paths)
+  for (const LocalBoundary::Path& path : now.paths)
     if (path.entry < 0) {  // a loop that appears
       RegionLoop loop;
-      for (int node : path.nodes) loop.labels.push_back(now->labels[static_cast<std::size_t>(node)]);
+      for (int node : path.nodes) loop.labels.push_back(now.labels[static_cast<std::size_t>(node)]);
       edited.loops.push_back(std::move(loop));
     }
 
@@ -957,6 +1301,160 @@ AspectEditResult editAspectAcrossEvent(const VisibleRegion& from, const Vec3& fr
   std::optional<VisibleRegion> moved = moveAspect(edited, light, x, normal);
   if (!moved) return refuse(Refusal::Invalid);
   return {std::move(moved), Refusal::None};
+}
+
+/// The strip event the edge's surfaces make together, if they do: every one
+/// an EV surface of one light edge E and one occluder edge e parallel to it
+/// (EV of E's ends with e, EV of e's ends with E).
+std::optional<StripEvent> stripEventOf(const std::vector<const DiscontinuitySurface*>& events, const Light& light,
+                                       const SceneTopology& topology) {
+  const int n = static_cast<int>(light.polygon.size());
+  auto position = [&](int v) { return topology.vertices()[static_cast<std::size_t>(v)].position; };
+  auto parallel = [&](int k, int edge) {
+    const TopologyEdge& e = topology.edges()[static_cast<std::size_t>(edge)];
+    const ExactVector3 u = toExact(light.polygon[static_cast<std::size_t>((k + 1) % n)]) -
+                           toExact(light.polygon[static_cast<std::size_t>(k)]);
+    const ExactVector3 v = toExact(position(e.v1)) - toExact(position(e.v0));
+    return CGAL::cross_product(u, v) == CGAL::NULL_VECTOR;
+  };
+  std::optional<std::set<std::pair<int, int>>> common;
+  for (const DiscontinuitySurface* event : events) {
+    const SurfaceGenerators& g = event->generators;
+    if (event->receiverPlane >= 0 || g.cutPolygon >= 0) return std::nullopt;
+    std::set<std::pair<int, int>> pairs;
+    if (event->type == EventType::EvLightVertex && g.lightVertex >= 0 && g.lightEdge < 0 && g.vertices.empty() &&
+        g.edges.size() == 1) {
+      for (int k : {(g.lightVertex + n - 1) % n, g.lightVertex})
+        if (parallel(k, g.edges[0])) pairs.insert({k, g.edges[0]});
+    } else if (event->type == EventType::EvLightEdge && g.lightEdge >= 0 && g.lightVertex < 0 &&
+               g.vertices.size() == 1 && g.edges.empty()) {
+      for (int edge : topology.vertices()[static_cast<std::size_t>(g.vertices[0])].edges)
+        if (parallel(g.lightEdge, edge)) pairs.insert({g.lightEdge, edge});
+    } else {
+      return std::nullopt;
+    }
+    if (common) {
+      std::set<std::pair<int, int>> both;
+      std::set_intersection(common->begin(), common->end(), pairs.begin(), pairs.end(),
+                            std::inserter(both, both.begin()));
+      common = std::move(both);
+    } else {
+      common = std::move(pairs);
+    }
+  }
+  if (!common || common->size() != 1) return std::nullopt;
+  return StripEvent{common->begin()->first, common->begin()->second};
+}
+
+/// The edit across a strip event: e's image moved across E's line.
+AspectEditResult editAcrossStrip(const VisibleRegion& from, const Vec3& fromPoint,
+                                 const std::vector<const DiscontinuitySurface*>& events, const Light& light,
+                                 const AspectEditContext& context, const Vec3& x, const Vec3& normal) {
+  auto refuse = [](Refusal r) { return AspectEditResult{std::nullopt, r}; };
+  const std::optional<StripEvent> event = stripEventOf(events, light, context.topology);
+  if (!event) return refuse(Refusal::EventKind);
+  if (!(norm(x - fromPoint) > 1e3 * context.margin)) return refuse(Refusal::Degenerate);
+  const PictureBuilder builder(light, context.frame, context.topology, mirroredLoops(from, light));
+  const std::optional<StripPicture> after = builder.strip(*event, x), before = builder.strip(*event, fromPoint);
+  if (!after || !before || after->lightEnd != before->lightEnd) return refuse(Refusal::Degenerate);
+  const int side = after->offset > 0 ? 1 : -1;
+  if ((before->offset > 0 ? 1 : -1) == side) return refuse(Refusal::NotSeparating);
+  const std::optional<LocalBoundary> was = stripBoundary(*after, -side), now = stripBoundary(*after, side);
+  if (!was || !now) return refuse(Refusal::Degenerate);
+  for (const RegionLoop& loop : from.loops)
+    for (const Label& label : loop.labels)
+      if (label.features.size() != featuresOf(label.kind)) return refuse(Refusal::Degenerate);
+
+  // What changes is the quadrilateral between the two lines along the
+  // strip: checked against the scene at x for what the after-picture says
+  // of it (inside it is one region, so its middle tells).
+  {
+    const std::vector<P2> corners(after->quad.begin(), after->quad.end());
+    P2 middle;
+    for (const P2& c : corners) middle = middle + c * 0.25;
+    const SidedLine& eLine = after->lines[1];
+    const SidedLine& lLine = after->lines[0];
+    const bool lit = (dot2(lLine.g, middle) + lLine.h) * lLine.bad < 0;
+    const bool occluded = (dot2(eLine.g, middle) + eLine.h) * eLine.bad > 0;
+    ChangedRegion changed(context, builder.chart(), x);
+    for (const DiscontinuitySurface* surface : events) changed.addGenerators(surface->generators);
+    changed.addNamedObjects(from);
+    if (!changed.holds(corners, lit && !occluded, true)) return refuse(Refusal::Occupied);
+  }
+
+  PictureLines lines;
+  lines.carriers.assign(after->carriers.begin(), after->carriers.end());
+  lines.forward.assign(after->forward.begin(), after->forward.end());
+  return splice(from, *was, *now, lines, builder.chart(), light, x, normal);
+}
+
+}  // namespace
+
+AspectEditContext::AspectEditContext(const FrameGeometry& frame, const SceneTopology& topology, double margin)
+    : frame(frame), topology(topology), margin(margin) {
+  for (const TopologyVertex& v : topology.vertices()) {
+    std::vector<int>& objects = objectsAt[v.position];
+    if (std::find(objects.begin(), objects.end(), v.object) == objects.end()) objects.push_back(v.object);
+  }
+}
+
+AspectEditResult editAspectAcrossEvent(const VisibleRegion& from, const Vec3& fromPoint,
+                                       const DiscontinuitySurface& event, const Light& light,
+                                       const AspectEditContext& context, const Vec3& x, const Vec3& normal) {
+  auto refuse = [](Refusal r) { return AspectEditResult{std::nullopt, r}; };
+  const PictureBuilder builder(light, context.frame, context.topology, mirroredLoops(from, light));
+  // Faces narrower than this (slivers at a contact's end) meet events the
+  // doubles of the pictures cannot tell apart.
+  if (!(norm(x - fromPoint) > 1e3 * context.margin)) return refuse(Refusal::Degenerate);
+  const PictureOrRefusal after = builder.build(event, x), before = builder.build(event, fromPoint);
+  if (!after.picture) return refuse(after.refusal);
+  if (!before.picture) return refuse(before.refusal);
+  if (after.picture->side == before.picture->side) return refuse(Refusal::NotSeparating);
+  // Both pictures from the face's point: the event is crossed there, and
+  // sides and directions change nowhere between (no other event).
+  const std::optional<LocalBoundary> was = localBoundary(*after.picture, before.picture->side);
+  const std::optional<LocalBoundary> now = localBoundary(*after.picture, after.picture->side);
+  if (!was || !now) return refuse(Refusal::Degenerate);
+  const LocalPicture& pic = *after.picture;
+  const Chart& chart = builder.chart();
+  for (const RegionLoop& loop : from.loops)
+    for (const Label& label : loop.labels)
+      if (label.features.size() != featuresOf(label.kind)) return refuse(Refusal::Degenerate);
+
+  // What changes is the triangle of the three lines: checked against the scene at x.
+  {
+    const std::optional<LocalVisibility> seen = LocalVisibility::of(pic, pic.side);
+    const std::optional<P2> q1 = meetLines(pic.lines[0], pic.lines[2]), q2 = meetLines(pic.lines[1], pic.lines[2]);
+    if (!seen || !q1 || !q2) return refuse(Refusal::Degenerate);
+    std::array<P2, 2> canonical;
+    for (int i = 0; i < 2; ++i) canonical[i] = pic.rays[i] * (-seen->offset() / dot2(pic.lines[2].g, pic.rays[i]));
+    const bool visibleAfter = seen->visible((canonical[0] + canonical[1]) * (1.0 / 3));
+    ChangedRegion changed(context, chart, x);
+    changed.addGenerators(event.generators);
+    changed.addNamedObjects(from);
+    if (!changed.holds({pic.p, *q1, *q2}, visibleAfter)) return refuse(Refusal::Occupied);
+  }
+
+  PictureLines lines;
+  lines.carriers.assign(pic.carriers.begin(), pic.carriers.end());
+  lines.forward = {pic.rays[0], pic.rays[1], perp(pic.lines[2].g)};
+  return splice(from, *was, *now, lines, chart, light, x, normal);
+}
+
+}  // namespace penumbra
+
+namespace penumbra {
+
+AspectEditResult editAspectAcrossEvents(const VisibleRegion& from, const Vec3& fromPoint,
+                                        const std::vector<const DiscontinuitySurface*>& events, const Light& light,
+                                        const AspectEditContext& context, const Vec3& x, const Vec3& normal) {
+  if (events.size() == 1) {
+    AspectEditResult edit = editAspectAcrossEvent(from, fromPoint, *events.front(), light, context, x, normal);
+    if (edit.aspect || edit.refusal != Refusal::Degenerate) return edit;
+    AspectEditResult strip = editAcrossStrip(from, fromPoint, events, light, context, x, normal);
+    return strip.refusal == Refusal::EventKind ? edit : strip;
+  }
+  return editAcrossStrip(from, fromPoint, events, light, context, x, normal);
 }
 
 }  // namespace penumbra

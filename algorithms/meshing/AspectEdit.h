@@ -74,4 +74,16 @@ AspectEditResult editAspectAcrossEvent(const VisibleRegion& from, const Vec3& fr
                                        const DiscontinuitySurface& event, const Light& light,
                                        const AspectEditContext& context, const Vec3& x, const Vec3& normal);
 
+/// The same across every surface of light `light` the edge between the
+/// faces holds. One surface: the edit above. Several (or one whose point
+/// picture is degenerate): they must be one *strip* event, an occluder edge
+/// parallel to a light edge, whose common plane holds the EV surfaces of
+/// both edges' ends; crossing it moves the edge's image across the light
+/// edge's line, and the strip between them along their common stretch is
+/// what changes (the local picture: the two lines and the lines through
+/// the stretch's end features). Anything else is refused (EventKind).
+AspectEditResult editAspectAcrossEvents(const VisibleRegion& from, const Vec3& fromPoint,
+                                        const std::vector<const DiscontinuitySurface*>& events, const Light& light,
+                                        const AspectEditContext& context, const Vec3& x, const Vec3& normal);
+
 }  // namespace penumbra

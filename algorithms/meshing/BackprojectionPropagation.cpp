@@ -85,17 +85,18 @@ bool hasEventOfLight(const std::vector<EdgeSource>& sources, int l) {
   return false;
 }
 
-/// The one surface of light l the edges hold events of, if one (a contact,
-/// of no light, or several surfaces: none).
-std::optional<int> soleEventOfLight(const std::vector<const MeshEdge*>& edges, int l) {
-  std::optional<int> sole;
+/// The surfaces of light l the edges hold events of (nothing if none, or
+/// if they hold a contact or an event of no light).
+std::optional<std::vector<int>> eventsOfLight(const std::vector<const MeshEdge*>& edges, int l) {
+  std::vector<int> events;
   for (const MeshEdge* edge : edges)
     for (const EdgeSource& source : edge->sources) {
       if (source.surfaceId < 0 || (source.lightId >= 0 && source.lightId != l)) continue;
-      if (source.lightId < 0 || (sole && *sole != source.surfaceId)) return std::nullopt;
-      sole = source.surfaceId;
+      if (source.lightId < 0) return std::nullopt;
+      if (std::find(events.begin(), events.end(), source.surfaceId) == events.end()) events.push_back(source.surfaceId);
     }
-  return sole;
+  if (events.empty()) return std::nullopt;
+  return events;
 }
 
 }  // namespace
@@ -178,20 +179,21 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
           return std::move(*aspect);
         }
       }
-      // Across one event of the light: the neighbour's aspect edited by it.
+      // Across one event of the light (or a strip): the neighbour's aspect edited by it.
       for (const auto& [neighbourId, neighbour] : between) {
         if (!editAcrossEvents_) break;
-        const std::optional<int> event = soleEventOfLight(neighbour.second, l);
-        if (!event) {  // none (carrying failed), a contact, or several events between them
+        const std::optional<std::vector<int>> events = eventsOfLight(neighbour.second, l);
+        if (!events) {  // none (carrying failed), or a contact between them
           bool any = false;
           for (const MeshEdge* edge : neighbour.second) any = any || hasEventOfLight(edge->sources, l);
           if (any) ++counts.editRefused[static_cast<std::size_t>(AspectEditRefusal::EventKind)];
           continue;
         }
+        std::vector<const DiscontinuitySurface*> eventSurfaces;
+        for (int id : *events) eventSurfaces.push_back(&surfaces_.at(static_cast<std::size_t>(id)));
         const AspectEditResult edit =
-            editAspectAcrossEvent(neighbour.first->aspects[l], mesh.solvePoint(*faceById.at(neighbourId)),
-                                  surfaces_.at(static_cast<std::size_t>(*event)), scene_.lights[l], *editContext_,
-                                  point, normal);
+            editAspectAcrossEvents(neighbour.first->aspects[l], mesh.solvePoint(*faceById.at(neighbourId)),
+                                   eventSurfaces, scene_.lights[l], *editContext_, point, normal);
         if (edit.aspect) {
           ++counts.edited;
           return std::move(*edit.aspect);

@@ -3,10 +3,12 @@
 // edges (Drettakis & Fiume 1994). Per light, a face whose edges to a solved
 // neighbour carry no event of that light has the neighbour's backprojection,
 // moved to the face's own point (the labelled loops rebuilt there: nothing
-// is clipped). Across edges holding one event of the light, the neighbour's
-// backprojection is edited by that event (meshing/AspectEdit.h: the
-// default); where the edit refuses (contacts, several coincident events,
-// degenerate pictures, something else in the changed triangle) and with
+// is clipped). Across edges holding one event of the light (or the
+// coincident EV surfaces of an occluder edge parallel to a light edge, one
+// strip event), the neighbour's backprojection is edited by that event
+// (meshing/AspectEdit.h: the default); where the edit refuses (contacts,
+// other coincident events, degenerate pictures, something else in the
+// changed region) and with
 // MesherOptions::backprojection = Clip, the whole reference clipping at the
 // face's point.
 //
@@ -71,7 +73,7 @@ struct SolvedFace {
 struct BackprojectionCounts {
   int clipped = 0;    ///< the whole reference clipping (a seed)
   int carried = 0;    ///< from a neighbour: no event of the light between them
-  int edited = 0;     ///< across one event: the neighbour's edited by it (AspectEdit.h)
+  int edited = 0;     ///< across one event (or strip): the neighbour's edited by it (AspectEdit.h)
   /// Edits tried and refused, by AspectEditRefusal (index 0 unused).
   std::array<int, 7> editRefused{};
   int reclipped = 0;  ///< across an event: the neighbour's and the event's objects clipped

@@ -1,6 +1,7 @@
 // Drettakis–Fiume's edit of a backprojection across one event
 // (meshing/AspectEdit.h), against the whole reference clipping: for every
-// interior edge of every receiver that carries exactly one event of a light,
+// interior edge of every receiver that carries events of a light (one, or
+// several coincident ones: a strip), and no contact,
 // the aspect of the face on either side edited from the other's must be the
 // clipping's, labels and value. Where the edit refuses, nothing is returned.
 
@@ -29,10 +30,11 @@ struct EditTally {
   std::map<EventType, int> edited, refused;
   std::map<AspectEditRefusal, int> reasons;
   int wrong = 0;
+  int severalEdited = 0, severalRefused = 0;  ///< across edges holding several surfaces of the light
   std::string examples;
 };
 
-/// Every crossing of a single-event edge, both ways, on frame k of `scene`.
+/// Every crossing of an edge with events of a light, both ways, on frame k of `scene`.
 EditTally editEveryEventEdge(const Scene& scene, int k = 0) {
   MesherOptions options;
   options.backprojection = BackprojectionMethod::Seed;  // the solution only provides the mesh
@@ -51,27 +53,36 @@ EditTally editEveryEventEdge(const Scene& scene, int k = 0) {
     for (const MeshEdge& edge : mesh.edges()) {
       if (edge.leftFaceId < 0 || edge.rightFaceId < 0 || edge.leftFaceId == edge.rightFaceId) continue;
       for (int l = 0; l < static_cast<int>(scene.lights.size()); ++l) {
-        int surfaceId = -1, events = 0;
-        for (const EdgeSource& source : edge.sources)
-          if (source.surfaceId >= 0 && source.lightId == l) {
-            surfaceId = source.surfaceId;
-            ++events;
-          }
-        if (events != 1) continue;
-        const DiscontinuitySurface& event = surfaces.at(static_cast<std::size_t>(surfaceId));
+        std::vector<const DiscontinuitySurface*> events;
+        bool contact = false;
+        int surfaceId = -1;
+        for (const EdgeSource& source : edge.sources) {
+          if (source.surfaceId < 0) continue;
+          if (source.lightId < 0) contact = true;
+          if (source.lightId != l) continue;
+          const DiscontinuitySurface* surface = &surfaces.at(static_cast<std::size_t>(source.surfaceId));
+          if (std::find(events.begin(), events.end(), surface) != events.end()) continue;
+          events.push_back(surface);
+          surfaceId = source.surfaceId;
+        }
+        if (events.empty() || contact) continue;
+        const DiscontinuitySurface& event = *events.front();
         for (const auto& [fromFace, toFace] : {std::pair{edge.leftFaceId, edge.rightFaceId},
                                                std::pair{edge.rightFaceId, edge.leftFaceId}}) {
           const Vec3 from = points.at(fromFace), to = points.at(toFace);
           const VisibleRegion before = reference.visibleRegion(from, mesh.polygonId(), l);
           const VisibleRegion after = reference.visibleRegion(to, mesh.polygonId(), l);
-          const AspectEditResult edit = editAspectAcrossEvent(before, from, event, scene.lights[l], context, to, normal);
+          const AspectEditResult edit =
+              editAspectAcrossEvents(before, from, events, scene.lights[l], context, to, normal);
           if (!edit.aspect) {
             EXPECT_NE(edit.refusal, AspectEditRefusal::None);
             ++tally.refused[event.type];
+            if (events.size() > 1) ++tally.severalRefused;
             ++tally.reasons[edit.refusal];
             continue;
           }
           ++tally.edited[event.type];
+          if (events.size() > 1) ++tally.severalEdited;
           const bool sameKey = edit.aspect->aspectKey() == after.aspectKey();
           const bool sameValue = std::fabs(edit.aspect->irradiance - after.irradiance) <= 1e-9 * maximum;
           if (!sameKey || !sameValue) {
@@ -95,6 +106,8 @@ std::string describe(const EditTally& tally) {
   for (const auto& [type, n] : tally.edited) out += std::string(" ") + eventTypeName(type) + " " + std::to_string(n);
   out += "; refused";
   for (const auto& [type, n] : tally.refused) out += std::string(" ") + eventTypeName(type) + " " + std::to_string(n);
+  out += "; several surfaces " + std::to_string(tally.severalEdited) + " edited, " +
+         std::to_string(tally.severalRefused) + " refused";
   out += "; why";
   for (const auto& [reason, n] : tally.reasons)
     out += " " + std::to_string(static_cast<int>(reason)) + ":" + std::to_string(n);
@@ -115,7 +128,10 @@ TEST(AspectEdit, EqualsTheClippingAcrossEveryEventOfTwoBoxesAndTwoLights) {
   // Refused (then clipped): edges not separating their faces' points, an
   // edge not a silhouette from a face's point, another object in the
   // changed triangle.
-  EXPECT_GT(total(tally.edited), total(tally.refused)) << describe(tally);
+  EXPECT_GT(total(tally.edited) - tally.severalEdited, total(tally.refused) - tally.severalRefused)
+      << describe(tally);
+  // The boxes' edges parallel to the lights' edges: strip events.
+  EXPECT_GT(tally.severalEdited, 50) << describe(tally);
 }
 
 // Three bars crossing at three heights: EEE of three occluder edges and
