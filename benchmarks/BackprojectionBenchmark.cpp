@@ -87,6 +87,7 @@ void BM_Backprojections(benchmark::State& state, const std::string& sceneFile) {
     state.counters["clipped"] = propagated.clipped;
     state.counters["carried"] = propagated.carried;
     state.counters["edited"] = propagated.edited;
+    state.counters["edited_strips"] = propagated.editedStrips;
     static const char* const kRefusals[] = {"", "refused_kind", "refused_degenerate", "refused_not_separating",
                                             "refused_no_match", "refused_occupied", "refused_invalid"};
     for (std::size_t r = 1; r < propagated.editRefused.size(); ++r)

@@ -1385,7 +1385,9 @@ AspectEditResult editAcrossStrip(const VisibleRegion& from, const Vec3& fromPoin
   PictureLines lines;
   lines.carriers.assign(after->carriers.begin(), after->carriers.end());
   lines.forward.assign(after->forward.begin(), after->forward.end());
-  return splice(from, *was, *now, lines, builder.chart(), light, x, normal);
+  AspectEditResult edit = splice(from, *was, *now, lines, builder.chart(), light, x, normal);
+  edit.strip = edit.aspect.has_value();
+  return edit;
 }
 
 }  // namespace

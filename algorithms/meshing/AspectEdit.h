@@ -53,6 +53,7 @@ enum class AspectEditRefusal {
 struct AspectEditResult {
   std::optional<VisibleRegion> aspect;
   AspectEditRefusal refusal = AspectEditRefusal::None;
+  bool strip = false;  ///< edited by the strip picture (editAspectAcrossEvents)
 };
 
 /// What the edits of one frame share: the frame, its topology, which objects

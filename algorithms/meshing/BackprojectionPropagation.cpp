@@ -16,6 +16,7 @@ BackprojectionCounts& BackprojectionCounts::operator+=(const BackprojectionCount
   clipped += o.clipped;
   carried += o.carried;
   edited += o.edited;
+  editedStrips += o.editedStrips;
   for (std::size_t i = 0; i < editRefused.size(); ++i) editRefused[i] += o.editRefused[i];
   reclipped += o.reclipped;
   hiddenParts += o.hiddenParts;
@@ -196,6 +197,7 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
                                    eventSurfaces, scene_.lights[l], *editContext_, point, normal);
         if (edit.aspect) {
           ++counts.edited;
+          if (edit.strip) ++counts.editedStrips;
           return std::move(*edit.aspect);
         }
         ++counts.editRefused[static_cast<std::size_t>(edit.refusal)];

@@ -74,6 +74,7 @@ struct BackprojectionCounts {
   int clipped = 0;    ///< the whole reference clipping (a seed)
   int carried = 0;    ///< from a neighbour: no event of the light between them
   int edited = 0;     ///< across one event (or strip): the neighbour's edited by it (AspectEdit.h)
+  int editedStrips = 0;  ///< of those, across strip events
   /// Edits tried and refused, by AspectEditRefusal (index 0 unused).
   std::array<int, 7> editRefused{};
   int reclipped = 0;  ///< across an event: the neighbour's and the event's objects clipped

@@ -238,6 +238,7 @@ int runRun(const RunOptions& options) {
                            {"clipped", b.clipped},
                            {"carried", b.carried},
                            {"edited", b.edited},
+                           {"edited_strips", b.editedStrips},
                            {"reclipped", b.reclipped},
                            {"hidden_parts", b.hiddenParts}};
     const RefinementStats& r = lit.stats;

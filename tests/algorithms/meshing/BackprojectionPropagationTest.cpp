@@ -28,6 +28,8 @@ TEST(BackprojectionPropagation, EqualsTheWholeClippingOnEveryFaceWithTwoLights) 
   const BackprojectionCounts& counts = solution.backprojectionCounts();
   EXPECT_GT(counts.carried, 100) << "edges of one light leave the other light's backprojection as it is";
   EXPECT_GT(counts.edited, 30) << "across one event of a light its backprojection is edited by the event";
+  EXPECT_GT(counts.editedStrips, 0) << "box edges parallel to the lights' edges: strip events edited";
+  EXPECT_LT(counts.editedStrips, counts.edited);
   EXPECT_GT(counts.clipped, 0) << "seeds, faces across contacts and where the edit refuses";
   EXPECT_EQ(counts.reclipped, 0);
   const Comparison c = compareWithWholeClipping(scene, solution);
