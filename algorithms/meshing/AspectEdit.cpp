@@ -370,6 +370,7 @@ class PictureBuilder {
 
   static PictureOrRefusal refuse(Refusal r) { return {std::nullopt, r}; }
 
+
   /// The strip picture's rectangle and the quadrilateral at x, as polygons.
   static std::array<std::array<P2, 4>, 2> stripRegions(const StripPicture& pic) {
     const double band = 2 * pic.pictureOffset;
@@ -1111,6 +1112,39 @@ std::size_t featuresOf(Kind kind) {
   return 0;
 }
 
+/// Whether chart points on the image line of occluder edge (a, b) seen
+/// from x lie on the edge's image: between its ends' images, or past the
+/// one end's image on the edge's side where the other end is not towards
+/// the light from x (to within 1e-9 of the image's size; the picture's
+/// own vertices at an end lie there exactly).
+bool onImage(const Chart& chart, const Vec3& a, const Vec3& b, const Vec3& x, const std::vector<P2>& points) {
+  const std::optional<P2> pa = projected(chart, x, a), pb = projected(chart, x, b);
+  if (!pa && !pb) return false;
+  const P2 from = pa ? *pa : *pb;
+  const Vec3& start = pa ? a : b;
+  const Vec3& other = pa ? b : a;
+  double reach = 0;
+  P2 dir;
+  if (pa && pb) {
+    dir = *pb - *pa;
+    reach = 1;
+  } else {
+    const std::optional<P2> near = projected(chart, x, start + (other - start) * 1e-3);
+    if (!near) return false;
+    dir = *near - from;
+  }
+  const double size = dot2(dir, dir);
+  if (!(size > 0)) return false;
+  double scale = length2(from) + std::sqrt(size);
+  for (const P2& q : points) scale = std::max(scale, length2(q));
+  const double slack = 1e-9 * scale / std::sqrt(size);
+  for (const P2& q : points) {
+    const double t = dot2(q - from, dir) / size;
+    if (!(t > -slack) || (reach > 0 && !(t < reach + slack))) return false;
+  }
+  return true;
+}
+
 /// The neighbour's aspect `from` with the local boundary before the event
 /// (`was`, found in its loops by labels) replaced by the one after (`now`);
 /// the result's geometry from the face's point x.
@@ -1119,6 +1153,17 @@ AspectEditResult splice(const VisibleRegion& from, const LocalBoundary& was, con
                         const Vec3& normal) {
   auto refuse = [](Refusal r) { return AspectEditResult{std::nullopt, r}; };
   const int lightSize = static_cast<int>(light.polygon.size());
+  // The after-boundary's vertices on an occluder edge's line must lie on the
+  // edge's image from x: past its end the line hides nothing (an edge
+  // through the receiver's plane, an edge shorter than the picture).
+  for (const LocalBoundary::Path& path : now.paths)
+    for (int node : path.nodes)
+      for (int line : now.nodeLines[static_cast<std::size_t>(node)]) {
+        const Carrier& carrier = lines.carriers[static_cast<std::size_t>(line)];
+        const std::optional<P2>& at = now.nodeAt[static_cast<std::size_t>(node)];
+        if (carrier.lightEdge != Carrier::kOccluder) continue;
+        if (!at || !onImage(chart, carrier.edge[0], carrier.edge[1], x, {*at})) return refuse(Refusal::Degenerate);
+      }
   // The neighbour's loops; `taken` marks labels that belong to the local
   // boundary before the event.
   const std::vector<RegionLoop>& loops = from.loops;
