@@ -263,6 +263,8 @@ class PictureBuilder {
       int index;  // light vertex, or topology vertex
     };
     auto lightVertex = [&](int v) { return light_.polygon[static_cast<std::size_t>(v % n)]; };
+    // The light's edge at vertex v (an end of edge k) other than k.
+    auto otherLightEdge = [&](int v) { return v == k ? (k + n - 1) % n : (k + 1) % n; };
     std::array<End, 2> lightSpan{{{dot2(pic.along, chart_.of(lightVertex(k))), true, k},
                                   {dot2(pic.along, chart_.of(lightVertex(k + 1))), true, (k + 1) % n}}};
     const TopologyEdge& e = topology_.edges()[static_cast<std::size_t>(event.occluderEdge)];
@@ -299,7 +301,7 @@ class PictureBuilder {
       pic.lightEnd[i] = end.light;
       Label& label = pic.endLabels[i];
       if (end.light) {
-        const int other = end.index == k ? (k + n - 1) % n : (k + 1) % n;
+        const int other = otherLightEdge(end.index);
         const std::optional<SidedLine> line = lightEdgeLine(other, x);
         if (!line) return std::nullopt;
         pic.lines[slot] = *line;
@@ -352,7 +354,7 @@ class PictureBuilder {
           return std::nullopt;
       std::optional<SidedLine> outerLine;
       if (outer[i].light) {
-        outerLine = lightEdgeLine(outer[i].index == k ? (k + n - 1) % n : (k + 1) % n, x);
+        outerLine = lightEdgeLine(otherLightEdge(outer[i].index), x);
       } else if (const std::optional<OutlineCorner> corner =
                      outlineCorner(outer[i].index, event.occluderEdge, x, pic.along * (i == 0 ? 1.0 : -1.0))) {
         outerLine = corner->line;
