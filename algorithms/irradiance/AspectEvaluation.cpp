@@ -152,16 +152,41 @@ double signedArea(const std::vector<Vec3>& loop, const Vec3& axis) {
   return dot(sum, axis);
 }
 
-bool properlyCross(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& axis) {
-  auto side = [&](const Vec3& p, const Vec3& q, const Vec3& r) { return dot(cross(q - p, r - p), axis); };
+/// Whether segments ab and cd cross, each end of one further than `slack`
+/// (a length) from the other's line.
+bool properlyCross(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& axis, double slack) {
+  auto side = [&](const Vec3& p, const Vec3& q, const Vec3& r) {
+    const double s = dot(cross(q - p, r - p), axis);
+    return std::fabs(s) > slack * norm(q - p) ? s : 0.0;
+  };
   const double d1 = side(a, b, c), d2 = side(a, b, d), d3 = side(c, d, a), d4 = side(c, d, b);
   return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+
+/// How far a rebuilt loop may fold over itself and still count as the
+/// aspect: not at all inside a face; at a point of the face's closure (a
+/// mesh vertex) an edge of the loop collapses, its neighbours meet end to
+/// end, and the rounding of the rebuilt vertices (1e-12 of the light's size
+/// and more, from chained constructions) makes them cross or the loop turn
+/// over by nothing. A fold within 1e-10 of the light's diameter changes the
+/// value by less than that relative.
+struct FoldSlack {
+  double length = 0.0;  ///< a crossing's ends this near the other line are on it
+  double area = 0.0;    ///< a loop with less than this (twice signed) area has none
+};
+
+FoldSlack foldSlack(AspectPoint where, const Light& light) {
+  if (where == AspectPoint::Interior) return {};
+  double diameter = 0.0;
+  for (const Vec3& a : light.polygon)
+    for (const Vec3& b : light.polygon) diameter = std::max(diameter, norm(b - a));
+  return {1e-10 * diameter, 1e-10 * diameter * diameter};
 }
 
 }  // namespace
 
 std::optional<double> evaluateAspectChecked(const VisibleRegion& aspect, const Light& light, const Vec3& x,
-                                            const Vec3& normal) {
+                                            const Vec3& normal, AspectPoint where) {
   const PolygonPlane lightPlane = polygonPlane(light.polygon);
   const Vec3 axis = lightPlane.normal;
   if (!(signedPlaneDistance(x, lightPlane) > 0)) return 0.0;  // behind the emitter
@@ -173,6 +198,7 @@ std::optional<double> evaluateAspectChecked(const VisibleRegion& aspect, const L
   // far less accurately than the value must be: off by ε / sine, which
   // reaches 1e-9 of the scene's size below this.
   if (conditioning.worst < kWorstSine) return std::nullopt;
+  const FoldSlack slack = foldSlack(where, light);
   double factor = 0.0;
   for (std::size_t l = 0; l < loops.size(); ++l) {
     const auto& loop = loops[l];
@@ -181,12 +207,13 @@ std::optional<double> evaluateAspectChecked(const VisibleRegion& aspect, const L
     // Same turning sense as the loop had where the aspect was taken.
     const double now = signedArea(loop, axis), then = signedArea(aspect.loops[l].vertices, axis);
     // (A loop shrinking to nothing at the face's edge keeps area zero: fine.)
-    if (now * then < 0 && std::fabs(now) > 1e-12 * std::fabs(then)) return std::nullopt;
+    if (now * then < 0 && std::fabs(now) > std::max(1e-12 * std::fabs(then), slack.area)) return std::nullopt;
     const std::size_t n = loop.size();
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = i + 2; j < n; ++j) {
         if (i == 0 && j == n - 1) continue;
-        if (properlyCross(loop[i], loop[(i + 1) % n], loop[j], loop[(j + 1) % n], axis)) return std::nullopt;
+        if (properlyCross(loop[i], loop[(i + 1) % n], loop[j], loop[(j + 1) % n], axis, slack.length))
+          return std::nullopt;
       }
     factor += lambertLoopFactor(x, normal, loop);
   }

@@ -31,8 +31,12 @@ double evaluateAspect(const VisibleRegion& aspect, const Light& light, const Vec
 /// at the corner of a contact), a loop turned over or crosses itself. That
 /// happens only where x is outside the aspect's face (an incomplete mesh) or
 /// at a singular point of it, and the caller must then use another path.
+/// `where`: Closure for a point of the face's boundary (a mesh vertex),
+/// where the loop may fold over itself by rounding (see FoldSlack in the
+/// source); Interior (the default) allows no fold.
+enum class AspectPoint { Interior, Closure };
 std::optional<double> evaluateAspectChecked(const VisibleRegion& aspect, const Light& light, const Vec3& x,
-                                            const Vec3& normal);
+                                            const Vec3& normal, AspectPoint where = AspectPoint::Interior);
 
 /// The aspect taken to another point x of its face: loops rebuilt at x,
 /// irradiance at x, the same labels and occluders; or nothing where it does

@@ -200,11 +200,12 @@ struct ShadowSolution::Impl {
 
   /// The face's backprojections rebuilt at p, or nothing where one does not
   /// rebuild validly (see evaluateAspectChecked).
-  std::optional<double> evaluateChecked(const SolvedFace& face, const Vec3& p) const {
+  std::optional<double> evaluateChecked(const SolvedFace& face, const Vec3& p,
+                                        AspectPoint where = AspectPoint::Interior) const {
     double total = 0.0;
     const Vec3& normal = frame.polygons[face.polygonId].normal;
     for (std::size_t l = 0; l < face.aspects.size(); ++l) {
-      const auto value = evaluateAspectChecked(face.aspects[l], scene.lights[l], p, normal);
+      const auto value = evaluateAspectChecked(face.aspects[l], scene.lights[l], p, normal, where);
       if (!value) return std::nullopt;
       total += *value;
     }
@@ -224,7 +225,7 @@ struct ShadowSolution::Impl {
   double evaluateAtCorner(const SolvedFace& face, const ExactPoint2& corner, const Vec3& inside) const {
     const ReceiverMesh& mesh = mesher.mesh(face.polygonId);
     const Vec3 p = toVec3(mesh.chart().lift(corner));
-    if (const auto value = evaluateChecked(face, p)) return *value;
+    if (const auto value = evaluateChecked(face, p, AspectPoint::Closure)) return *value;
     const PointNeighbourhood around = mesh.neighbourhood(corner);
     const auto& types = around.edgeTypes;
     if (std::binary_search(types.begin(), types.end(), EventType::Contact)) {
@@ -249,7 +250,7 @@ struct ShadowSolution::Impl {
     for (const int other : around) {
       const auto it = faceIndex.find({face.polygonId, other});
       if (other == face.faceId || it == faceIndex.end()) continue;
-      if (const auto value = evaluateChecked(faces[it->second], p)) values.push_back(*value);
+      if (const auto value = evaluateChecked(faces[it->second], p, AspectPoint::Closure)) values.push_back(*value);
     }
     if (values.size() < 2) return std::nullopt;
     const auto [low, high] = std::minmax_element(values.begin(), values.end());

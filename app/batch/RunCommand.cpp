@@ -36,6 +36,27 @@ namespace penumbra::batch {
 
 namespace {
 
+/// How the corners of this frame's output got their values where the face's
+/// own backprojection did not rebuild there (ShadowSolution's counters run
+/// over the solution's life: a full frame starts a new one).
+struct CornerCounts {
+  long long neighbour = 0, nudged = 0, reference = 0;
+};
+class CornerCounter {
+ public:
+  CornerCounts thisFrame(const ShadowSolution& solution) {
+    const CornerCounts now{solution.neighbourCorners(), solution.nudgedCorners(), solution.referenceFallbacks()};
+    const CornerCounts before = &solution == last_ ? total_ : CornerCounts{};
+    last_ = &solution;
+    total_ = now;
+    return {now.neighbour - before.neighbour, now.nudged - before.nudged, now.reference - before.reference};
+  }
+
+ private:
+  const ShadowSolution* last_ = nullptr;
+  CornerCounts total_;
+};
+
 std::string frameName(int k, const char* suffix) {
   char name[64];
   std::snprintf(name, sizeof name, "frame_%04d%s", k, suffix);
@@ -175,6 +196,7 @@ int runRun(const RunOptions& options) {
     if (r < 0 || r >= scene.polygonCount())
       throw InputError("--receivers: " + std::to_string(r) + " is not a PolygonId (the scene has " +
                        std::to_string(scene.polygonCount()) + " polygons)");
+  CornerCounter cornerCounter;
   BatchPipeline pipeline(options.scene, options.grid, options.tolerance, joined(options.lights),
                          joined(options.receivers), options.boundariesOnly, !options.noSceneAnalysis,
                          options.seedBackprojections);
@@ -189,6 +211,7 @@ int runRun(const RunOptions& options) {
     if (options.mode == "incremental" && k > first && !wentIncremental)
       warn("frame " + std::to_string(k) + ": " + update.reason);
     const RefinedLighting& lit = state->Lighting(refinementOptions);  // what the irradiance filter computed
+    const CornerCounts corners = cornerCounter.thisFrame(*state->GetSolution());
     const double updateSeconds = update.secondsTotal;
     const FrameGeometry& frame = solution.frame();
     const DiscontinuityMesher& mesher = solution.mesher();
@@ -252,7 +275,10 @@ int runRun(const RunOptions& options) {
                        {"faces_at_cap", r.facesAtCap},
                        {"faces_over_tolerance", r.facesOverTolerance},
                        {"evaluations", r.evaluations},
-                       {"non_finite_triangles", r.nonFiniteTriangles}};
+                       {"non_finite_triangles", r.nonFiniteTriangles},
+                       {"corners_from_neighbours", corners.neighbour},
+                       {"corners_nudged", corners.nudged},
+                       {"corners_by_reference", corners.reference}};
     f["non_finite_vertices"] = r.nonFiniteVertices;
     if (wentIncremental) f["update"] = updateJson(update);
     f["scene_analysis"] = analysisJson(mesher, options);  // skip counts: of the last full build

@@ -1,6 +1,8 @@
 // The full discontinuity mesh on known scenes: edges where the closed form
 // puts them, and the aspect constant inside every face.
 
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
 #include "MeshCompleteness.h"
@@ -165,6 +167,12 @@ TEST(DiscontinuityMesher, VertexIrradianceFromBackprojectionsEqualsReference) {
     }
   }
   EXPECT_GT(vertices, 500);
+  // A corner's value comes from its face's own backprojection almost
+  // everywhere (where the rebuilt loop collapses an edge there too), not from
+  // the slow reference path.
+  std::printf("corners %d: %d from neighbours, %d nudged, %d by the reference\n", vertices,
+              solution.neighbourCorners(), solution.nudgedCorners(), solution.referenceFallbacks());
+  EXPECT_LE(solution.referenceFallbacks(), vertices / 200);
 }
 
 }  // namespace
