@@ -215,7 +215,10 @@ void addFrontierCell(const Pencil& pencil, const PencilPlane& plane, const std::
   const Point2 e0 = pointAt(t0, end, farS), e1 = pointAt(t1, end, farS);
   const ExactFT endPosition = endS ? *endS : *farS;
   const bool throughApex = (light < 0 && endPosition > 0) || (light > 0 && endPosition < 0);
-  auto add = [&](const Point2& a, const Point2& b, const Point2& c) { frontier.triangles.push_back({a, b, c}); };
+  auto corner = [](const Point2& p) { return PencilFrontier::Corner{CGAL::to_double(p.x()), CGAL::to_double(p.y())}; };
+  auto add = [&](const Point2& a, const Point2& b, const Point2& c) {
+    frontier.triangles.push_back({corner(a), corner(b), corner(c)});
+  };
   if (throughApex) {
     add(l0, l1, plane.apex());
     add(plane.apex(), e0, e1);
@@ -483,18 +486,49 @@ std::vector<SurfaceIntersection> intersectInChart(const PencilPlane& plane,
 
 }  // namespace
 
+namespace {
+
+using Corner = PencilFrontier::Corner;
+
+double cross2(const Corner& o, const Corner& a, const Corner& b) {
+  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+
+double distanceToSegment(const Corner& p, const Corner& a, const Corner& b) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1], length2 = dx * dx + dy * dy;
+  double t = length2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / length2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
+}
+
+/// Segments pq and ab closer than `margin` (crossing, or an end near the other).
+bool segmentsNear(const Corner& p, const Corner& q, const Corner& a, const Corner& b, double margin) {
+  const double d1 = cross2(p, q, a), d2 = cross2(p, q, b), d3 = cross2(a, b, p), d4 = cross2(a, b, q);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  return distanceToSegment(p, a, b) <= margin || distanceToSegment(q, a, b) <= margin ||
+         distanceToSegment(a, p, q) <= margin || distanceToSegment(b, p, q) <= margin;
+}
+
+bool inside(const Corner& p, const std::array<Corner, 3>& t) {
+  const double a = cross2(t[0], t[1], p), b = cross2(t[1], t[2], p), c = cross2(t[2], t[0], p);
+  return (a >= 0 && b >= 0 && c >= 0) || (a <= 0 && b <= 0 && c <= 0);
+}
+
+}  // namespace
+
 bool cutsMeetFrontier(const PencilFrontier& frontier, const std::vector<SurfaceIntersection>& cuts) {
   if (cuts.empty()) return false;
   if (frontier.everywhere) return true;
   for (const SurfaceIntersection& cut : cuts) {
-    const ExactSegment2 segment(cut.a, cut.b);
+    const Corner p{CGAL::to_double(cut.a.x()), CGAL::to_double(cut.a.y())};
+    const Corner q{CGAL::to_double(cut.b.x()), CGAL::to_double(cut.b.y())};
     for (const auto& t : frontier.triangles) {
-      if (CGAL::collinear(t[0], t[1], t[2])) {
-        for (int i = 0; i < 3; ++i)
-          if (t[i] != t[(i + 1) % 3] && CGAL::do_intersect(segment, ExactSegment2(t[i], t[(i + 1) % 3]))) return true;
-        continue;
-      }
-      if (CGAL::do_intersect(segment, ExactKernel::Triangle_2(t[0], t[1], t[2]))) return true;
+      double size = std::max({std::fabs(p[0]), std::fabs(p[1]), std::fabs(q[0]), std::fabs(q[1])});
+      for (const Corner& c : t) size = std::max({size, std::fabs(c[0]), std::fabs(c[1])});
+      const double margin = 1e-9 * size;
+      if (inside(p, t)) return true;
+      for (int i = 0; i < 3; ++i)
+        if (segmentsNear(p, q, t[i], t[(i + 1) % 3], margin)) return true;
     }
   }
   return false;

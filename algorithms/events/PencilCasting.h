@@ -65,9 +65,13 @@ struct Pencil {
 /// them), or to `reach` when it meets nothing. A triangle whose cut stays out
 /// of it, before and after a motion, changes nothing: the incremental
 /// update's test for re-sweeping a static surface (paper §4.2). Covered by
-/// triangles in the pencil's chart.
+/// triangles in the pencil's chart, kept in doubles: the test only chooses
+/// what to re-sweep, so it may say yes where the exact answer is no (a
+/// margin far above rounding), never the reverse; exact corners would keep
+/// every construction that made them alive (most of a large scene's memory).
 struct PencilFrontier {
-  std::vector<std::array<ExactPoint2, 3>> triangles;
+  using Corner = std::array<double, 2>;
+  std::vector<std::array<Corner, 3>> triangles;
   bool everywhere = false;  ///< not known (in-plane faces, or lines with no end and no reach)
 };
 
@@ -78,7 +82,8 @@ struct PencilCastResult {
 };
 
 /// Whether any of `cuts` (intersections in the pencil's chart, as
-/// intersectPencil gives them) enters the frontier (closed).
+/// intersectPencil gives them) may enter the frontier (closed): true where
+/// one does, and where one passes within 1e-9 of the coordinates' size.
 bool cutsMeetFrontier(const PencilFrontier& frontier, const std::vector<SurfaceIntersection>& cuts);
 
 /// The segment in which a plane cuts a triangle of a polygon, when the
