@@ -155,8 +155,37 @@ bool hullMayMeetBox(const std::vector<Vec3>& points, const Box3& box, double mar
     x = x + d * gamma;
   }
   // Undecided (the steps converge slowly where the nearest point lies on a
-  // facet): the hull's own half-spaces decide.
-  return mayIntersect(convexHullVolume(points), box, margin);
+  // facet): separating axes decide. Two disjoint convex polytopes are
+  // separated along a facet normal of one or the cross product of an edge of
+  // each; every plane through three of the points and every pair's direction
+  // crossed with a box axis contain those, and a separation along any
+  // direction is sound (so are extra axes; rounding only loses some).
+  if (points.size() > 16) return mayIntersect(convexHullVolume(points), box, margin);
+  auto separates = [&](const Vec3& axis) {
+    const double length = norm(axis);
+    if (!(length > 0)) return false;
+    const Vec3 u = axis / length;
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (const Vec3& p : points) {
+      lo = std::fmin(lo, dot(u, p));
+      hi = std::fmax(hi, dot(u, p));
+    }
+    const double far = dot(u, farthestCorner(u)), near = dot(u, farthestCorner(u * -1.0));
+    return lo > far + threshold || hi < near - threshold;
+  };
+  const Vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (const Vec3& axis : axes)
+    if (separates(axis)) return false;
+  const std::size_t n = points.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const Vec3 d = points[j] - points[i];
+      for (const Vec3& axis : axes)
+        if (separates(cross(d, axis))) return false;
+      for (std::size_t k = j + 1; k < n; ++k)
+        if (separates(cross(d, points[k] - points[i]))) return false;
+    }
+  return true;
 }
 
 bool mayIntersect(const MotionVolume& volume, const Box3& box, double margin) {

@@ -21,8 +21,10 @@ Box3 boxAround(const Vec3& centre, const Vec3& half) {
 }
 
 /// Points like an EEE run's crossings: a twisted strip between a segment
-/// and another one turned against it, with some sets flattened into a plane.
-std::vector<Vec3> randomStrip(std::mt19937& random, bool flat) {
+/// and another one turned against it, with some sets flattened into a plane;
+/// `steps` + 1 points on each segment (a run's hull has 3 crossings at each
+/// end: few enough points for the separating axes, many for the hull).
+std::vector<Vec3> randomStrip(std::mt19937& random, bool flat, int steps = 8) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const Vec3 a{unit(random), unit(random), 1.0}, b{unit(random), unit(random), 1.0};
   Vec3 c{unit(random), unit(random), 0.1 * unit(random)}, d{unit(random), unit(random), 0.1 * unit(random)};
@@ -31,8 +33,8 @@ std::vector<Vec3> randomStrip(std::mt19937& random, bool flat) {
     d = a + (b - a) * 0.8 + (c - a) * 0.5;
   }
   std::vector<Vec3> points;
-  for (int i = 0; i <= 8; ++i) {
-    const double t = i / 8.0;
+  for (int i = 0; i <= steps; ++i) {
+    const double t = static_cast<double>(i) / steps;
     points.push_back(a + (b - a) * t);
     points.push_back(c + (d - c) * t);
   }
@@ -43,8 +45,8 @@ TEST(HullMayMeetBox, NeverMissesABoxAroundAPointOfTheHull) {
   std::mt19937 random(11);
   std::uniform_real_distribution<double> weight(0.0, 1.0), size(1e-9, 0.05);
   const double margin = 4e-6;
-  for (int trial = 0; trial < 2000; ++trial) {
-    const std::vector<Vec3> points = randomStrip(random, trial % 3 == 0);
+  for (int trial = 0; trial < 4000; ++trial) {
+    const std::vector<Vec3> points = randomStrip(random, trial % 3 == 0, trial % 2 ? 8 : 2);
     // A random convex combination of a few points: inside the hull.
     Vec3 inside{0, 0, 0};
     double total = 0.0;
@@ -84,8 +86,8 @@ TEST(HullMayMeetBox, PrunesWhatTheHullPrunes) {
   std::uniform_real_distribution<double> coordinate(-1.5, 1.5), size(0.01, 0.3);
   const double margin = 4e-6;
   int apart = 0, prunedToo = 0;
-  for (int trial = 0; trial < 600; ++trial) {
-    const std::vector<Vec3> points = randomStrip(random, trial % 3 == 0);
+  for (int trial = 0; trial < 1200; ++trial) {
+    const std::vector<Vec3> points = randomStrip(random, trial % 3 == 0, trial % 2 ? 8 : 2);
     const double h = size(random);
     const Box3 box = boxAround({coordinate(random), coordinate(random), coordinate(random)}, {h, h, h});
     if (mayIntersect(convexHullVolume(points), box, margin)) continue;
@@ -93,7 +95,7 @@ TEST(HullMayMeetBox, PrunesWhatTheHullPrunes) {
     prunedToo += !hullMayMeetBox(points, box, margin);
     EXPECT_FALSE(hullMayMeetBox(points, boxAround({5.0, 5.0, 5.0}, {h, h, h}), margin));
   }
-  ASSERT_GT(apart, 100);
+  ASSERT_GT(apart, 200);
   EXPECT_GE(prunedToo, apart * 95 / 100) << prunedToo << " of " << apart;
 }
 
