@@ -64,7 +64,24 @@ class EeeSampler {
  public:
   EeeSampler(const EeeFamily& family, const ExactAffine& lightPlane, const std::vector<const ExactTriangle*>& blockers,
              const EeeLineFilter& isEvent, const HidingExemption& exempt)
-      : family_(family), lightPlane_(lightPlane), blockers_(blockers), isEvent_(isEvent), exempt_(exempt) {}
+      : family_(family), lightPlane_(lightPlane), blockers_(blockers), isEvent_(isEvent), exempt_(exempt) {
+    // A line through a generator edge meets a plane holding that edge only on
+    // the edge (or runs in it): such a triangle's hit is always the
+    // generator's own touch, known once here instead of by comparing each
+    // sample's hit with the generator exactly (equal values the intervals
+    // cannot separate: an exact evaluation per hit).
+    auto holds = [](const ExactTriangle& t, const ExactPoint3& a, const ExactPoint3& b) {
+      return CGAL::coplanar(t.a, t.b, t.c, a) && CGAL::coplanar(t.a, t.b, t.c, b);
+    };
+    const bool typeFive = !family.lightPolygon.empty();
+    generatorPlanes_.reserve(blockers.size());
+    for (const ExactTriangle* t : blockers) {
+      unsigned char flags = 0;
+      if (holds(*t, family.a1, family.b1) || holds(*t, family.a2, family.b2)) flags |= kHoldsE12;
+      if (typeFive && holds(*t, family.lightFrom, family.lightTo)) flags |= kHoldsE0;
+      generatorPlanes_.push_back(flags);
+    }
+  }
 
   /// Some sampled line went past the generators unblocked and landed on no lit front.
   bool unreceived() const { return unreceived_; }
@@ -106,7 +123,9 @@ class EeeSampler {
     const Vec3 origin = toVec3(line->origin);
     const Vec3 direction{CGAL::to_double(line->direction.x()), CGAL::to_double(line->direction.y()),
                          CGAL::to_double(line->direction.z())};
-    for (const ExactTriangle* triangle : blockers_) {
+    for (std::size_t b = 0; b < blockers_.size(); ++b) {
+      const ExactTriangle* triangle = blockers_[b];
+      if ((generatorPlanes_[b] & kHoldsE12) || ((generatorPlanes_[b] & kHoldsE0) && line->throughE0)) continue;
       if (!mayHit(origin, direction, *triangle)) continue;
       const Triangle3 tri(triangle->a, triangle->b, triangle->c);
       if (tri.is_degenerate() || !CGAL::do_intersect(ray, tri)) continue;
@@ -172,6 +191,8 @@ class EeeSampler {
   const EeeFamily& family_;
   const ExactAffine& lightPlane_;
   const std::vector<const ExactTriangle*>& blockers_;
+  static constexpr unsigned char kHoldsE12 = 1, kHoldsE0 = 2;
+  std::vector<unsigned char> generatorPlanes_;  ///< per blocker: its plane holds E1 or E2, E0
   const EeeLineFilter& isEvent_;
   const HidingExemption& exempt_;
   std::size_t layer_ = 0;
