@@ -59,7 +59,7 @@ class PencilPlane {
     for (int nappe : {+1, -1}) {
       Point2 p = a, q = b;
       if (!clipHalfPlane(from_, nappe, p, q) || !clipHalfPlane(to_, -nappe, p, q)) continue;
-      if (p == q) continue;
+      if (samePoint(p, q)) continue;
       ConePiece piece{source, p, q, parameterOf(p), parameterOf(q)};
       if (piece.t0 == piece.t1) continue;
       if (piece.t1 < piece.t0) {

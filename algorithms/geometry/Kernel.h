@@ -37,4 +37,15 @@ inline Vec3 roundedExactly(const ExactPoint3& p) {
 }
 inline FilteredKernel::Point_3 toFiltered(const Vec3& v) { return {v.x, v.y, v.z}; }
 
+/// a == b, with exact values asked for only where the intervals cannot
+/// tell. CGAL's Equal_2 turns its x comparison into a bool before it looks
+/// at y, so points with overlapping x intervals and apart in y (the ends of
+/// a projected edge parallel to a chart axis: common under axis-aligned
+/// occluders) cost an exact evaluation of both.
+inline bool samePoint(const ExactPoint2& a, const ExactPoint2& b) {
+  const auto &p = a.approx(), &q = b.approx();
+  if (CGAL::certainly(p.x() != q.x()) || CGAL::certainly(p.y() != q.y())) return false;
+  return a == b;
+}
+
 }  // namespace penumbra

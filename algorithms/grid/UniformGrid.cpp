@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <unordered_set>
 
 #include "geometry/PolygonTriangulation.h"
 #include "scene/PolygonPlane.h"
@@ -280,17 +281,22 @@ const std::vector<int>& UniformGrid::voxelsOfPolygon(int id) const {
   return it == polygonVoxels_.end() ? kNoVoxels : it->second;
 }
 
-void UniformGrid::addSurface(int voxel, int surfaceId) {
-  if (voxel < 0 || voxel >= voxelCount())
-    throw std::out_of_range("UniformGrid::addSurface: no voxel " + std::to_string(voxel));
-  std::vector<int>& list = surfaces_[voxel];
-  if (std::find(list.begin(), list.end(), surfaceId) != list.end()) return;
-  list.push_back(surfaceId);
-  surfaceVoxels_[surfaceId].push_back(voxel);
-}
+void UniformGrid::addSurface(int voxel, int surfaceId) { addSurface(std::vector<int>{voxel}, surfaceId); }
 
 void UniformGrid::addSurface(const std::vector<int>& voxels, int surfaceId) {
-  for (int v : voxels) addSurface(v, surfaceId);
+  // A voxel lists the surface exactly when the surface lists the voxel, so
+  // repeats are found among the surface's own voxels, not by searching the
+  // voxel's list (thousands of surfaces long in a large scene: quadratic).
+  std::vector<int>& mine = surfaceVoxels_[surfaceId];
+  std::unordered_set<int> listed(mine.begin(), mine.end());
+  for (int voxel : voxels) {
+    if (voxel < 0 || voxel >= voxelCount())
+      throw std::out_of_range("UniformGrid::addSurface: no voxel " + std::to_string(voxel));
+    if (!listed.insert(voxel).second) continue;
+    surfaces_[voxel].push_back(surfaceId);
+    mine.push_back(voxel);
+  }
+  if (mine.empty()) surfaceVoxels_.erase(surfaceId);
 }
 
 void UniformGrid::removeSurface(int surfaceId) {

@@ -124,8 +124,8 @@ std::vector<Vec3> flatten(const std::vector<std::vector<Vec3>>& keys) {
 Polygon2 cleanConvexPolygon(const std::vector<ExactPoint2>& input) {
   std::vector<ExactPoint2> points;
   for (const ExactPoint2& q : input)
-    if (points.empty() || points.back() != q) points.push_back(q);
-  while (points.size() > 1 && points.front() == points.back()) points.pop_back();
+    if (points.empty() || !samePoint(points.back(), q)) points.push_back(q);
+  while (points.size() > 1 && samePoint(points.front(), points.back())) points.pop_back();
   bool changed = true;
   while (changed && points.size() >= 3) {
     changed = false;
@@ -557,7 +557,7 @@ VisibleRegion ReferenceIrradiance::Impl::compute(const Vec3& p, int receiverId, 
   auto labelOf = [&](const ExactPoint2& q) {
     Label label;
     for (const auto& v : clipped)
-      if (light.chart.toChart(v.point) == q) return v.label;
+      if (samePoint(light.chart.toChart(v.point), q)) return v.label;
     int onLightEdge = -2;  // -2: not on the boundary of C, -1: on the horizon
     for (std::size_t i = 0; i < clipped.size() && onLightEdge == -2; ++i) {
       const ExactSegment2 edge(light.chart.toChart(clipped[i].point),

@@ -10,7 +10,7 @@ namespace penumbra {
 std::vector<ExactSegment2> clipSegmentToPolygon(const ExactPoint2& a, const ExactPoint2& b,
                                                 const std::vector<ExactPoint2>& outline) {
   std::vector<ExactSegment2> pieces;
-  if (a == b || outline.size() < 3) return pieces;
+  if (samePoint(a, b) || outline.size() < 3) return pieces;
 
   const ExactKernel::Vector_2 ab = b - a;
   const ExactFT length2 = ab.squared_length();
