@@ -163,9 +163,21 @@ struct PictureOrRefusal {
 /// every EV surface of E's ends with e and of e's ends with E, one event.
 /// Seen from either side of it, e's image runs parallel to E's line, and
 /// crossing it moves the image across that line (a line passing a line).
+/// The plane also holds the EEE surfaces of E, e and an edge f of another
+/// outline whose image crosses the strip (lines through f's point on the
+/// plane): where f's outline covers the strip beyond that point, the
+/// stretch that changes ends at f's image.
 struct StripEvent {
   int lightEdge = -1;
   int occluderEdge = -1;
+  std::vector<int> crossingEdges;  ///< the f of the EEE surfaces among the events
+};
+
+/// What closes a strip's stretch at one end.
+enum class StripEnd {
+  LightVertex,     ///< E's end: the light's next edge
+  OccluderVertex,  ///< e's end: the outline's other edge there
+  Crossing,        ///< f's image, another outline covering the strip beyond it
 };
 
 /// The local picture of a strip event at one point: the two parallel lines
@@ -178,7 +190,8 @@ struct StripPicture {
   std::array<SidedLine, 4> lines;  ///< E's line, e's image, the lines at the start and at the end
   std::array<Carrier, 4> carriers;
   std::array<P2, 4> forward;       ///< each line's direction to its far exit
-  std::array<bool, 2> lightEnd{};  ///< the start's (end's) feature is a light vertex, else an occluder vertex
+  std::array<StripEnd, 2> ends{};  ///< what closes the start (the end)
+  std::array<int, 2> endFeature{};  ///< its light vertex, topology vertex or edge f
   std::array<Label, 2> endLabels;
   P2 along, across;
   double start = 0, end = 0;  ///< the strip's ends along t
@@ -256,51 +269,71 @@ class PictureBuilder {
     pic.lightS = -lightLine->h;
     pic.offset = -sigma * image->h - pic.lightS;
 
-    // The two spans along t, each end with its feature.
+    // The candidates for each end along t, each with its feature: E's and
+    // e's ends, and the images of the f crossing E's line, closing the start
+    // or the end by the way f's outline covers.
     struct End {
       double t;
-      bool light;
-      int index;  // light vertex, or topology vertex
+      StripEnd kind;
+      int index;  // light vertex, topology vertex or edge f
     };
     auto lightVertex = [&](int v) { return light_.polygon[static_cast<std::size_t>(v % n)]; };
     // The light's edge at vertex v (an end of edge k) other than k.
     auto otherLightEdge = [&](int v) { return v == k ? (k + n - 1) % n : (k + 1) % n; };
-    std::array<End, 2> lightSpan{{{dot2(pic.along, chart_.of(lightVertex(k))), true, k},
-                                  {dot2(pic.along, chart_.of(lightVertex(k + 1))), true, (k + 1) % n}}};
+    std::array<End, 2> lightSpan{{{dot2(pic.along, chart_.of(lightVertex(k))), StripEnd::LightVertex, k},
+                                  {dot2(pic.along, chart_.of(lightVertex(k + 1))), StripEnd::LightVertex, (k + 1) % n}}};
     const TopologyEdge& e = topology_.edges()[static_cast<std::size_t>(event.occluderEdge)];
     std::array<End, 2> occluderSpan;
     for (int i = 0; i < 2; ++i) {
       const int w = i == 0 ? e.v0 : e.v1;
       const std::optional<P2> q = projected(chart_, x, position(w));
       if (!q) return std::nullopt;
-      occluderSpan[static_cast<std::size_t>(i)] = {dot2(pic.along, *q), false, w};
+      occluderSpan[static_cast<std::size_t>(i)] = {dot2(pic.along, *q), StripEnd::OccluderVertex, w};
     }
     for (std::array<End, 2>* span : {&lightSpan, &occluderSpan})
       if ((*span)[0].t > (*span)[1].t) std::swap((*span)[0], (*span)[1]);
-    const bool lightStartsInside = lightSpan[0].t > occluderSpan[0].t;
-    const bool lightEndsInside = lightSpan[1].t < occluderSpan[1].t;
-    const std::array<End, 2> inner{lightStartsInside ? lightSpan[0] : occluderSpan[0],
-                                   lightEndsInside ? lightSpan[1] : occluderSpan[1]};
-    const std::array<End, 2> outer{lightStartsInside ? occluderSpan[0] : lightSpan[0],
-                                   lightEndsInside ? occluderSpan[1] : lightSpan[1]};
+    std::array<std::vector<End>, 2> candidates{{{lightSpan[0], occluderSpan[0]}, {lightSpan[1], occluderSpan[1]}}};
+    std::map<int, SidedLine> crossingLines;
+    for (int f : event.crossingEdges) {
+      const std::optional<SidedLine> line = occluderEdgeLine(f, x);
+      if (!line) return std::nullopt;
+      const double rate = dot2(line->g, pic.along);
+      if (!(std::fabs(rate) > kSmallestSine)) return std::nullopt;
+      const std::optional<P2> q = meetLines(*lightLine, *line);
+      if (!q) return std::nullopt;
+      candidates[rate * line->bad > 0 ? 1 : 0].push_back({dot2(pic.along, *q), StripEnd::Crossing, f});
+      crossingLines.emplace(f, *line);
+    }
+    // Start candidates innermost (largest t) first, end candidates smallest first.
+    std::sort(candidates[0].begin(), candidates[0].end(), [](const End& a, const End& b) { return a.t > b.t; });
+    std::sort(candidates[1].begin(), candidates[1].end(), [](const End& a, const End& b) { return a.t < b.t; });
+    const std::array<End, 2> inner{candidates[0][0], candidates[1][0]};
     pic.start = inner[0].t;
     pic.end = inner[1].t;
     const double length = pic.end - pic.start;
     if (!(length > 0)) return std::nullopt;
-    pic.reach = 0.45 * std::min({length, inner[0].t - outer[0].t, outer[1].t - inner[1].t});
+    pic.reach = 0.45 * std::min({length, inner[0].t - candidates[0][1].t, candidates[1][1].t - inner[1].t});
     if (!(pic.reach > 1e-6 * length)) return std::nullopt;  // ends nearly together: another event
     if (!(std::fabs(pic.offset) > 1e-9 * length)) return std::nullopt;
 
     // The lines through the inner ends.
-    std::array<std::optional<Vec3>, 2> farEnds;  // the inner end lines' other ends (occluder)
+    std::vector<Vec3> farEnds;  // the inner end lines' other ends (occluder)
     std::array<std::optional<P2>, 2> lightFarEnds;
     double steepest = 1;  // the largest |cot| of an end line's angle with the strip
     for (std::size_t i = 0; i < 2; ++i) {
       const End& end = inner[i];
       const std::size_t slot = 2 + i;
-      pic.lightEnd[i] = end.light;
+      pic.ends[i] = end.kind;
+      pic.endFeature[i] = end.index;
       Label& label = pic.endLabels[i];
-      if (end.light) {
+      if (end.kind == StripEnd::Crossing) {
+        // f's image runs through the picture: both its ends clear of it.
+        pic.lines[slot] = crossingLines.at(end.index);
+        pic.carriers[slot] = carrierOf(end.index);
+        const TopologyEdge& f = topology_.edges()[static_cast<std::size_t>(end.index)];
+        farEnds.push_back(position(f.v0));
+        farEnds.push_back(position(f.v1));
+      } else if (end.kind == StripEnd::LightVertex) {
         const int other = otherLightEdge(end.index);
         const std::optional<SidedLine> line = lightEdgeLine(other, x);
         if (!line) return std::nullopt;
@@ -316,7 +349,7 @@ class PictureBuilder {
         pic.carriers[slot] = carrierOf(corner->edge);
         label.kind = Kind::OccluderVertex;
         label.features = {position(end.index)};
-        farEnds[i] = corner->farEnd;
+        farEnds.push_back(corner->farEnd);
       }
       const SidedLine& line = pic.lines[slot];
       const double alongG = dot2(line.g, pic.along);
@@ -345,21 +378,25 @@ class PictureBuilder {
     // Other features of the light and of e's outline: clear of the picture
     // and of the quadrilateral (the outer ends' lines clear of both: their
     // edges then are too).
+    // (A far end not towards the light from x: the edge's image is a ray
+    // from the corner away to infinity.)
+    for (const Vec3& farEnd : farEnds)
+      if (const std::optional<P2> q = projected(chart_, x, farEnd); q && touchesStrip(pic, *q)) return std::nullopt;
     for (std::size_t i = 0; i < 2; ++i) {
       if (lightFarEnds[i] && touchesStrip(pic, *lightFarEnds[i])) return std::nullopt;
-      // (A far end not towards the light from x: the edge's image is a ray
-      // from the corner away to infinity.)
-      if (farEnds[i])
-        if (const std::optional<P2> q = projected(chart_, x, *farEnds[i]); q && touchesStrip(pic, *q))
-          return std::nullopt;
-      std::optional<SidedLine> outerLine;
-      if (outer[i].light) {
-        outerLine = lightEdgeLine(otherLightEdge(outer[i].index), x);
-      } else if (const std::optional<OutlineCorner> corner =
-                     outlineCorner(outer[i].index, event.occluderEdge, x, pic.along * (i == 0 ? 1.0 : -1.0))) {
-        outerLine = corner->line;
+      for (std::size_t c = 1; c < candidates[i].size(); ++c) {
+        const End& outer = candidates[i][c];
+        std::optional<SidedLine> outerLine;
+        if (outer.kind == StripEnd::LightVertex) {
+          outerLine = lightEdgeLine(otherLightEdge(outer.index), x);
+        } else if (outer.kind == StripEnd::Crossing) {
+          outerLine = crossingLines.at(outer.index);
+        } else if (const std::optional<OutlineCorner> corner =
+                       outlineCorner(outer.index, event.occluderEdge, x, pic.along * (i == 0 ? 1.0 : -1.0))) {
+          outerLine = corner->line;
+        }
+        if (!outerLine || crossesStrip(pic, *outerLine)) return std::nullopt;
       }
-      if (!outerLine || crossesStrip(pic, *outerLine)) return std::nullopt;
     }
     return pic;
   }
@@ -836,16 +873,21 @@ std::optional<LocalBoundary> stripBoundary(const StripPicture& pic, int side) {
   std::array<SidedLine, 4> lines = pic.lines;
   const P2 shift = pic.across * (side * pic.pictureOffset - pic.offset);
   for (std::size_t i = 1; i < 4; ++i)
-    if (i == 1 || !pic.lightEnd[i - 2]) lines[i].h -= dot2(lines[i].g, shift);
+    if (i == 1 || pic.ends[i - 2] == StripEnd::OccluderVertex) lines[i].h -= dot2(lines[i].g, shift);
   auto value = [&](std::size_t i, P2 y) { return dot2(lines[i].g, y) + lines[i].h; };
   auto bad = [&](std::size_t i, P2 y) { return value(i, y) * lines[i].bad > 0; };
   auto visible = [&](P2 y) {
-    bool lit = !bad(0, y), occluded = bad(1, y);
+    // e's outline is the corner of its lines at an occluder vertex end; an
+    // outline crossing at an end covers its own side whatever e does.
+    bool lit = !bad(0, y), occluded = bad(1, y), covered = false;
     for (std::size_t end = 0; end < 2; ++end) {
-      if (pic.lightEnd[end]) lit = lit && !bad(2 + end, y);
-      else occluded = occluded && bad(2 + end, y);
+      switch (pic.ends[end]) {
+        case StripEnd::LightVertex: lit = lit && !bad(2 + end, y); break;
+        case StripEnd::OccluderVertex: occluded = occluded && bad(2 + end, y); break;
+        case StripEnd::Crossing: covered = covered || bad(2 + end, y); break;
+      }
     }
-    return lit && !occluded;
+    return lit && !occluded && !covered;
   };
   const double band = 2 * pic.pictureOffset, length = pic.end - pic.start;
   const double t0 = pic.start - pic.reach, t1 = pic.end + pic.reach;
@@ -866,7 +908,8 @@ std::optional<LocalBoundary> stripBoundary(const StripPicture& pic, int side) {
     const std::size_t end = node / 2;
     const bool onLight = node % 2 == 0;
     const auto [a, b] = nodeLines[node];
-    if (onLight == pic.lightEnd[end]) out.labels[node] = pic.endLabels[end];
+    if ((onLight && pic.ends[end] == StripEnd::LightVertex) || (!onLight && pic.ends[end] == StripEnd::OccluderVertex))
+      out.labels[node] = pic.endLabels[end];
     else out.labels[node] = meetingLabel(pic.carriers[static_cast<std::size_t>(a)], pic.carriers[static_cast<std::size_t>(b)]);
     const std::optional<P2> q = meetLines(lines[static_cast<std::size_t>(a)], lines[static_cast<std::size_t>(b)]);
     if (!q || !inside(*q, 1e-9 * length)) return std::nullopt;
@@ -1365,6 +1408,7 @@ std::optional<StripEvent> stripEventOf(const std::vector<const DiscontinuitySurf
     return CGAL::cross_product(u, v) == CGAL::NULL_VECTOR;
   };
   std::optional<std::set<std::pair<int, int>>> common;
+  std::map<std::pair<int, int>, std::vector<int>> crossings;  // (E, e) → f of the EEE surfaces
   for (const DiscontinuitySurface* event : events) {
     const SurfaceGenerators& g = event->generators;
     if (event->receiverPlane >= 0 || g.cutPolygon >= 0) return std::nullopt;
@@ -1377,6 +1421,13 @@ std::optional<StripEvent> stripEventOf(const std::vector<const DiscontinuitySurf
                g.vertices.size() == 1 && g.edges.empty()) {
       for (int edge : topology.vertices()[static_cast<std::size_t>(g.vertices[0])].edges)
         if (parallel(g.lightEdge, edge)) pairs.insert({g.lightEdge, edge});
+    } else if (event->type == EventType::EeeLightEdge && g.lightEdge >= 0 && g.lightVertex < 0 &&
+               g.vertices.empty() && g.edges.size() == 2) {
+      for (int i = 0; i < 2; ++i)
+        if (parallel(g.lightEdge, g.edges[static_cast<std::size_t>(i)])) {
+          pairs.insert({g.lightEdge, g.edges[static_cast<std::size_t>(i)]});
+          crossings[{g.lightEdge, g.edges[static_cast<std::size_t>(i)]}].push_back(g.edges[static_cast<std::size_t>(1 - i)]);
+        }
     } else {
       return std::nullopt;
     }
@@ -1390,7 +1441,10 @@ std::optional<StripEvent> stripEventOf(const std::vector<const DiscontinuitySurf
     }
   }
   if (!common || common->size() != 1) return std::nullopt;
-  return StripEvent{common->begin()->first, common->begin()->second};
+  StripEvent strip{common->begin()->first, common->begin()->second, crossings[*common->begin()]};
+  std::sort(strip.crossingEdges.begin(), strip.crossingEdges.end());
+  strip.crossingEdges.erase(std::unique(strip.crossingEdges.begin(), strip.crossingEdges.end()), strip.crossingEdges.end());
+  return strip;
 }
 
 /// The edit across a strip event: e's image moved across E's line.
@@ -1403,7 +1457,8 @@ AspectEditResult editAcrossStrip(const VisibleRegion& from, const Vec3& fromPoin
   if (!(norm(x - fromPoint) > 1e3 * context.margin)) return refuse(Refusal::Degenerate);
   const PictureBuilder builder(light, context.frame, context.topology, mirroredLoops(from, light));
   const std::optional<StripPicture> after = builder.strip(*event, x), before = builder.strip(*event, fromPoint);
-  if (!after || !before || after->lightEnd != before->lightEnd) return refuse(Refusal::Degenerate);
+  if (!after || !before || after->ends != before->ends || after->endFeature != before->endFeature)
+    return refuse(Refusal::Degenerate);
   const int side = after->offset > 0 ? 1 : -1;
   if ((before->offset > 0 ? 1 : -1) == side) return refuse(Refusal::NotSeparating);
   const std::optional<LocalBoundary> was = stripBoundary(*after, -side), now = stripBoundary(*after, side);

@@ -100,6 +100,24 @@ std::optional<std::vector<int>> eventsOfLight(const std::vector<const MeshEdge*>
   return events;
 }
 
+/// The sets of events an edit from a neighbour across `edges` may try:
+/// each edge's own (faces that meet along several edges differ by what
+/// crossing any one of them changes), fewest events first, then all of
+/// them together (a strip whose EV surfaces lie on different edges).
+std::vector<std::vector<int>> eventSetsOfLight(const std::vector<const MeshEdge*>& edges, int l) {
+  std::vector<std::vector<int>> sets;
+  auto add = [&](std::optional<std::vector<int>> events) {
+    if (!events) return;
+    std::sort(events->begin(), events->end());
+    if (std::find(sets.begin(), sets.end(), *events) == sets.end()) sets.push_back(std::move(*events));
+  };
+  if (edges.size() > 1)
+    for (const MeshEdge* edge : edges) add(eventsOfLight({edge}, l));
+  std::stable_sort(sets.begin(), sets.end(), [](const auto& a, const auto& b) { return a.size() < b.size(); });
+  add(eventsOfLight(edges, l));
+  return sets;
+}
+
 }  // namespace
 
 bool BackprojectionPropagation::changesLocally(const std::vector<EdgeSource>& sources) const {
@@ -159,89 +177,163 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
   };
   const Vec3& normal = frame_.polygons.at(static_cast<std::size_t>(mesh.polygonId())).normal;
 
-  auto solveFromNeighbours = [&](const MeshFace& face) {
-    // Per solved neighbour, the edges between them (a face can meet another
-    // along several), by the neighbour's face id: the order decides which
-    // neighbour an aspect is carried from, so it must not be the addresses'.
-    std::map<int, std::pair<const SolvedFace*, std::vector<const MeshEdge*>>> between;
-    for (const auto& [neighbour, edge] : adjacent[face.faceId])
-      if (const SolvedFace* other = solvedFace(neighbour)) {
+  const std::size_t lightCount = solveLight.size();
+  // The solved neighbours of a face and the edges to each, by the
+  // neighbour's face id: the order decides which neighbour an aspect comes
+  // from, so it must not be the addresses'. `skip`: neighbours already tried.
+  using Between = std::map<int, std::pair<const SolvedFace*, std::vector<const MeshEdge*>>>;
+  auto solvedNeighbours = [&](int faceId, const std::set<int>* skip) {
+    Between between;
+    for (const auto& [neighbour, edge] : adjacent[faceId])
+      if (const SolvedFace* other = solvedFace(neighbour); other && !(skip && skip->count(neighbour))) {
         between[neighbour].first = other;
         between[neighbour].second.push_back(edge);
       }
-    return solveFace(mesh, face, solveLight, [&](int l, const Vec3& point) {
-      for (const auto& [neighbourId, neighbour] : between) {
-        const auto& [other, sharedEdges] = neighbour;
-        bool event = false;
-        for (const MeshEdge* edge : sharedEdges) event = event || hasEventOfLight(edge->sources, l);
-        if (event) continue;
-        if (std::optional<VisibleRegion> aspect = moveAspect(other->aspects[l], scene_.lights[l], point, normal)) {
-          ++counts.carried;
-          return std::move(*aspect);
-        }
+    return between;
+  };
+
+  // Light l's aspect at a face's point from a neighbour, carried or edited
+  // (nothing clipped); nothing if every neighbour refuses.
+  auto fromNeighbours = [&](const Between& between, int l, const Vec3& point) -> std::optional<VisibleRegion> {
+    for (const auto& [neighbourId, neighbour] : between) {
+      const auto& [other, sharedEdges] = neighbour;
+      bool event = false;
+      for (const MeshEdge* edge : sharedEdges) event = event || hasEventOfLight(edge->sources, l);
+      if (event) continue;
+      if (std::optional<VisibleRegion> aspect = moveAspect(other->aspects[l], scene_.lights[l], point, normal)) {
+        ++counts.carried;
+        return aspect;
       }
-      // Across one event of the light (or a strip): the neighbour's aspect edited by it.
-      for (const auto& [neighbourId, neighbour] : between) {
-        if (!editAcrossEvents_) break;
-        const std::optional<std::vector<int>> events = eventsOfLight(neighbour.second, l);
-        if (!events) {  // none (carrying failed), or a contact between them
-          bool any = false;
-          for (const MeshEdge* edge : neighbour.second) any = any || hasEventOfLight(edge->sources, l);
-          if (any) ++counts.editRefused[static_cast<std::size_t>(AspectEditRefusal::EventKind)];
-          continue;
-        }
+    }
+    // Across one event of the light (or a strip): the neighbour's aspect edited by it.
+    for (const auto& [neighbourId, neighbour] : between) {
+      if (!editAcrossEvents_) break;
+      const std::vector<std::vector<int>> eventSets = eventSetsOfLight(neighbour.second, l);
+      if (eventSets.empty()) {  // none (carrying failed), or contacts between them
+        bool any = false;
+        for (const MeshEdge* edge : neighbour.second) any = any || hasEventOfLight(edge->sources, l);
+        if (any) ++counts.editRefused[static_cast<std::size_t>(AspectEditRefusal::EventKind)];
+        continue;
+      }
+      for (const std::vector<int>& events : eventSets) {
         std::vector<const DiscontinuitySurface*> eventSurfaces;
-        for (int id : *events) eventSurfaces.push_back(&surfaces_.at(static_cast<std::size_t>(id)));
-        const AspectEditResult edit =
+        for (int id : events) eventSurfaces.push_back(&surfaces_.at(static_cast<std::size_t>(id)));
+        AspectEditResult edit =
             editAspectAcrossEvents(neighbour.first->aspects[l], mesh.solvePoint(*faceById.at(neighbourId)),
                                    eventSurfaces, scene_.lights[l], *editContext_, point, normal);
         if (edit.aspect) {
           ++counts.edited;
           if (edit.strip) ++counts.editedStrips;
-          return std::move(*edit.aspect);
+          return std::move(edit.aspect);
         }
         ++counts.editRefused[static_cast<std::size_t>(edit.refusal)];
       }
-      // Across an event: from the neighbour with the longest shared boundary
-      // among those the edges to which change the light locally, clipping S
-      // again. (Near a point where EEE curves cross, their polylines, chords
-      // within the tolerance, can leave a sliver of one curve between faces
-      // the other curve separates in exact terms: not a crossing to trust.)
-      const SolvedFace* other = nullptr;
-      const std::vector<const MeshEdge*>* sharedEdges = nullptr;
-      double longest = 0.0;
-      for (const auto& [neighbourId, neighbour] : between) {
-        if (!reclipAcrossEvents_) break;
-        bool local = true;
-        double length = 0.0;
-        for (const MeshEdge* edge : neighbour.second) {
-          local = local && changesLocally(edge->sources);
-          length += std::sqrt(CGAL::to_double(CGAL::squared_distance(edge->a, edge->b)));
-        }
-        if (local && length > longest) {
-          other = neighbour.first;
-          sharedEdges = &neighbour.second;
-          longest = length;
-        }
-      }
-      const std::optional<std::vector<int>> objects =
-          other ? objectsToReclip(other->aspects[l], *sharedEdges) : std::nullopt;
-      if (!objects) {
-        ++counts.clipped;
-        return reference_.visibleRegion(point, mesh.polygonId(), l);
-      }
-      const VisibleRegion& from = other->aspects[l];
-      std::set<std::string> knownLoops;
-      for (const RegionLoop& loop : from.loops) knownLoops.insert(loopKey(loop));
-      ++counts.reclipped;
-      return reference_.visibleRegionAmong(point, mesh.polygonId(), l, *objects,
-                                           [&](const std::string& key) { return knownLoops.count(key) > 0; },
-                                           counts.hiddenParts);
-    });
+    }
+    return std::nullopt;
   };
 
-  // Breadth first from the faces next to a solved one; a part with none is seeded.
+  // Light l's aspect where no neighbour gives it: the whole clipping, or
+  // with Reclip, from the neighbour with the longest shared boundary among
+  // those the edges to which change the light locally, clipping S again.
+  // (Near a point where EEE curves cross, their polylines, chords within
+  // the tolerance, can leave a sliver of one curve between faces the other
+  // curve separates in exact terms: not a crossing to trust.)
+  auto clipped = [&](const Between& between, int l, const Vec3& point) {
+    const SolvedFace* other = nullptr;
+    const std::vector<const MeshEdge*>* sharedEdges = nullptr;
+    double longest = 0.0;
+    for (const auto& [neighbourId, neighbour] : between) {
+      if (!reclipAcrossEvents_) break;
+      bool local = true;
+      double length = 0.0;
+      for (const MeshEdge* edge : neighbour.second) {
+        local = local && changesLocally(edge->sources);
+        length += std::sqrt(CGAL::to_double(CGAL::squared_distance(edge->a, edge->b)));
+      }
+      if (local && length > longest) {
+        other = neighbour.first;
+        sharedEdges = &neighbour.second;
+        longest = length;
+      }
+    }
+    const std::optional<std::vector<int>> objects =
+        other ? objectsToReclip(other->aspects[l], *sharedEdges) : std::nullopt;
+    if (!objects) {
+      ++counts.clipped;
+      return reference_.visibleRegion(point, mesh.polygonId(), l);
+    }
+    const VisibleRegion& from = other->aspects[l];
+    std::set<std::string> knownLoops;
+    for (const RegionLoop& loop : from.loops) knownLoops.insert(loopKey(loop));
+    ++counts.reclipped;
+    return reference_.visibleRegionAmong(point, mesh.polygonId(), l, *objects,
+                                         [&](const std::string& key) { return knownLoops.count(key) > 0; },
+                                         counts.hiddenParts);
+  };
+
+  // A face every solved neighbour of which refuses waits: a neighbour
+  // solved later may carry or edit its aspect. What it has so far is kept,
+  // per light, with the neighbours tried.
+  struct Waiting {
+    std::vector<std::optional<VisibleRegion>> aspects;
+    std::set<int> tried;
+  };
+  std::map<int, Waiting> waiting;
+  std::map<int, std::size_t> positionOf;  // in `wanted`
+  for (std::size_t i = 0; i < wanted.size(); ++i) positionOf.emplace(wanted[i], i);
+  std::set<std::size_t> waitingOrder;  // the waiting faces' positions
+  auto finish = [&](int faceId, Waiting& w) {
+    SolvedFace face;
+    face.polygonId = mesh.polygonId();
+    face.faceId = faceId;
+    for (std::size_t l = 0; l < lightCount; ++l) {
+      if (w.aspects[l]) {
+        face.aspects.push_back(std::move(*w.aspects[l]));
+      } else {
+        face.aspects.emplace_back().lightIndex = static_cast<int>(l);
+      }
+    }
+    solved.emplace(faceId, std::move(face));
+    waiting.erase(faceId);
+    waitingOrder.erase(positionOf.at(faceId));
+  };
+  // Tries the neighbours not tried yet; true when the face is solved.
+  auto attempt = [&](int faceId) {
+    Waiting& w = waiting[faceId];
+    if (w.aspects.empty()) {
+      w.aspects.resize(lightCount);
+      waitingOrder.insert(positionOf.at(faceId));
+    }
+    const Between between = solvedNeighbours(faceId, &w.tried);
+    const Vec3 point = mesh.solvePoint(*faceById.at(faceId));
+    bool complete = true;
+    for (std::size_t l = 0; l < lightCount; ++l) {
+      if (!solveLight[l] || w.aspects[l]) continue;
+      w.aspects[l] = fromNeighbours(between, static_cast<int>(l), point);
+      complete = complete && w.aspects[l].has_value();
+    }
+    for (const auto& entry : between) w.tried.insert(entry.first);
+    if (complete) finish(faceId, w);
+    return complete;
+  };
+  // Clips what a waiting face still lacks.
+  auto force = [&](int faceId) {
+    Waiting& w = waiting.at(faceId);
+    const Between between = solvedNeighbours(faceId, nullptr);
+    const Vec3 point = mesh.solvePoint(*faceById.at(faceId));
+    for (std::size_t l = 0; l < lightCount; ++l)
+      if (solveLight[l] && !w.aspects[l]) w.aspects[l] = clipped(between, static_cast<int>(l), point);
+    finish(faceId, w);
+  };
+
+  // Breadth first from the faces next to a solved one. When every face
+  // left waits (or none is next to a solved one), the first waiting face in
+  // `wanted` order is clipped, or else the first unsolved one is seeded.
   std::deque<int> queue;
+  auto enqueueNeighbours = [&](int faceId) {
+    for (const auto& [neighbour, edge] : adjacent[faceId])
+      if (wantedSet.count(neighbour) && !solved.count(neighbour)) queue.push_back(neighbour);
+  };
   for (int faceId : wanted)
     for (const auto& [neighbour, edge] : adjacent[faceId])
       if (solvedFace(neighbour)) {
@@ -250,19 +342,28 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
       }
   std::size_t nextSeed = 0;
   while (solved.size() < wantedSet.size()) {
-    int faceId;
     if (!queue.empty()) {
-      faceId = queue.front();
+      const int faceId = queue.front();
       queue.pop_front();
       if (solved.count(faceId)) continue;
-      solved.emplace(faceId, solveFromNeighbours(*faceById.at(faceId)));
+      // Reclipping does not wait (see the header).
+      if (!attempt(faceId)) {
+        if (!reclipAcrossEvents_) continue;
+        force(faceId);
+      }
+      enqueueNeighbours(faceId);
+      continue;
+    }
+    int faceId;
+    if (!waitingOrder.empty()) {
+      faceId = wanted[*waitingOrder.begin()];
+      force(faceId);
     } else {
       while (solved.count(wanted[nextSeed])) ++nextSeed;
       faceId = wanted[nextSeed];
       solved.emplace(faceId, seed(mesh, *faceById.at(faceId), solveLight, counts));
     }
-    for (const auto& [neighbour, edge] : adjacent[faceId])
-      if (wantedSet.count(neighbour) && !solved.count(neighbour)) queue.push_back(neighbour);
+    enqueueNeighbours(faceId);
   }
 
   std::vector<SolvedFace> out;

@@ -10,7 +10,21 @@
 // other coincident events, degenerate pictures, something else in the
 // changed region) and with
 // MesherOptions::backprojection = Clip, the whole reference clipping at the
-// face's point.
+// face's point. A face all of whose solved neighbours refuse waits until
+// another neighbour is solved (it may carry or edit from that one); only
+// when every face left waits is one clipped (office-145: 727 -> 697 of 999
+// faces clipped, 145 of them seeds). Faces meeting along several edges
+// differ by what crossing any one of them changes: each edge's events are
+// tried alone, then all together.
+//
+// Reclipping does not wait: it is a check of the edges it crosses, and
+// waiting makes it cross others. There it finds two hard cases wrong
+// (session 15; the default propagation is right on both): in frame 1 of
+// coincident-boxes-nudged one floor face (0.0190 against 0.0294; not yet
+// explained: a reclipping assumption fails there), and in frame 1 of
+// turned-slab-over-leaning-quad four faces narrower than a double whose
+// interior point rounds across the quad's jump (the faces the reference
+// comparison of the hard cases leaves out).
 //
 // Reclipping (MesherOptions::backprojection = Reclip): across an event only
 // the objects that can change the region are clipped again, those whose

@@ -31,6 +31,7 @@ struct EditTally {
   std::map<AspectEditRefusal, int> reasons;
   int wrong = 0;
   int severalEdited = 0, severalRefused = 0;  ///< across edges holding several surfaces of the light
+  int stripsWithCrossings = 0;  ///< strip edits across EEE surfaces too (an outline crossing the strip)
   std::string examples;
 };
 
@@ -83,6 +84,10 @@ EditTally editEveryEventEdge(const Scene& scene, int k = 0) {
           }
           ++tally.edited[event.type];
           if (events.size() > 1) ++tally.severalEdited;
+          if (edit.strip && std::any_of(events.begin(), events.end(), [](const DiscontinuitySurface* s) {
+                return s->type == EventType::EeeLightEdge;
+              }))
+            ++tally.stripsWithCrossings;
           const bool sameKey = edit.aspect->aspectKey() == after.aspectKey();
           const bool sameValue = std::fabs(edit.aspect->irradiance - after.irradiance) <= 1e-9 * maximum;
           if (!sameKey || !sameValue) {
@@ -132,6 +137,26 @@ TEST(AspectEdit, EqualsTheClippingAcrossEveryEventOfTwoBoxesAndTwoLights) {
       << describe(tally);
   // The boxes' edges parallel to the lights' edges: strip events.
   EXPECT_GT(tally.severalEdited, 50) << describe(tally);
+}
+
+// A bar parallel to the light's edges, another turned above it: where the
+// upper bar's image crosses the lower bar's strip, the strip's plane holds
+// EEE surfaces of the light edge, the lower bar's edge and the upper bar's
+// edge; the stretch that changes ends at the crossing.
+TEST(AspectEdit, EqualsTheClippingAcrossStripsEndingAtAnotherOutline) {
+  SceneBuilder b;
+  b.light(test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 2.0, false), 100.0);
+  b.object({test::horizontalRect(-2, -2, 2, 2, 0.0, true)});
+  b.object(test::boxFaces({-1.0, -0.1, 0.5}, {1.0, 0.1, 0.6}));
+  b.object(test::boxFaces({-0.06, -1.0, 1.0}, {0.06, 1.0, 1.05}));
+  Scene scene = b.build();
+  RigidScaleTransform turned;
+  turned.rotationDegrees = 30;
+  scene.objects[2].transform = turned;
+  scene.size = scene.computeSize();
+  EditTally tally = editEveryEventEdge(scene);
+  EXPECT_EQ(tally.wrong, 0) << tally.examples;
+  EXPECT_GT(tally.stripsWithCrossings, 0) << describe(tally);
 }
 
 // Three bars crossing at three heights: EEE of three occluder edges and
