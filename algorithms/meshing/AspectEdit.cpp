@@ -11,6 +11,7 @@
 #include "geometry/Kernel.h"
 #include "geometry/PlaneChart.h"
 #include "irradiance/AspectEvaluation.h"
+#include "scene/HidingRule.h"
 #include "scene/PolygonPlane.h"
 
 namespace penumbra {
@@ -1036,8 +1037,8 @@ double signedArea(const std::vector<Vec3>& loop, const Chart& chart) {
 /// where other named objects bound it: those are not tested.)
 class ChangedRegion {
  public:
-  ChangedRegion(const AspectEditContext& context, const Chart& chart, const Vec3& x)
-      : context_(context), chart_(chart), x_(x) {}
+  ChangedRegion(const AspectEditContext& context, const Chart& chart, const Vec3& x, const ScenePolygon& receiver)
+      : context_(context), chart_(chart), x_(x), receiver_(receiver) {}
 
   void addGenerators(const SurfaceGenerators& g) {
     const SceneTopology& topology = context_.topology;
@@ -1108,13 +1109,39 @@ class ChangedRegion {
       // hides it either: exactly, in doubles.)
       auto lightSide = [&](const Vec3& q) { return dot(chart_.n, q - chart_.origin); };
       if (allBelow(lightSide, limit) || allAtMost(lightSide, 0.0)) return true;
-      return allBelow([&](const Vec3& q) { return -dot(chart_.n, q - x_); }, margin);
+      if (allBelow([&](const Vec3& q) { return -dot(chart_.n, q - x_); }, margin)) return true;
+      // A plane through x and an edge of the polygon (or the segment) with
+      // every vertex on one side and the region's corners beyond it on the
+      // other (the edge's image line separating them). A generator's may
+      // hold corners, to within rounding only: a corner nearer than the
+      // margin but not on it may be cut off by a sliver the edit would miss.
+      const double onPlane = 1e-4 * margin;
+      for (std::size_t k = 0; k < (count == 2 ? 1 : count); ++k) {
+        Vec3 edgeNormal = cross(points[k] - x_, points[(k + 1) % count] - x_);
+        const double size = norm(edgeNormal);
+        if (!(size > 0)) continue;
+        edgeNormal = edgeNormal / size;
+        for (const double sign : {1.0, -1.0}) {
+          auto value = [&](const Vec3& q) { return sign * dot(edgeNormal, q - x_); };
+          bool separated = true;
+          for (std::size_t i = 0; i < count && separated; ++i) separated = value(points[i]) > -0.5 * margin;
+          for (const Vec3& corner : t) {
+            const double v = value(corner);
+            separated = separated && (v < -margin || (touching && std::fabs(v) <= onPlane));
+          }
+          if (separated) return true;
+        }
+      }
+      return false;
     };
     const SceneTopology& topology = context_.topology;
     if (visibleAfter) {
       // Nothing the neighbour's labels do not name may hide any of it.
+      // (Nor can what lies on or behind the receiver's plane: the reference's rule.)
       for (const ScenePolygon& polygon : context_.frame.polygons) {
-        if (namedObjects_.count(polygon.objectIndex) || !polygon.bounds.overlaps(box)) continue;
+        if (namedObjects_.count(polygon.objectIndex) || !polygon.bounds.overlaps(box) ||
+            hidesNothingOf(polygon, receiver_, context_.sceneSize))
+          continue;
         const bool generator = generatorObjects_.count(polygon.objectIndex) > 0;
         if (!outside(polygon.vertices.data(), polygon.vertices.size(), generator)) return false;
       }
@@ -1140,6 +1167,7 @@ class ChangedRegion {
   const AspectEditContext& context_;
   const Chart& chart_;
   Vec3 x_;
+  const ScenePolygon& receiver_;
   std::set<int> generatorObjects_, generatorEdges_, namedObjects_;
 };
 
@@ -1450,7 +1478,8 @@ std::optional<StripEvent> stripEventOf(const std::vector<const DiscontinuitySurf
 /// The edit across a strip event: e's image moved across E's line.
 AspectEditResult editAcrossStrip(const VisibleRegion& from, const Vec3& fromPoint,
                                  const std::vector<const DiscontinuitySurface*>& events, const Light& light,
-                                 const AspectEditContext& context, const Vec3& x, const Vec3& normal) {
+                                 const AspectEditContext& context, const Vec3& x, const ScenePolygon& receiver) {
+  const Vec3& normal = receiver.normal;
   auto refuse = [](Refusal r) { return AspectEditResult{std::nullopt, r}; };
   const std::optional<StripEvent> event = stripEventOf(events, light, context.topology);
   if (!event) return refuse(Refusal::EventKind);
@@ -1478,7 +1507,7 @@ AspectEditResult editAcrossStrip(const VisibleRegion& from, const Vec3& fromPoin
     const SidedLine& lLine = after->lines[0];
     const bool lit = (dot2(lLine.g, middle) + lLine.h) * lLine.bad < 0;
     const bool occluded = (dot2(eLine.g, middle) + eLine.h) * eLine.bad > 0;
-    ChangedRegion changed(context, builder.chart(), x);
+    ChangedRegion changed(context, builder.chart(), x, receiver);
     for (const DiscontinuitySurface* surface : events) changed.addGenerators(surface->generators);
     changed.addNamedObjects(from);
     if (!changed.holds(corners, lit && !occluded, true)) return refuse(Refusal::Occupied);
@@ -1494,8 +1523,8 @@ AspectEditResult editAcrossStrip(const VisibleRegion& from, const Vec3& fromPoin
 
 }  // namespace
 
-AspectEditContext::AspectEditContext(const FrameGeometry& frame, const SceneTopology& topology, double margin)
-    : frame(frame), topology(topology), margin(margin) {
+AspectEditContext::AspectEditContext(const FrameGeometry& frame, const SceneTopology& topology, double sceneSize)
+    : frame(frame), topology(topology), sceneSize(sceneSize), margin(1e-9 * sceneSize) {
   for (const TopologyVertex& v : topology.vertices()) {
     std::vector<int>& objects = objectsAt[v.position];
     if (std::find(objects.begin(), objects.end(), v.object) == objects.end()) objects.push_back(v.object);
@@ -1504,7 +1533,8 @@ AspectEditContext::AspectEditContext(const FrameGeometry& frame, const SceneTopo
 
 AspectEditResult editAspectAcrossEvent(const VisibleRegion& from, const Vec3& fromPoint,
                                        const DiscontinuitySurface& event, const Light& light,
-                                       const AspectEditContext& context, const Vec3& x, const Vec3& normal) {
+                                       const AspectEditContext& context, const Vec3& x, const ScenePolygon& receiver) {
+  const Vec3& normal = receiver.normal;
   auto refuse = [](Refusal r) { return AspectEditResult{std::nullopt, r}; };
   const PictureBuilder builder(light, context.frame, context.topology, mirroredLoops(from, light));
   // Faces narrower than this (slivers at a contact's end) meet events the
@@ -1533,7 +1563,7 @@ AspectEditResult editAspectAcrossEvent(const VisibleRegion& from, const Vec3& fr
     std::array<P2, 2> canonical;
     for (int i = 0; i < 2; ++i) canonical[i] = pic.rays[i] * (-seen->offset() / dot2(pic.lines[2].g, pic.rays[i]));
     const bool visibleAfter = seen->visible((canonical[0] + canonical[1]) * (1.0 / 3));
-    ChangedRegion changed(context, chart, x);
+    ChangedRegion changed(context, chart, x, receiver);
     changed.addGenerators(event.generators);
     changed.addNamedObjects(from);
     if (!changed.holds({pic.p, *q1, *q2}, visibleAfter)) return refuse(Refusal::Occupied);
@@ -1551,14 +1581,14 @@ namespace penumbra {
 
 AspectEditResult editAspectAcrossEvents(const VisibleRegion& from, const Vec3& fromPoint,
                                         const std::vector<const DiscontinuitySurface*>& events, const Light& light,
-                                        const AspectEditContext& context, const Vec3& x, const Vec3& normal) {
+                                        const AspectEditContext& context, const Vec3& x, const ScenePolygon& receiver) {
   if (events.size() == 1) {
-    AspectEditResult edit = editAspectAcrossEvent(from, fromPoint, *events.front(), light, context, x, normal);
+    AspectEditResult edit = editAspectAcrossEvent(from, fromPoint, *events.front(), light, context, x, receiver);
     if (edit.aspect || edit.refusal != Refusal::Degenerate) return edit;
-    AspectEditResult strip = editAcrossStrip(from, fromPoint, events, light, context, x, normal);
+    AspectEditResult strip = editAcrossStrip(from, fromPoint, events, light, context, x, receiver);
     return strip.refusal == Refusal::EventKind ? edit : strip;
   }
-  return editAcrossStrip(from, fromPoint, events, light, context, x, normal);
+  return editAcrossStrip(from, fromPoint, events, light, context, x, receiver);
 }
 
 }  // namespace penumbra

@@ -57,23 +57,24 @@ struct AspectEditResult {
 };
 
 /// What the edits of one frame share: the frame, its topology, which objects
-/// have a vertex at each position (labels name features by position), and
-/// the margin the doubles of the checks against the scene are allowed
-/// (about 1e-9 of the scene's size).
+/// have a vertex at each position (labels name features by position), the
+/// scene's size, and the margin the doubles of the checks against the scene
+/// are allowed (1e-9 of that size).
 struct AspectEditContext {
-  AspectEditContext(const FrameGeometry& frame, const SceneTopology& topology, double margin);
+  AspectEditContext(const FrameGeometry& frame, const SceneTopology& topology, double sceneSize);
   const FrameGeometry& frame;
   const SceneTopology& topology;
+  double sceneSize;
   double margin;
   std::map<Vec3, std::vector<int>> objectsAt;
 };
 
-/// The aspect of a face at its point `x` (receiver unit normal `normal`) from
+/// The aspect of a face at its point `x` (on polygon `receiver`) from
 /// the neighbour's `from` (vertices as seen from `fromPoint`), across `event`,
 /// a surface of light `light`.
 AspectEditResult editAspectAcrossEvent(const VisibleRegion& from, const Vec3& fromPoint,
                                        const DiscontinuitySurface& event, const Light& light,
-                                       const AspectEditContext& context, const Vec3& x, const Vec3& normal);
+                                       const AspectEditContext& context, const Vec3& x, const ScenePolygon& receiver);
 
 /// The same across every surface of light `light` the edge between the
 /// faces holds. One surface: the edit above. Several (or one whose point
@@ -85,6 +86,6 @@ AspectEditResult editAspectAcrossEvent(const VisibleRegion& from, const Vec3& fr
 /// the stretch's end features). Anything else is refused (EventKind).
 AspectEditResult editAspectAcrossEvents(const VisibleRegion& from, const Vec3& fromPoint,
                                         const std::vector<const DiscontinuitySurface*>& events, const Light& light,
-                                        const AspectEditContext& context, const Vec3& x, const Vec3& normal);
+                                        const AspectEditContext& context, const Vec3& x, const ScenePolygon& receiver);
 
 }  // namespace penumbra

@@ -35,7 +35,7 @@ BackprojectionPropagation::BackprojectionPropagation(const Scene& scene, const F
       surfaces_(surfaces),
       editAcrossEvents_(editAcrossEvents),
       reclipAcrossEvents_(reclipAcrossEvents) {
-  if (editAcrossEvents_) editContext_ = std::make_unique<AspectEditContext>(frame, topology, 1e-9 * scene.size);
+  if (editAcrossEvents_) editContext_ = std::make_unique<AspectEditContext>(frame, topology, scene.size);
   if (!reclipAcrossEvents_) return;  // only reclipping looks objects up by their vertices
   for (const ScenePolygon& polygon : frame.polygons)
     for (const Vec3& v : polygon.vertices) {
@@ -220,7 +220,8 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
         for (int id : events) eventSurfaces.push_back(&surfaces_.at(static_cast<std::size_t>(id)));
         AspectEditResult edit =
             editAspectAcrossEvents(neighbour.first->aspects[l], mesh.solvePoint(*faceById.at(neighbourId)),
-                                   eventSurfaces, scene_.lights[l], *editContext_, point, normal);
+                                   eventSurfaces, scene_.lights[l], *editContext_, point,
+                                   frame_.polygons.at(static_cast<std::size_t>(mesh.polygonId())));
         if (edit.aspect) {
           ++counts.edited;
           if (edit.strip) ++counts.editedStrips;

@@ -50,7 +50,8 @@ inline Comparison compareWithWholeClipping(const Scene& scene, const ShadowSolut
       if ((!sameKey || !sameValue) && c.examples.size() < 2000)
         c.examples += "polygon " + std::to_string(face.polygonId) + " face " + std::to_string(face.faceId) +
                       " light " + std::to_string(aspect.lightIndex) + ": propagated " +
-                      std::to_string(aspect.irradiance) + ", whole clipping " + std::to_string(whole.irradiance) + "\n";
+                      std::to_string(aspect.irradiance) + ", whole clipping " + std::to_string(whole.irradiance) + "\n" +
+                      (sameKey ? std::string() : "propagated\n" + aspect.aspectKey() + "whole clipping\n" + whole.aspectKey());
     }
   }
   return c;

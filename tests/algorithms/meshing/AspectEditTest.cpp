@@ -45,10 +45,9 @@ EditTally editEveryEventEdge(const Scene& scene, int k = 0) {
   double maximum = 0;
   for (const SolvedFace& face : solution.faces())
     for (const VisibleRegion& aspect : face.aspects) maximum = std::max(maximum, aspect.irradiance);
-  const AspectEditContext context(solution.frame(), solution.mesher().topology(), 1e-9 * scene.size);
+  const AspectEditContext context(solution.frame(), solution.mesher().topology(), scene.size);
   EditTally tally;
   for (const ReceiverMesh& mesh : solution.mesher().meshes()) {
-    const Vec3& normal = solution.frame().polygons[static_cast<std::size_t>(mesh.polygonId())].normal;
     std::map<int, Vec3> points;
     for (const MeshFace& face : mesh.faces()) points[face.faceId] = mesh.solvePoint(face);
     for (const MeshEdge& edge : mesh.edges()) {
@@ -74,7 +73,8 @@ EditTally editEveryEventEdge(const Scene& scene, int k = 0) {
           const VisibleRegion before = reference.visibleRegion(from, mesh.polygonId(), l);
           const VisibleRegion after = reference.visibleRegion(to, mesh.polygonId(), l);
           const AspectEditResult edit =
-              editAspectAcrossEvents(before, from, events, scene.lights[l], context, to, normal);
+              editAspectAcrossEvents(before, from, events, scene.lights[l], context, to,
+                                 solution.frame().polygons[static_cast<std::size_t>(mesh.polygonId())]);
           if (!edit.aspect) {
             EXPECT_NE(edit.refusal, AspectEditRefusal::None);
             ++tally.refused[event.type];
