@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "events/LineBlockerIndex.h"
 #include "events/LineReceivers.h"
 
 namespace penumbra {
@@ -64,7 +65,8 @@ class EeeSampler {
  public:
   EeeSampler(const EeeFamily& family, const ExactAffine& lightPlane, const std::vector<const ExactTriangle*>& blockers,
              const EeeLineFilter& isEvent, const HidingExemption& exempt)
-      : family_(family), lightPlane_(lightPlane), blockers_(blockers), isEvent_(isEvent), exempt_(exempt) {
+      : family_(family), lightPlane_(lightPlane), blockers_(blockers), index_(blockers), isEvent_(isEvent),
+        exempt_(exempt) {
     // A line through a generator edge meets a plane holding that edge only on
     // the edge (or runs in it): such a triangle's hit is always the
     // generator's own touch, known once here instead of by comparing each
@@ -120,11 +122,13 @@ class EeeSampler {
       ExactPoint3 point;
     };
     std::vector<Hit> hits;
-    const Vec3 origin = toVec3(line->origin);
-    const Vec3 direction{CGAL::to_double(line->direction.x()), CGAL::to_double(line->direction.y()),
-                         CGAL::to_double(line->direction.z())};
-    for (std::size_t b = 0; b < blockers_.size(); ++b) {
-      const ExactTriangle* triangle = blockers_[b];
+    // Doubles for the index and the Möller–Trumbore filter: from the
+    // intervals, without the exact evaluation to_double would ask for.
+    const Vec3 origin = nearDoubles(line->origin);
+    const Vec3 direction = nearDoubles(line->direction);
+    index_.candidates(origin, direction, candidates_);
+    for (const int b : candidates_) {
+      const ExactTriangle* triangle = blockers_[static_cast<std::size_t>(b)];
       if ((generatorPlanes_[b] & kHoldsE12) || ((generatorPlanes_[b] & kHoldsE0) && line->throughE0)) continue;
       if (!mayHit(origin, direction, *triangle)) continue;
       const Triangle3 tri(triangle->a, triangle->b, triangle->c);
@@ -168,7 +172,7 @@ class EeeSampler {
     sample.polygonId = hit.triangle->polygonId;
     sample.triangle = hit.triangle->index;
     sample.hit = hit.point;
-    sample.hitApprox = toVec3(sample.hit);
+    sample.hitApprox = nearDoubles(sample.hit);
     sample.receiver = hit.triangle;
     return sample;
   }
@@ -191,6 +195,8 @@ class EeeSampler {
   const EeeFamily& family_;
   const ExactAffine& lightPlane_;
   const std::vector<const ExactTriangle*>& blockers_;
+  LineBlockerIndex index_;
+  mutable std::vector<int> candidates_;  ///< scratch: the blockers near the line being sampled
   static constexpr unsigned char kHoldsE12 = 1, kHoldsE0 = 2;
   std::vector<unsigned char> generatorPlanes_;  ///< per blocker: its plane holds E1 or E2, E0
   const EeeLineFilter& isEvent_;
@@ -258,13 +264,13 @@ class EeeRefiner {
  private:
   bool closeOnPlane(const Sample& visible, const Sample& other) const {
     const auto p = sampler_.planeHit(other.t, *visible.receiver);
-    return p && norm(toVec3(*p) - visible.hitApprox) <= options_.chordTolerance;
+    return p && norm(nearDoubles(*p) - visible.hitApprox) <= options_.chordTolerance;
   }
 
   void overshoot(const Sample& visible, const Sample& other) {
     if (!visible.visible || sameReceiver(visible, other)) return;
     const auto p = sampler_.planeHit(other.t, *visible.receiver);
-    if (p && *p != visible.hit && norm(toVec3(*p) - visible.hitApprox) <= 2 * options_.chordTolerance)
+    if (p && *p != visible.hit && norm(nearDoubles(*p) - visible.hitApprox) <= 2 * options_.chordTolerance)
       out_.push_back({visible.polygonId, visible.hit, *p});
   }
 

@@ -312,7 +312,25 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
   // line reaches beyond the generators (reachedHits: the first hit, others
   // at the very same point, and copies of them a rounding error behind).
   std::vector<std::vector<int>> receiving(ts.empty() ? 0 : ts.size() - 1);
+  // The pieces spanning each interval, kept as the sweep goes (a piece
+  // joins at its t0 and leaves after its t1) instead of testing every piece
+  // on every interval: quadratic in a fan that meets hundreds of polygons.
+  std::vector<std::size_t> byStart(pieces.size());
+  for (std::size_t i = 0; i < pieces.size(); ++i) byStart[i] = i;
+  std::sort(byStart.begin(), byStart.end(), [&](std::size_t a, std::size_t b) {
+    if (pieces[a].t0 != pieces[b].t0) return pieces[a].t0 < pieces[b].t0;
+    return a < b;
+  });
+  std::size_t nextToStart = 0;
+  std::vector<std::size_t> spanning, current;
   for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
+    while (nextToStart < byStart.size() && !(pieces[byStart[nextToStart]].t0 > ts[k]))
+      spanning.push_back(byStart[nextToStart++]);
+    spanning.erase(std::remove_if(spanning.begin(), spanning.end(),
+                                  [&](std::size_t i) { return pieces[i].t1 < ts[k + 1]; }),
+                   spanning.end());
+    current = spanning;
+    std::sort(current.begin(), current.end());  // the pieces' own order, as before
     const ExactFT mid = (ts[k] + ts[k + 1]) / 2;
     const Point2 x = plane.parameterPoint(mid);
     struct Hit {
@@ -321,8 +339,7 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
     };
     std::vector<Hit> hits;
     std::optional<ExactFT> lightPosition;
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
-      if (pieces[i].t0 > ts[k] || pieces[i].t1 < ts[k + 1]) continue;
+    for (const std::size_t i : current) {
       const ExactFT s = plane.positionOnLine(x, pieces[i]);
       if (pieces[i].source < 0) lightPosition = s;
       else hits.push_back({i, s});

@@ -6,6 +6,10 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <cmath>
+#include <limits>
+#include <optional>
+
 #include "geometry/Vec3.h"
 
 namespace penumbra {
@@ -35,6 +39,23 @@ inline Vec3 toVec3(const ExactPoint3& p) {
 inline Vec3 roundedExactly(const ExactPoint3& p) {
   return {CGAL::to_double(CGAL::exact(p.x())), CGAL::to_double(CGAL::exact(p.y())), CGAL::to_double(CGAL::exact(p.z()))};
 }
+/// Doubles within 1e-12 of the largest coordinate of the exact value, from
+/// the lazy intervals alone where they are that tight; toVec3 (which asks
+/// for the exact value where they are not, a costly evaluation) otherwise.
+/// For conservative double filters with margins far above that.
+template <class Lazy>
+Vec3 nearDoubles(const Lazy& p) {
+  const auto& approx = p.approx();
+  double mid[3], width = 0.0, largest = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const auto& c = approx[i];
+    mid[i] = 0.5 * c.inf() + 0.5 * c.sup();
+    width = std::fmax(width, c.sup() - c.inf());
+    largest = std::fmax(largest, std::fabs(mid[i]));
+  }
+  if (width <= 1e-12 * largest && std::isfinite(largest)) return {mid[0], mid[1], mid[2]};
+  return {CGAL::to_double(p[0]), CGAL::to_double(p[1]), CGAL::to_double(p[2])};
+}
 inline FilteredKernel::Point_3 toFiltered(const Vec3& v) { return {v.x, v.y, v.z}; }
 
 /// a == b, with exact values asked for only where the intervals cannot
@@ -47,5 +68,41 @@ inline bool samePoint(const ExactPoint2& a, const ExactPoint2& b) {
   if (CGAL::certainly(p.x() != q.x()) || CGAL::certainly(p.y() != q.y())) return false;
   return a == b;
 }
+
+/// A plane's sign at double points where doubles decide it, else nothing:
+/// a cheap first look before an exact evaluation that would build a lazy
+/// DAG. The coefficients are the midpoints of the plane's intervals; the
+/// bound adds their radii and the rounding of the four-term sum (at most
+/// 4.5e-16 of its terms' magnitudes; twice that is used).
+class PlaneSignFilter {
+ public:
+  explicit PlaneSignFilter(const ExactPlane3& plane) {
+    set(0, plane.a());
+    set(1, plane.b());
+    set(2, plane.c());
+    set(3, plane.d());
+  }
+  std::optional<CGAL::Sign> at(const Vec3& p) const {
+    const double terms[4] = {mid_[0] * p.x, mid_[1] * p.y, mid_[2] * p.z, mid_[3]};
+    const double value = terms[0] + terms[1] + terms[2] + terms[3];
+    const double bound = (radius_[0] * std::fabs(p.x) + radius_[1] * std::fabs(p.y) + radius_[2] * std::fabs(p.z) +
+                          radius_[3]) * (1 + 1e-15) +
+                         1e-15 * (std::fabs(terms[0]) + std::fabs(terms[1]) + std::fabs(terms[2]) + std::fabs(terms[3]));
+    if (value > bound) return CGAL::POSITIVE;
+    if (value < -bound) return CGAL::NEGATIVE;
+    return std::nullopt;
+  }
+
+ private:
+  void set(int i, const ExactFT& x) {
+    const std::pair<double, double> interval = CGAL::to_interval(x);
+    mid_[i] = 0.5 * interval.first + 0.5 * interval.second;
+    // The midpoint's distance to either end, rounded up.
+    radius_[i] = std::fmax(interval.second - mid_[i], mid_[i] - interval.first) * (1 + 1e-15) +
+                 std::numeric_limits<double>::denorm_min();
+    if (!std::isfinite(mid_[i]) || !std::isfinite(radius_[i])) radius_[i] = HUGE_VAL;
+  }
+  double mid_[4] = {0, 0, 0, 0}, radius_[4] = {0, 0, 0, 0};
+};
 
 }  // namespace penumbra

@@ -8,6 +8,7 @@
 
 #include "events/EeeCasting.h"
 #include "events/Tangency.h"
+#include "geometry/LightCone.h"
 #include "geometry/PolygonTriangulation.h"
 #include "mesh/SegmentClipping.h"
 #include "meshing/DiscontinuityMesherImpl.h"
@@ -511,6 +512,10 @@ void DiscontinuityMesher::Impl::castNonEmitterSurfaces(int lightId, std::set<Eee
   auto frustumBox = [&](std::vector<Vec3> points) {
     return linesBeyondBox(light.vertices, points, reach, !allInFront(lightId, points));
   };
+  if (scope.everything()) {
+    castAllNonEmitterPairs(lightId, eee);
+    return;
+  }
   std::set<std::pair<int, int>> pairs;
   for (int w = 0; w < topology.vertexCount(); ++w) {
     const TopologyVertex& vertex = topology.vertices()[w];
@@ -530,6 +535,60 @@ void DiscontinuityMesher::Impl::castNonEmitterSurfaces(int lightId, std::set<Eee
       for (int w : verticesNear(voxelsOfBox(frustumBox({a, b})))) pairs.insert({w, e});
   }
   for (const auto& [w, e] : pairs) castNonEmitter(lightId, w, e, eee);
+}
+
+// A full build streams its pairs instead of collecting them in a set: in a
+// cluttered scene the boxes hold millions of pairs (quadratic in the
+// polygons), of which a few thousand have a line. E must meet W's light
+// cone (LightCone): the pyramid between the light and W, found from W's
+// box, or the cone beyond W, found from E's box. A pair in both is cast
+// from W's side only, decided by the same double test.
+void DiscontinuityMesher::Impl::castAllNonEmitterPairs(int lightId, std::set<EeeKey>& eee) {
+  const LightFrame& light = lights[lightId];
+  Box3 lightBox;
+  for (const Vec3& v : light.vertices) lightBox.add(v);
+  const double margin = 1e-9 * scene.size;
+  std::vector<std::optional<LightCone>> cones(topology.vertexCount());
+  for (int w = 0; w < topology.vertexCount(); ++w) {
+    const TopologyVertex& vertex = topology.vertices()[w];
+    if (vertex.polygons.empty()) continue;
+    if (CGAL::sign(light.chart.plane()(toExact(vertex.position))) != CGAL::POSITIVE) continue;
+    cones[w].emplace(light.vertices, vertex.position, margin);
+  }
+  auto ends = [&](int e) {
+    const TopologyEdge& edge = topology.edges()[e];
+    return std::make_pair(topology.vertices()[edge.v0].position, topology.vertices()[edge.v1].position);
+  };
+  // A degenerate cone (W a hair in front of the light's plane) meets every
+  // segment: its pairs from W's box are remembered so E's side skips them.
+  std::vector<std::vector<int>> fromDegenerate(topology.vertexCount());
+  const double vertices = std::max(1, topology.vertexCount()), edges = std::max(1, topology.edgeCount());
+  for (int w = 0; w < topology.vertexCount(); ++w) {
+    if (w % 256 == 0) castingProgress(lightId, 2 + 0.4 * w / vertices);
+    if (!cones[w]) continue;
+    Box3 box = lightBox;
+    box.add(topology.vertices()[w].position);
+    for (int e : edgesNear(voxelsOfBox(box))) {
+      const auto [a, b] = ends(e);
+      if (!cones[w]->mayMeetPyramid(a, b)) continue;
+      if (cones[w]->degenerate()) fromDegenerate[w].push_back(e);  // edgesNear is sorted
+      castNonEmitter(lightId, w, e, eee);
+    }
+  }
+  for (int e = 0; e < topology.edgeCount(); ++e) {
+    if (e % 256 == 0) castingProgress(lightId, 2.4 + 0.4 * e / edges);
+    const auto [a, b] = ends(e);
+    Box3 box = lightBox;
+    box.add(a);
+    box.add(b);
+    for (int w : verticesNear(voxelsOfBox(box))) {
+      if (!cones[w] || !cones[w]->mayMeetBeyond(a, b)) continue;
+      if (cones[w]->degenerate() ? std::binary_search(fromDegenerate[w].begin(), fromDegenerate[w].end(), e)
+                                 : cones[w]->mayMeetPyramid(a, b))
+        continue;  // cast from W's box
+      castNonEmitter(lightId, w, e, eee);
+    }
+  }
 }
 
 void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::set<EeeKey>& eee) {
@@ -1023,7 +1082,9 @@ bool DiscontinuityMesher::Impl::castParallelEeeFamily(const EeeKey& key) {
 }
 
 void DiscontinuityMesher::Impl::castEeeSurfaces(int lightId, const std::set<EeeKey>& eee) {
+  std::size_t done = 0;
   for (const EeeKey& key : eee) {
+    if (++done % 64 == 0) castingProgress(lightId, 3 + 2.5 * static_cast<double>(done) / static_cast<double>(eee.size()));
     if (key[0] != lightId) continue;
     // Edges meeting where one of them ends (adjacent edges, or edges of
     // objects touching there): a line from the light segment meeting both
@@ -1708,12 +1769,17 @@ void DiscontinuityMesher::Impl::checkpoint(double fraction) const {
     throw OperationCancelled("discontinuity mesh: cancelled");
 }
 
+void DiscontinuityMesher::Impl::castingProgress(int lightId, double step) const {
+  // Progress of a full build: casting is about 80 % of it, insertion the
+  // rest; each light's casting in eight steps.
+  checkpoint(0.8 * (lightId + step / 8.0) / static_cast<double>(std::max<std::size_t>(1, lights.size())));
+}
+
 void DiscontinuityMesher::Impl::castAllFamilies() {
-  // Progress of a full build: casting is about 80 % of it, insertion the rest.
   const int count = static_cast<int>(lights.size());
   eevPairs.assign(lights.size(), {});
   for (int l = 0; l < count; ++l) {
-    auto at = [&](int step) { checkpoint(0.8 * (l + step / 8.0) / count); };
+    auto at = [&](int step) { castingProgress(l, step); };
     std::set<EeeKey> eee;
     at(0);
     castLightVertexSurfaces(l);

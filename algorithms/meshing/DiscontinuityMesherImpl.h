@@ -294,6 +294,9 @@ struct DiscontinuityMesher::Impl {
   /// (light, E, W or light, W, E). Candidates come from the grid. Records
   /// the EEE families its EEV lines bound in `eee`.
   void castNonEmitterSurfaces(int lightId, std::set<EeeKey>& eee);
+  void castAllNonEmitterPairs(int lightId, std::set<EeeKey>& eee);
+  /// checkpoint() at `step` (0 to 8) of light `lightId`'s casting.
+  void castingProgress(int lightId, double step) const;
   void castNonEmitter(int lightId, int w, int e, std::set<EeeKey>& eee);
 
   /// Where two occluder edges of different objects cross at a point Q (one

@@ -144,11 +144,16 @@ void DiscontinuityMesher::Impl::collectEevTriples(int lightId, int w, int e, con
   auto sideOf = [&](const ExactPoint3& through, const ExactPoint3& x) {
     return CGAL::sign(CGAL::cross_product(through - pw, x - pw) * normal);
   };
+  const PlaneSignFilter planeSign(plane);
   for (int f : edgesNear(voxelsOfBox(region))) {
     const TopologyEdge& third = topology.edges()[f];
     if (f == e || third.v0 == w || third.v1 == w || sharesVertex(f, e)) continue;
     if (movedOnly && !scope.wants(third.object)) continue;
     if (third.polygons.empty() || inLightPlane(lightId, third.polygons)) continue;
+    // Most edges lie on one side of the plane: intervals tell, no exact value needed.
+    const auto sp = planeSign.at(topology.vertices()[third.v0].position);
+    const auto sq = planeSign.at(topology.vertices()[third.v1].position);
+    if (sp && sq && *sp * *sq != CGAL::NEGATIVE) continue;
     const ExactPoint3 p = toExact(topology.vertices()[third.v0].position);
     const ExactPoint3 q = toExact(topology.vertices()[third.v1].position);
     const ExactFT vp = valueAt(plane, p), vq = valueAt(plane, q);
@@ -188,12 +193,48 @@ void DiscontinuityMesher::Impl::collectEeeeTriples(const EeeKey& key, const std:
     int edge;
     Vec3 q, g;
   };
+  // Every line of the family lies in a plane through E1's line and a point
+  // of the light segment: in the double wedge those planes sweep, where the
+  // planes through l0 and l1 (each signed positive at the other end) agree
+  // in sign; the same for E2. An edge outside either wedge (by more than a
+  // hair, lengthened by ten times meets' slack) crosses no line of it.
+  const double hair = 1e-9 * scene.size;
+  struct Wedge {
+    Vec3 at, n0, n1;
+    bool everywhere = false;
+  };
+  auto wedgeOf = [&](const Vec3& a, const Vec3& b) {
+    Wedge w{a, cross(b - a, l0 - a), cross(b - a, l1 - a)};
+    const double s0 = dot(w.n0, l1 - a), s1 = dot(w.n1, l0 - a);
+    const double l = norm(w.n0), m = norm(w.n1);
+    if (!(l > 0 && m > 0) || !(std::fabs(s0) > hair * l) || !(std::fabs(s1) > hair * m)) {
+      w.everywhere = true;  // the light segment nearly in a plane through the edge
+      return w;
+    }
+    w.n0 = w.n0 * ((s0 > 0 ? 1.0 : -1.0) / l);
+    w.n1 = w.n1 * ((s1 > 0 ? 1.0 : -1.0) / m);
+    return w;
+  };
+  auto mayMeetWedge = [&](const Wedge& w, const Vec3& p, const Vec3& q) {
+    if (w.everywhere) return true;
+    const double f0p = dot(w.n0, p - w.at), f0q = dot(w.n0, q - w.at);
+    const double f1p = dot(w.n1, p - w.at), f1q = dot(w.n1, q - w.at);
+    auto clear = [&](double x, double y) { return (x > hair && y > hair) || (x < -hair && y < -hair); };
+    // Outside only where f0 and f1 keep opposite signs all along.
+    return !(clear(f0p, f0q) && clear(f1p, f1q) && (f0p > 0) != (f1p > 0));
+  };
+  const Wedge wedge1 = wedgeOf(a1, b1), wedge2 = wedgeOf(a2, b2);
   std::vector<Third> thirds;
   for (int f : edgesNear(voxels)) {
     const TopologyEdge& third = topology.edges()[f];
     if (f == key[2] || f == key[3] || sharesVertex(f, key[2]) || sharesVertex(f, key[3])) continue;
     if (movedOnly && !scope.wants(third.object)) continue;
     if (third.polygons.empty() || inLightPlane(lightId, third.polygons)) continue;
+    {
+      const Vec3 p = position(third.v0), q = position(third.v1), g = q - p;
+      const Vec3 from = p - g * 1e-5, to = q + g * 1e-5;
+      if (!mayMeetWedge(wedge1, from, to) || !mayMeetWedge(wedge2, from, to)) continue;
+    }
     thirds.push_back({f, position(third.v0), position(third.v1) - position(third.v0)});
   }
   if (thirds.empty()) return;
@@ -345,7 +386,10 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
 }
 
 void DiscontinuityMesher::Impl::castEeeTripleSurfaces(int lightId) {
+  const double total = std::max<std::size_t>(1, eeeTriples.size());
+  std::size_t done = 0;
   for (auto it = eeeTriples.begin(); it != eeeTriples.end();) {
+    if (++done % 64 == 0) castingProgress(lightId, 5.5 + 0.5 * static_cast<double>(done) / total);
     const EeeTripleKey key = *it;
     if (key[0] != lightId) {
       ++it;

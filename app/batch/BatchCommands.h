@@ -29,6 +29,7 @@ struct RunOptions {
   bool boundariesOnly = false; ///< preview: maximal umbra/penumbra boundaries only
   bool seedBackprojections = false; ///< the whole reference clipping per face, no propagation
   bool noSceneAnalysis = false; ///< cast everything (same result, slower; for comparisons)
+  bool progress = false;        ///< progress lines on standard error (also whenever it is a terminal)
 };
 
 struct SensorGridOptions {

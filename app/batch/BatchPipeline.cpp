@@ -5,6 +5,8 @@
 #include "PenumbraVTKErrorCapture.h"
 #include "scene/SceneError.h"
 #include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkExecutive.h"
 #include "vtkNew.h"
 #include "vtkPenumbraBackprojectionIrradiance.h"
@@ -23,6 +25,8 @@ struct BatchPipeline::Impl {
   vtkNew<vtkPenumbraMeshUpdate> meshUpdate;
   vtkNew<vtkPenumbraBackprojectionIrradiance> irradiance;
   detail::VTKErrorCapture capture;
+  std::function<void(const std::string&, double)> report;
+  vtkNew<vtkCallbackCommand> progress;
 
   void check(int k) {
     if (capture.hasError()) throw InputError(capture.reason());
@@ -71,6 +75,22 @@ void BatchPipeline::light(int k, bool fromScratch) {
   if (fromScratch) impl_->index->GetShadowState()->Reset();
   impl_->irradiance->Update();
   impl_->check(k);
+}
+
+void BatchPipeline::reportProgress(std::function<void(const std::string& stage, double fraction)> report) {
+  Impl& p = *impl_;
+  p.report = std::move(report);
+  p.progress->SetClientData(&p);
+  p.progress->SetCallback([](vtkObject* caller, unsigned long, void* clientData, void* callData) {
+    const Impl& self = *static_cast<Impl*>(clientData);
+    if (!self.report || !callData) return;
+    const char* stage = caller == self.index.GetPointer()        ? "discontinuity mesh"
+                        : caller == self.meshUpdate.GetPointer() ? "mesh update"
+                                                                 : "backprojections and irradiance";
+    self.report(stage, *static_cast<double*>(callData));
+  });
+  for (vtkAlgorithm* filter : std::initializer_list<vtkAlgorithm*>{p.index, p.meshUpdate, p.irradiance})
+    filter->AddObserver(vtkCommand::ProgressEvent, p.progress);
 }
 
 vtkPenumbraShadowState* BatchPipeline::state() const { return impl_->index->GetShadowState(); }

@@ -4,6 +4,7 @@
 // the shadow state) → mesh update (incremental between frames) →
 // backprojection irradiance. VTK's errors become one-line InputErrors.
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -27,6 +28,10 @@ class BatchPipeline {
   void solve(int k, bool fromScratch);
   /// solve(), then the lit refined mesh of that frame.
   void light(int k, bool fromScratch);
+
+  /// Calls `report(stage, fraction)` on each filter's progress events (the
+  /// surface index's follow the mesher's casting and insertion).
+  void reportProgress(std::function<void(const std::string& stage, double fraction)> report);
 
   vtkPenumbraShadowState* state() const;
   /// After light(): the contract's frame_KKKK.vtp and frame_KKKK_edges.vtp contents.

@@ -10,6 +10,7 @@
 // reports per frame the update's steps, counts, motion volumes and memory.
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <charconv>
 #include <cmath>
@@ -201,7 +202,25 @@ int runRun(const RunOptions& options) {
                          joined(options.receivers), options.boundariesOnly, !options.noSceneAnalysis,
                          options.seedBackprojections);
   vtkPenumbraShadowState* state = pipeline.state();
+  int progressFrame = first;
+  if (options.progress || isatty(STDERR_FILENO)) {
+    // A line when the stage changes, then at most one every ten seconds.
+    auto lastLine = std::chrono::steady_clock::now();
+    std::string lastStage;
+    const auto runStart = lastLine;
+    pipeline.reportProgress([=, &progressFrame](const std::string& stage, double fraction) mutable {
+      const auto now = std::chrono::steady_clock::now();
+      if (stage == lastStage && now - lastLine < std::chrono::seconds(10)) return;
+      lastStage = stage;
+      lastLine = now;
+      char line[256];
+      std::snprintf(line, sizeof line, "run: frame %d: %s %3.0f %% (%.0f s)\n", progressFrame, stage.c_str(),
+                    100.0 * fraction, std::chrono::duration<double>(now - runStart).count());
+      std::cerr << line << std::flush;
+    });
+  }
   for (int k = first; k <= last; ++k) {
+    progressFrame = k;
     const auto start = std::chrono::steady_clock::now();
     pipeline.light(k, options.mode == "full");
     const double seconds = secondsSince(start);

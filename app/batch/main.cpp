@@ -85,6 +85,9 @@ int main(int argc, char** argv) {
   runCommand->add_flag("--no-scene-analysis", run.noSceneAnalysis,
                        "Cast everything, even what the scene analysis proves empty (same result, "
                        "slower; for comparisons)");
+  runCommand->add_flag("--progress", run.progress,
+                       "Progress lines on standard error while a frame is computed (on by default "
+                       "when standard error is a terminal)");
 
   SensorGridOptions grid;
   CLI::App* gridCommand = app.add_subcommand(
