@@ -1,6 +1,7 @@
 #include "events/LineBlockerIndex.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -30,23 +31,29 @@ LineBlockerIndex::LineBlockerIndex(const std::vector<const ExactTriangle*>& tria
     count_[axis] = std::clamp(static_cast<int>(extent / side), 1, 32);
     cell_[axis] = extent / count_[axis];
   }
-  cells_.resize(static_cast<std::size_t>(cellCount()));
+  // Two passes over the triangles' cell ranges: count, then place.
+  std::vector<std::array<int, 6>> ranges(triangles.size());
   for (std::size_t i = 0; i < triangles.size(); ++i) {
     const ExactTriangle& t = *triangles[i];
-    Box3 b;
-    b.add(t.da);
-    b.add(t.db);
-    b.add(t.dc);
-    int lo[3], hi[3];
     for (int axis = 0; axis < 3; ++axis) {
-      lo[axis] = cellOf(axis, b.lo[axis] - pad_);
-      hi[axis] = cellOf(axis, b.hi[axis] + pad_);
+      const double lo = std::fmin(t.da[axis], std::fmin(t.db[axis], t.dc[axis]));
+      const double hi = std::fmax(t.da[axis], std::fmax(t.db[axis], t.dc[axis]));
+      ranges[i][axis] = cellOf(axis, lo - pad_);
+      ranges[i][axis + 3] = cellOf(axis, hi + pad_);
     }
-    for (int k = lo[2]; k <= hi[2]; ++k)
-      for (int j = lo[1]; j <= hi[1]; ++j)
-        for (int m = lo[0]; m <= hi[0]; ++m)
-          cells_[static_cast<std::size_t>((k * count_[1] + j) * count_[0] + m)].push_back(static_cast<int>(i));
   }
+  cellStart_.assign(static_cast<std::size_t>(cellCount()) + 1, 0);
+  auto forEachCell = [&](const std::array<int, 6>& r, auto&& f) {
+    for (int k = r[2]; k <= r[5]; ++k)
+      for (int j = r[1]; j <= r[4]; ++j)
+        for (int m = r[0]; m <= r[3]; ++m) f(static_cast<std::size_t>((k * count_[1] + j) * count_[0] + m));
+  };
+  for (const auto& r : ranges) forEachCell(r, [&](std::size_t c) { ++cellStart_[c + 1]; });
+  for (std::size_t c = 1; c < cellStart_.size(); ++c) cellStart_[c] += cellStart_[c - 1];
+  cellTriangles_.resize(static_cast<std::size_t>(cellStart_.back()));
+  std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
+  for (std::size_t i = 0; i < ranges.size(); ++i)
+    forEachCell(ranges[i], [&](std::size_t c) { cellTriangles_[static_cast<std::size_t>(fill[c]++)] = static_cast<int>(i); });
 }
 
 int LineBlockerIndex::cellOf(int axis, double x) const {
@@ -57,14 +64,15 @@ int LineBlockerIndex::cellOf(int axis, double x) const {
 
 void LineBlockerIndex::candidates(const Vec3& origin, const Vec3& direction, std::vector<int>& out) const {
   out.clear();
-  if (cells_.empty()) return;
+  if (cellTriangles_.empty()) return;
   if (++query_ == 0) {  // wrapped: forget every mark
     std::fill(seen_.begin(), seen_.end(), 0u);
     query_ = 1;
   }
   auto take = [&](int m, int j, int k) {
-    for (int i : cells_[static_cast<std::size_t>((k * count_[1] + j) * count_[0] + m)])
-      if (seen_[static_cast<std::size_t>(i)] != query_) {
+    const std::size_t c = static_cast<std::size_t>((k * count_[1] + j) * count_[0] + m);
+    for (int n = cellStart_[c]; n < cellStart_[c + 1]; ++n)
+      if (const int i = cellTriangles_[static_cast<std::size_t>(n)]; seen_[static_cast<std::size_t>(i)] != query_) {
         seen_[static_cast<std::size_t>(i)] = query_;
         out.push_back(i);
       }

@@ -29,7 +29,9 @@ class LineBlockerIndex {
   double pad_ = 0.0;
   int count_[3] = {1, 1, 1};
   double cell_[3] = {1, 1, 1};
-  std::vector<std::vector<int>> cells_;
+  /// The cells' triangles, cell after cell (cell c: cellStart_[c] to
+  /// cellStart_[c + 1]): one array, no allocation per cell.
+  std::vector<int> cellStart_, cellTriangles_;
   mutable std::vector<unsigned> seen_;  ///< per triangle: the query that last named it
   mutable unsigned query_ = 0;
 };

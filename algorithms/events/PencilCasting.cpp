@@ -42,6 +42,9 @@ class PencilPlane {
 
   const PlaneChart& chart() const { return chart_; }
   const Point2& apex() const { return apex_; }
+  /// The parameter segment's ends, t = 0 and 1 (one number each: see clipHalfPlane).
+  const ExactFT& zero() const { return zero_; }
+  const ExactFT& one() const { return one_; }
   Point2 parameterPoint(const ExactFT& t) const { return lerp2(from_, to_, t); }
 
   /// The pencil parameter of the line through the apex and q.
@@ -58,9 +61,12 @@ class PencilPlane {
     if (CGAL::orientation(apex_, a, b) == CGAL::COLLINEAR) return;
     for (int nappe : {+1, -1}) {
       Point2 p = a, q = b;
-      if (!clipHalfPlane(from_, nappe, p, q) || !clipHalfPlane(to_, -nappe, p, q)) continue;
+      const ExactFT* tp = nullptr;  // an end cut onto a boundary line has its parameter known
+      const ExactFT* tq = nullptr;
+      if (!clipHalfPlane(from_, nappe, p, q, zero_, tp, tq) || !clipHalfPlane(to_, -nappe, p, q, one_, tp, tq))
+        continue;
       if (samePoint(p, q)) continue;
-      ConePiece piece{source, p, q, parameterOf(p), parameterOf(q)};
+      ConePiece piece{source, p, q, tp ? *tp : parameterOf(p), tq ? *tq : parameterOf(q)};
       if (piece.t0 == piece.t1) continue;
       if (piece.t1 < piece.t0) {
         std::swap(piece.t0, piece.t1);
@@ -90,19 +96,29 @@ class PencilPlane {
 
  private:
   /// Keeps the part of (p, q) where orientation(apex, through, ·) is `side`·turn or zero.
-  bool clipHalfPlane(const Point2& through, int side, Point2& p, Point2& q) const {
+  /// An end moved onto the line through the apex and `through` gets that
+  /// line's parameter, `t` (shared, so that sorting the parameters compares
+  /// the very same number instead of evaluating two equal ones exactly).
+  bool clipHalfPlane(const Point2& through, int side, Point2& p, Point2& q, const ExactFT& t, const ExactFT*& tp,
+                     const ExactFT*& tq) const {
     const ExactFT sign = side * (turn_ == CGAL::LEFT_TURN ? 1 : -1);
     const ExactFT fp = sign * cross2(apex_, through, p), fq = sign * cross2(apex_, through, q);
     const CGAL::Sign sp = CGAL::sign(fp), sq = CGAL::sign(fq);
     if (sp == CGAL::NEGATIVE && sq == CGAL::NEGATIVE) return false;
-    if (sp == CGAL::NEGATIVE) p = lerp2(p, q, fp / (fp - fq));
-    else if (sq == CGAL::NEGATIVE) q = lerp2(p, q, fp / (fp - fq));
+    if (sp == CGAL::NEGATIVE) {
+      p = lerp2(p, q, fp / (fp - fq));
+      tp = &t;
+    } else if (sq == CGAL::NEGATIVE) {
+      q = lerp2(p, q, fp / (fp - fq));
+      tq = &t;
+    }
     return true;
   }
 
   PlaneChart chart_;
   Point2 apex_, from_, to_;
   CGAL::Orientation turn_;
+  ExactFT zero_{0}, one_{1};
 };
 
 /// The segment in which the plane cuts a triangle (or a convex polygon), if
@@ -245,7 +261,7 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
   std::vector<Point2> face;
   for (const ExactPoint3& q : pencil.inPlaneFace) face.push_back(plane.chart().toChart(q));
 
-  std::vector<ExactFT> ts{ExactFT(0), ExactFT(1)};
+  std::vector<ExactFT> ts{plane.zero(), plane.one()};
   for (const ConePiece& piece : pieces) {
     ts.push_back(piece.t0);
     ts.push_back(piece.t1);
@@ -491,7 +507,13 @@ std::vector<SurfaceIntersection> intersectInChart(const PencilPlane& plane,
                                                   const std::vector<const ExactTriangle*>& triangles) {
   std::vector<SurfaceIntersection> intersections;
   const PlaneChart& chart = plane.chart();
+  const ExactAffine& affine = chart.plane();
+  const PlaneSignFilter side(affine.a, affine.b, affine.c, affine.d);
   for (const ExactTriangle* triangle : triangles) {
+    // Most triangles of the fan's voxels lie wholly on one side of its plane:
+    // the doubles (the triangle's own corners) tell, with no exact value.
+    const auto sa = side.at(triangle->da);
+    if (sa && *sa != CGAL::ZERO && side.at(triangle->db) == sa && side.at(triangle->dc) == sa) continue;
     const auto cut = cutTriangle(*triangle, chart.plane());
     if (!cut) continue;
     const ExactPoint2 a = chart.toChart(cut->first), b = chart.toChart(cut->second);

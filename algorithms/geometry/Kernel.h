@@ -76,11 +76,13 @@ inline bool samePoint(const ExactPoint2& a, const ExactPoint2& b) {
 /// 4.5e-16 of its terms' magnitudes; twice that is used).
 class PlaneSignFilter {
  public:
-  explicit PlaneSignFilter(const ExactPlane3& plane) {
-    set(0, plane.a());
-    set(1, plane.b());
-    set(2, plane.c());
-    set(3, plane.d());
+  explicit PlaneSignFilter(const ExactPlane3& plane) : PlaneSignFilter(plane.a(), plane.b(), plane.c(), plane.d()) {}
+  /// The plane a x + b y + c z + d = 0.
+  PlaneSignFilter(const ExactFT& a, const ExactFT& b, const ExactFT& c, const ExactFT& d) {
+    set(0, a);
+    set(1, b);
+    set(2, c);
+    set(3, d);
   }
   std::optional<CGAL::Sign> at(const Vec3& p) const {
     const double terms[4] = {mid_[0] * p.x, mid_[1] * p.y, mid_[2] * p.z, mid_[3]};

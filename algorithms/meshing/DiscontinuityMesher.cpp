@@ -653,7 +653,14 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
     const std::vector<Vec3> generators{vertex.position, toVec3(a), toVec3(b)};
     pair.region = linesBeyondBox(light.vertices, generators, reach, !allInFront(lightId, generators));
     for (const Vec3& v : light.vertices) pair.region.add(v);
-    collectEevTriples(lightId, w, e, a, b, plane, chord, pair.region, false);
+    // F's crossing lies on a line through W and a point of E: in the fan of
+    // those lines, both nappes (far fewer voxels than the box of the region).
+    const Vec3 pa = toVec3(a), pb = toVec3(b);
+    std::vector<std::vector<Vec3>> fan = fanRegion(vertex.position, pa, pb, reach, false);
+    for (auto& piece : fanRegion(vertex.position, pa, pb,
+                                 std::max(norm(pa - vertex.position), norm(pb - vertex.position)) + reach, true))
+      fan.push_back(std::move(piece));
+    collectEevTriples(lightId, w, e, a, b, plane, chord, voxelsOfRegion(fan), false);
     eevPairs[lightId].push_back(std::move(pair));
   }
   if (!planeTangentAtEdge(topology, frame, e, vertex.position)) return;
@@ -1014,6 +1021,7 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
   ++stats.surfacesCast;
   result.pieces = castEee(family, light.chart.plane(), intervals, blockers, eeeCastOptions(), &result.unreceivedLines,
                           {}, castRun, &result.pieceRuns, hidingExemption());
+  result.intervals = std::move(intervals);
   return result;
 }
 
@@ -1096,7 +1104,7 @@ void DiscontinuityMesher::Impl::castEeeSurfaces(int lightId, const std::set<EeeK
     if (castParallelEeeFamily(key)) continue;
     auto cast = castEeeFamily(key);
     if (!cast) continue;
-    collectEeeeTriples(key, cast->voxels, false);
+    collectEeeeTriples(key, *cast, false);
     DiscontinuitySurface surface;
     surface.type = EventType::EeeLightEdge;
     surface.lightId = lightId;

@@ -341,6 +341,7 @@ struct DiscontinuityMesher::Impl {
     std::vector<ReceiverPiece> pieces;
     std::vector<int> pieceRuns;  ///< see castEee
     std::vector<int> voxels;
+    std::vector<std::pair<ExactFT, ExactFT>> intervals;  ///< the family's t-intervals (eeeIntervals)
     bool unreceivedLines = false;  ///< see castEee
   };
   /// The runs to cast: all when empty (see castEee).
@@ -363,17 +364,20 @@ struct DiscontinuityMesher::Impl {
   /// of its parameter range, unless a light edge ends it, which is an EEEE
   /// line of a type 4 family (see collectTriplesFromEee). `plane` holds W
   /// and E, `chord` is the light's section by it, (a, b) is E's part in
-  /// front of the light. Only edges F of `scope` objects when `movedOnly`.
+  /// front of the light; F is looked for among the edges of `voxels` (which
+  /// must hold every point of the lines through W and E). Only edges F of
+  /// `scope` objects when `movedOnly`.
   void collectEevTriples(int lightId, int w, int e, const ExactPoint3& a, const ExactPoint3& b,
-                         const ExactPlane3& plane, const std::vector<ExactPoint3>& chord, const Box3& region,
-                         bool movedOnly);
+                         const ExactPlane3& plane, const std::vector<ExactPoint3>& chord,
+                         const std::vector<int>& voxels, bool movedOnly);
   /// The lines of a type 4 family (light edge, E1, E2) that also meet a
   /// third edge F (EEEE lines) end type 5 families (E1, E2, F) at the light's
   /// boundary. Found by sampling the family densely in doubles and looking
   /// for sign changes of the side of F: candidates only (two crossings
   /// within one step of 1/64 of a run can be missed), the cast decides
-  /// exactly. Only edges F of `scope` objects when `movedOnly`.
-  void collectEeeeTriples(const EeeKey& key, const std::vector<int>& voxels, bool movedOnly);
+  /// exactly. Only edges F of `scope` objects when `movedOnly`. `cast`: the
+  /// family's castEeeFamily result (its voxels and t-intervals).
+  void collectEeeeTriples(const EeeKey& key, const EeeCast& cast, bool movedOnly);
   /// An update: forgets the pairs of moved features (castNonEmitter finds
   /// them anew) and looks for a moved F among the static pairs whose region
   /// meets a moved box. Call before castNonEmitterSurfaces.

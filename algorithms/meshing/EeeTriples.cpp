@@ -135,7 +135,7 @@ EeeTripleKey DiscontinuityMesher::Impl::eeeTripleKey(int light, int e0, int e1, 
 
 void DiscontinuityMesher::Impl::collectEevTriples(int lightId, int w, int e, const ExactPoint3& a, const ExactPoint3& b,
                                                   const ExactPlane3& plane, const std::vector<ExactPoint3>& chord,
-                                                  const Box3& region, bool movedOnly) {
+                                                  const std::vector<int>& voxels, bool movedOnly) {
   const LightFrame& light = lights[lightId];
   const TopologyVertex& vertex = topology.vertices()[w];
   const ExactPoint3 pw = toExact(vertex.position);
@@ -145,7 +145,7 @@ void DiscontinuityMesher::Impl::collectEevTriples(int lightId, int w, int e, con
     return CGAL::sign(CGAL::cross_product(through - pw, x - pw) * normal);
   };
   const PlaneSignFilter planeSign(plane);
-  for (int f : edgesNear(voxelsOfBox(region))) {
+  for (int f : edgesNear(voxels)) {
     const TopologyEdge& third = topology.edges()[f];
     if (f == e || third.v0 == w || third.v1 == w || sharesVertex(f, e)) continue;
     if (movedOnly && !scope.wants(third.object)) continue;
@@ -179,7 +179,7 @@ void DiscontinuityMesher::Impl::collectEevTriples(int lightId, int w, int e, con
   }
 }
 
-void DiscontinuityMesher::Impl::collectEeeeTriples(const EeeKey& key, const std::vector<int>& voxels, bool movedOnly) {
+void DiscontinuityMesher::Impl::collectEeeeTriples(const EeeKey& key, const EeeCast& cast, bool movedOnly) {
   const int lightId = key[0];
   const LightFrame& light = lights[lightId];
   const TopologyEdge &edge1 = topology.edges()[key[2]], &edge2 = topology.edges()[key[3]];
@@ -225,7 +225,7 @@ void DiscontinuityMesher::Impl::collectEeeeTriples(const EeeKey& key, const std:
   };
   const Wedge wedge1 = wedgeOf(a1, b1), wedge2 = wedgeOf(a2, b2);
   std::vector<Third> thirds;
-  for (int f : edgesNear(voxels)) {
+  for (int f : edgesNear(cast.voxels)) {
     const TopologyEdge& third = topology.edges()[f];
     if (f == key[2] || f == key[3] || sharesVertex(f, key[2]) || sharesVertex(f, key[3])) continue;
     if (movedOnly && !scope.wants(third.object)) continue;
@@ -267,8 +267,7 @@ void DiscontinuityMesher::Impl::collectEeeeTriples(const EeeKey& key, const std:
   };
   constexpr int steps = 64;
   constexpr double margin = 1e-9;
-  const auto intervals = eeeIntervals(key).second;
-  for (const auto& [t0, t1] : intervals) {
+  for (const auto& [t0, t1] : cast.intervals) {
     const double d0 = CGAL::to_double(t0), d1 = CGAL::to_double(t1);
     LineAt previous = lineAt(d0);
     for (int i = 1; i <= steps; ++i) {
@@ -301,7 +300,7 @@ void DiscontinuityMesher::Impl::collectEevTriplesOfStaticPairs(int lightId, cons
     if (!near) continue;
     const ExactPoint3 pw = toExact(topology.vertices()[pair.vertex].position);
     collectEevTriples(lightId, pair.vertex, pair.edge, pair.a, pair.b, ExactPlane3(pw, pair.a, pair.b), pair.chord,
-                      pair.region, true);
+                      voxelsOfBox(pair.region), true);
   }
 }
 

@@ -342,7 +342,7 @@ class IncrementalUpdate {
         auto cast = m_.castEeeFamily(key, castRun);
         if (cast) {  // a moved third edge on its lines (the scope names the moved objects)
           m_.scope.moved = &moved_;
-          m_.collectEeeeTriples(key, cast->voxels, true);
+          m_.collectEeeeTriples(key, *cast, true);
           m_.scope = CastScope{};
         }
         report_.secondsStaticEee += secondsSince(eeeStart);

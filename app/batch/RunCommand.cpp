@@ -214,7 +214,7 @@ int runRun(const RunOptions& options) {
       lastStage = stage;
       lastLine = now;
       char line[256];
-      std::snprintf(line, sizeof line, "run: frame %d: %s %3.0f %% (%.0f s)\n", progressFrame, stage.c_str(),
+      std::snprintf(line, sizeof line, "run: frame %d: %s %5.1f %% (%.0f s)\n", progressFrame, stage.c_str(),
                     100.0 * fraction, std::chrono::duration<double>(now - runStart).count());
       std::cerr << line << std::flush;
     });
