@@ -218,6 +218,13 @@ std::vector<std::vector<Vec3>> fanRegion(const Vec3& apex, const Vec3& a, const 
   return region;
 }
 
+std::vector<std::vector<Vec3>> bothNappesRegion(const Vec3& apex, const Vec3& a, const Vec3& b, double reach) {
+  std::vector<std::vector<Vec3>> region = fanRegion(apex, a, b, reach, false);
+  for (auto& piece : fanRegion(apex, a, b, std::max(norm(a - apex), norm(b - apex)) + reach, true))
+    region.push_back(std::move(piece));
+  return region;
+}
+
 Box3 linesBeyondBox(const std::vector<Vec3>& origins, const std::vector<Vec3>& through, double reach, bool wide) {
   Box3 box;
   for (const Vec3& p : through) box.add(p);
@@ -655,12 +662,8 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
     for (const Vec3& v : light.vertices) pair.region.add(v);
     // F's crossing lies on a line through W and a point of E: in the fan of
     // those lines, both nappes (far fewer voxels than the box of the region).
-    const Vec3 pa = toVec3(a), pb = toVec3(b);
-    std::vector<std::vector<Vec3>> fan = fanRegion(vertex.position, pa, pb, reach, false);
-    for (auto& piece : fanRegion(vertex.position, pa, pb,
-                                 std::max(norm(pa - vertex.position), norm(pb - vertex.position)) + reach, true))
-      fan.push_back(std::move(piece));
-    collectEevTriples(lightId, w, e, a, b, plane, chord, voxelsOfRegion(fan), false);
+    collectEevTriples(lightId, w, e, a, b, plane, chord,
+                      voxelsOfRegion(bothNappesRegion(vertex.position, toVec3(a), toVec3(b), reach)), false);
     eevPairs[lightId].push_back(std::move(pair));
   }
   if (!planeTangentAtEdge(topology, frame, e, vertex.position)) return;
@@ -678,11 +681,7 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
     pencil.light = Pencil::Light::Crossing;
     pencil.lightPolygon = light.exactVertices;
     const Vec3 p = vertex.position, start = toVec3(pencil.from), end = toVec3(pencil.to);
-    // Both nappes: towards and away from E, to the scene's end.
-    std::vector<std::vector<Vec3>> region = fanRegion(p, start, end, reach, false);
-    for (auto& piece : fanRegion(p, start, end, std::max(norm(start - p), norm(end - p)) + reach, true))
-      region.push_back(std::move(piece));
-    cast(std::move(surface), pencil, region);
+    cast(std::move(surface), pencil, bothNappesRegion(p, start, end, reach));
   }
 }
 
@@ -762,10 +761,7 @@ void DiscontinuityMesher::Impl::castCrossingPointSurfaces(int lightId) {
           pencil.light = Pencil::Light::Crossing;
           pencil.lightPolygon = light.exactVertices;
           const Vec3 start = toVec3(pencil.from), end = toVec3(pencil.to);
-          std::vector<std::vector<Vec3>> region = fanRegion(qd, start, end, reach, false);
-          for (auto& piece : fanRegion(qd, start, end, std::max(norm(start - qd), norm(end - qd)) + reach, true))
-            region.push_back(std::move(piece));
-          cast(std::move(surface), pencil, region);
+          cast(std::move(surface), pencil, bothNappesRegion(qd, start, end, reach));
         }
       }
     }

@@ -37,6 +37,9 @@ inline double secondsSince(std::chrono::steady_clock::time_point start) {
 /// empty piece stands for everywhere: an apex within rounding of the
 /// segment's line.
 std::vector<std::vector<Vec3>> fanRegion(const Vec3& apex, const Vec3& a, const Vec3& b, double reach, bool away);
+/// Both nappes of the lines through `apex` and [a, b]: towards the segment
+/// and away from it, each to the scene's end (`reach` beyond).
+std::vector<std::vector<Vec3>> bothNappesRegion(const Vec3& apex, const Vec3& a, const Vec3& b, double reach);
 
 /// The box of the lines from points of the hull of `origins` through points
 /// of the hull of `through`, from the latter to `reach` beyond them (a
