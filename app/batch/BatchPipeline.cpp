@@ -38,7 +38,7 @@ struct BatchPipeline::Impl {
 
 BatchPipeline::BatchPipeline(const std::string& scenePath, int gridResolution, double tolerance,
                              const std::string& lights, const std::string& receivers, bool boundariesOnly,
-                             bool sceneAnalysis, bool seedBackprojections)
+                             bool sceneAnalysis, bool seedBackprojections, bool incrementalUpdates)
     : impl_(std::make_unique<Impl>()) {
   Impl& p = *impl_;
   p.scenePath = scenePath;
@@ -50,6 +50,7 @@ BatchPipeline::BatchPipeline(const std::string& scenePath, int gridResolution, d
   p.index->SetBoundariesOnly(boundariesOnly);
   p.index->SetSceneAnalysis(sceneAnalysis);
   p.index->SetSeedBackprojections(seedBackprojections);
+  p.index->SetIncrementalUpdates(incrementalUpdates);
   p.meshUpdate->SetInputConnection(p.index->GetOutputPort(0));
   p.meshUpdate->GenerateMeshOff();  // the irradiance filter lights the mesh
   p.irradiance->SetInputConnection(p.meshUpdate->GetOutputPort(0));

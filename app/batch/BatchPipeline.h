@@ -18,9 +18,11 @@ namespace penumbra::batch {
 class BatchPipeline {
  public:
   /// `lights`, `receivers`: comma-separated subsets ("" for all); see vtkPenumbraSurfaceIndex.
+  /// `incrementalUpdates` off: every frame will be solved from scratch, so
+  /// nothing only an update reads is built (vtkPenumbraSurfaceIndex::IncrementalUpdates).
   BatchPipeline(const std::string& scenePath, int gridResolution, double tolerance, const std::string& lights = "",
                 const std::string& receivers = "", bool boundariesOnly = false, bool sceneAnalysis = true,
-                bool seedBackprojections = false);
+                bool seedBackprojections = false, bool incrementalUpdates = true);
   ~BatchPipeline();
 
   /// The mesh and backprojections of frame k (from scratch when asked, else

@@ -35,7 +35,8 @@ int runProbe(const ProbeOptions& options) {
   std::vector<double> irradiance;
   irradiance.reserve(points.size());
   if (options.method == "mesh") {
-    BatchPipeline pipeline(options.scene, 15, 0.0);
+    // One frame, never updated: nothing only an update reads is built.
+    BatchPipeline pipeline(options.scene, 15, 0.0, "", "", false, true, false, /*incrementalUpdates=*/false);
     pipeline.solve(options.frame, true);
     const ShadowSolution& solution = *pipeline.state()->GetSolution();
     for (const ProbePoint& p : points) irradiance.push_back(solution.irradiance(p.position, p.polygonId));

@@ -200,7 +200,8 @@ int runRun(const RunOptions& options) {
   CornerCounter cornerCounter;
   BatchPipeline pipeline(options.scene, options.grid, options.tolerance, joined(options.lights),
                          joined(options.receivers), options.boundariesOnly, !options.noSceneAnalysis,
-                         options.seedBackprojections);
+                         options.seedBackprojections,
+                         /*incrementalUpdates=*/options.mode == "incremental" && last > first);
   vtkPenumbraShadowState* state = pipeline.state();
   int progressFrame = first;
   if (options.progress || isatty(STDERR_FILENO)) {

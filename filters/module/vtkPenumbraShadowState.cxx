@@ -29,7 +29,7 @@ namespace
 std::string OptionsKey(const penumbra::MesherOptions& o)
 {
   std::ostringstream key;
-  key << o.sceneAnalysis << o.boundariesOnly << o.keepForEditing
+  key << o.sceneAnalysis << o.boundariesOnly << o.keepForEditing << o.keepHiddenSurfaces
       << (o.backprojection == penumbra::BackprojectionMethod::Seed) << " lights";
   for (int l : o.lights)
   {
@@ -121,6 +121,7 @@ penumbra::MesherOptions vtkPenumbraShadowState::RequestedOptions() const
   options.sceneAnalysis = this->SceneAnalysis;
   options.boundariesOnly = this->BoundariesOnly;
   options.keepForEditing = this->KeepIncrementalStructures;
+  options.keepHiddenSurfaces = this->IncrementalUpdates;
   options.backprojection = this->SeedBackprojections ? penumbra::BackprojectionMethod::Seed
                                                      : penumbra::BackprojectionMethod::Propagate;
   options.lights = parseIndexList(this->LightSubset, "LightSubset");
@@ -326,6 +327,7 @@ void vtkPenumbraShadowState::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SceneAnalysis: " << this->SceneAnalysis << "\n";
   os << indent << "BoundariesOnly: " << this->BoundariesOnly << "\n";
   os << indent << "KeepIncrementalStructures: " << this->KeepIncrementalStructures << "\n";
+  os << indent << "IncrementalUpdates: " << this->IncrementalUpdates << "\n";
   os << indent << "SeedBackprojections: " << this->SeedBackprojections << "\n";
   os << indent << "Frame: " << this->GetFrame() << "\n";
   os << indent << "NumberOfFullBuilds: " << this->NumberOfFullBuilds << "\n";

@@ -93,6 +93,7 @@ int vtkPenumbraSurfaceIndex::RequestData(
   this->ShadowState->SetSceneAnalysis(this->SceneAnalysis);
   this->ShadowState->SetBoundariesOnly(this->BoundariesOnly);
   this->ShadowState->SetKeepIncrementalStructures(this->KeepIncrementalStructures);
+  this->ShadowState->SetIncrementalUpdates(this->IncrementalUpdates);
   this->ShadowState->SetSeedBackprojections(this->SeedBackprojections);
   this->ShadowState->SetLightSubset(this->LightSubset);
   this->ShadowState->SetReceiverSubset(this->ReceiverSubset);
@@ -143,6 +144,7 @@ void vtkPenumbraSurfaceIndex::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SceneAnalysis: " << this->SceneAnalysis << "\n";
   os << indent << "BoundariesOnly: " << this->BoundariesOnly << "\n";
   os << indent << "KeepIncrementalStructures: " << this->KeepIncrementalStructures << "\n";
+  os << indent << "IncrementalUpdates: " << this->IncrementalUpdates << "\n";
   os << indent << "SeedBackprojections: " << this->SeedBackprojections << "\n";
   os << indent << "ShadowState:\n";
   this->ShadowState->PrintSelf(os, indent.GetNextIndent());

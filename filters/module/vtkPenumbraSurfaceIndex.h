@@ -66,7 +66,11 @@ public:
    * preview with the maximal umbra/penumbra boundaries only, not exact inside
    * penumbrae. KeepIncrementalStructures (default off): build intersection
    * and voxel surface lists even when no object is dynamic (interactive
-   * editing; the app sets it). LightSubset / ReceiverSubset (default empty:
+   * editing; the app sets it). IncrementalUpdates (default on): later
+   * frames are updated from this one; off (every frame built from scratch,
+   * as penumbra-batch --mode full does) builds nothing only an update reads
+   * (hidden surfaces, intersection and voxel surface lists, pencil
+   * frontiers), which saves their memory. LightSubset / ReceiverSubset (default empty:
    * all): comma-separated light indices / PolygonIds; other lights add
    * nothing, other receivers keep their boundary and irradiance 0.
    * SeedBackprojections (default off): every face's backprojection by the
@@ -80,6 +84,8 @@ public:
   vtkGetMacro(BoundariesOnly, bool);
   vtkSetMacro(KeepIncrementalStructures, bool);
   vtkGetMacro(KeepIncrementalStructures, bool);
+  vtkSetMacro(IncrementalUpdates, bool);
+  vtkGetMacro(IncrementalUpdates, bool);
   vtkSetMacro(SeedBackprojections, bool);
   vtkGetMacro(SeedBackprojections, bool);
   vtkSetStringMacro(LightSubset);
@@ -115,6 +121,7 @@ protected:
   bool SceneAnalysis = true;
   bool BoundariesOnly = false;
   bool KeepIncrementalStructures = false;
+  bool IncrementalUpdates = true;
   bool SeedBackprojections = false;
   char* LightSubset = nullptr;
   char* ReceiverSubset = nullptr;

@@ -162,6 +162,33 @@ TEST(RunOptions, WithoutSceneAnalysisTheFramesAreTheSame) {
   }
 }
 
+// --mode full builds every frame from scratch, so it keeps none of what only
+// an update reads; frame 0 is the same file as the incremental run's, whose
+// frame 0 keeps them (the box is dynamic).
+TEST(RunOptions, FullModeBuildsNoIncrementalStructures) {
+  const fs::path a = workFolder("run-incremental-structures"), b = workFolder("run-full-no-structures");
+  ASSERT_EQ(runBatch({"run", kTiny, "--out", "out", "--tolerance", "0", "--frames", "0:1"}, a).status, 0);
+  ASSERT_EQ(runBatch({"run", kTiny, "--out", "out", "--tolerance", "0", "--frames", "0:1", "--mode", "full"}, b)
+                .status,
+            0);
+  const nlohmann::json sa = nlohmann::json::parse(contents(a / "out" / "stats.json"));
+  const nlohmann::json sb = nlohmann::json::parse(contents(b / "out" / "stats.json"));
+  ASSERT_EQ(sa["frames"].size(), 2u);
+  ASSERT_EQ(sb["frames"].size(), 2u);
+  EXPECT_EQ(sa["frames"][0]["scene_analysis"]["incremental_structures"], true);
+  EXPECT_GT(sa["frames"][0]["scene_analysis"]["voxel_surface_list_bytes"].get<long long>(), 0);
+  for (const nlohmann::json& frame : sb["frames"]) {
+    EXPECT_EQ(frame["mode"], "full");
+    EXPECT_EQ(frame["scene_analysis"]["incremental_structures"], false);
+    EXPECT_EQ(frame["scene_analysis"]["intersection_list_bytes"], 0);
+    EXPECT_EQ(frame["scene_analysis"]["voxel_surface_list_bytes"], 0);
+    EXPECT_EQ(frame["hidden_surfaces_kept"], 0);
+  }
+  EXPECT_EQ(sa["frames"][0]["discontinuity_surfaces"], sb["frames"][0]["discontinuity_surfaces"]);
+  EXPECT_EQ(contents(a / "out" / "frame_0000.vtp"), contents(b / "out" / "frame_0000.vtp"));
+  EXPECT_EQ(contents(a / "out" / "frame_0000_edges.vtp"), contents(b / "out" / "frame_0000_edges.vtp"));
+}
+
 TEST(RunOptions, BadSubsetsAreRefused) {
   for (const std::vector<std::string>& args :
        std::vector<std::vector<std::string>>{{"--lights", "1"}, {"--receivers", "7"}, {"--receivers", "x"}}) {
