@@ -59,14 +59,17 @@ struct Sample {
   ExactPoint3 hit;
   Vec3 hitApprox;
   const ExactTriangle* receiver = nullptr;
+  /// Past the generators the line lands on no lit front: where it ends
+  /// (EeeLineEnds::darkEnds).
+  std::optional<Vec3> darkEnd;
 };
 
 class EeeSampler {
  public:
   EeeSampler(const EeeFamily& family, const ExactAffine& lightPlane, const std::vector<const ExactTriangle*>& blockers,
-             const EeeLineFilter& isEvent, const HidingExemption& exempt)
+             const EeeLineFilter& isEvent, const HidingExemption& exempt, const Box3& bounds)
       : family_(family), lightPlane_(lightPlane), blockers_(blockers), index_(blockers), isEvent_(isEvent),
-        exempt_(exempt) {
+        exempt_(exempt), bounds_(bounds) {
     // A line through a generator edge meets a plane holding that edge only on
     // the edge (or runs in it): such a triangle's hit is always the
     // generator's own touch, known once here instead of by comparing each
@@ -85,8 +88,8 @@ class EeeSampler {
     }
   }
 
-  /// Some sampled line went past the generators unblocked and landed on no lit front.
-  bool unreceived() const { return unreceived_; }
+  /// Where sampled lines past the generators that landed on no lit front end.
+  const EeeLineEnds& lineEnds() const { return lineEnds_; }
   /// The most receivers one sampled line reached (reachedHits: coincident
   /// receivers, or copies a rounding error behind the first).
   std::size_t mostReceivers() const { return mostReceivers_; }
@@ -154,7 +157,8 @@ class EeeSampler {
     // (only a receiver's front side gathers light).
     std::vector<const Hit*> receivers;
     std::vector<int> polygons;
-    for (const std::size_t r : reachedHits(along, exempt_)) {
+    const std::vector<std::size_t> reached = reachedHits(along, exempt_);
+    for (const std::size_t r : reached) {
       const Hit& hit = hits[r];
       if (std::find(polygons.begin(), polygons.end(), hit.triangle->polygonId) != polygons.end()) continue;
       polygons.push_back(hit.triangle->polygonId);
@@ -163,7 +167,7 @@ class EeeSampler {
     }
     mostReceivers_ = std::max(mostReceivers_, receivers.size());
     if (receivers.empty()) {
-      unreceived_ = true;
+      noteLineEnd(reached, hits, *line, sample);
       return sample;
     }
     if (layer_ >= receivers.size()) return sample;
@@ -202,7 +206,39 @@ class EeeSampler {
   const EeeLineFilter& isEvent_;
   const HidingExemption& exempt_;
   std::size_t layer_ = 0;
-  mutable bool unreceived_ = false;
+  const Box3 bounds_;
+  mutable EeeLineEnds lineEnds_;  ///< darkEnds: runs not known here (-1)
+
+  /// A line past the generators with no lit front among the polygons it
+  /// reaches (each then seen from the back): it ends at the first; reaching
+  /// none, where it leaves the bounds, or never.
+  template <typename Hits>
+  void noteLineEnd(const std::vector<std::size_t>& reached, const Hits& hits, const EeeLine& line,
+                   Sample& sample) const {
+    if (!reached.empty()) {
+      sample.darkEnd = nearDoubles(hits[reached.front()].point);
+    } else if (const std::optional<Vec3> exit = leavesBounds(nearDoubles(line.origin), nearDoubles(line.direction))) {
+      sample.darkEnd = *exit;
+    } else {
+      lineEnds_.unbounded = true;
+      return;
+    }
+    lineEnds_.darkEnds.emplace_back(-1, *sample.darkEnd);
+  }
+
+  /// Where the ray from o along d leaves the bounds; nothing when o is not
+  /// inside them (or there are none).
+  std::optional<Vec3> leavesBounds(const Vec3& o, const Vec3& d) const {
+    if (bounds_.empty()) return std::nullopt;
+    double leave = HUGE_VAL;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (!(o[axis] > bounds_.lo[axis] && o[axis] < bounds_.hi[axis])) return std::nullopt;
+      if (d[axis] > 0) leave = std::fmin(leave, (bounds_.hi[axis] - o[axis]) / d[axis]);
+      if (d[axis] < 0) leave = std::fmin(leave, (bounds_.lo[axis] - o[axis]) / d[axis]);
+    }
+    if (!std::isfinite(leave)) return std::nullopt;
+    return o + d * leave;
+  }
   mutable std::size_t mostReceivers_ = 0;
 };
 
@@ -369,10 +405,11 @@ std::vector<ExactFT> eeeSampleParameters(const std::pair<ExactFT, ExactFT>& inte
 std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& lightPlane,
                                    const std::vector<std::pair<ExactFT, ExactFT>>& intervals,
                                    const std::vector<const ExactTriangle*>& blockers, const EeeCastOptions& options,
-                                   bool* unreceivedLines, const EeeLineFilter& isEvent, const EeeRunSelection& castRun,
+                                   EeeLineEnds* lineEnds, const EeeLineFilter& isEvent, const EeeRunSelection& castRun,
                                    std::vector<int>* pieceRuns, const HidingExemption& exempt) {
   std::vector<ReceiverPiece> pieces;
-  EeeSampler sampler(family, lightPlane, blockers, isEvent, exempt);
+  std::vector<std::pair<int, Vec3>> darkEnds;  // (run, point), see EeeLineEnds
+  EeeSampler sampler(family, lightPlane, blockers, isEvent, exempt, options.bounds);
   EeeRefiner refiner(sampler, options, pieces);
   // Layer 0: each line's nearest receiver. Deeper layers (the lines'
   // second, third… receivers: coincident copies) only on runs where one of
@@ -394,14 +431,23 @@ std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& l
       };
       for (std::size_t i = 0; i + 1 < ts.size(); ++i, ++run) {
         if (castRun && !castRun(run)) continue;
+        const std::size_t logged = sampler.lineEnds().darkEnds.size();
+        // The run's own two lines, whichever run sampled them first.
+        for (std::size_t k : {i, i + 1})
+          if (sampleAt(k).darkEnd) darkEnds.emplace_back(run, *sampleAt(k).darkEnd);
         if (layer > 0 && !sampleAt(i).visible && !sampleAt(i + 1).visible) continue;
         const std::size_t before = pieces.size();
         refiner.refine(sampleAt(i), sampleAt(i + 1), 0);
         if (pieceRuns) pieceRuns->insert(pieceRuns->end(), pieces.size() - before, run);
+        const auto& log = sampler.lineEnds().darkEnds;  // the lines the bisections sampled
+        for (std::size_t k = logged; k < log.size(); ++k) darkEnds.emplace_back(run, log[k].second);
       }
     }
   }
-  if (unreceivedLines) *unreceivedLines = sampler.unreceived();
+  if (lineEnds) {
+    lineEnds->unbounded = sampler.lineEnds().unbounded;
+    lineEnds->darkEnds = std::move(darkEnds);
+  }
   return pieces;
 }
 

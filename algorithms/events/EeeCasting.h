@@ -53,6 +53,23 @@ struct EeeCastOptions {
   double chordTolerance = 1e-6;  ///< metres: chord error of the polyline and bisection stop
   int initialSamples = 16;       ///< per interval, before adaptive refinement
   int maxDepth = 24;
+  /// Where every object lies at every pose (the grid's bounds): a line
+  /// leaving it meets nothing more. Empty: not known.
+  Box3 bounds;
+};
+
+/// Where castEee's sampled lines end when not on a lit front. Every sampled
+/// line runs from the light edge past the generators to a piece's vertex, to
+/// one of these ends, or (unbounded) on: what a motion must meet to change
+/// any sample, and so the pieces (the bisections follow the samples).
+struct EeeLineEnds {
+  /// Some line reached past the generators unblocked, met nothing and its
+  /// end is not known (no bounds, or its origin outside them).
+  bool unbounded = false;
+  /// (run, point) for each sampled line whose first polygon past the
+  /// generators faces away from it (the hit), or that meets nothing before
+  /// it leaves EeeCastOptions::bounds (where it leaves); in doubles.
+  std::vector<std::pair<int, Vec3>> darkEnds;
 };
 
 /// Casts the family over the given t-intervals (where both edges are outline
@@ -78,12 +95,12 @@ using EeeLineFilter = std::function<bool(const EeeLine&)>;
 std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& lightPlane,
                                    const std::vector<std::pair<ExactFT, ExactFT>>& intervals,
                                    const std::vector<const ExactTriangle*>& blockers,
-                                   const EeeCastOptions& options, bool* unreceivedLines = nullptr,
+                                   const EeeCastOptions& options, EeeLineEnds* lineEnds = nullptr,
                                    const EeeLineFilter& isEvent = {}, const EeeRunSelection& castRun = {},
                                    std::vector<int>* pieceRuns = nullptr, const HidingExemption& exempt = {});
-// unreceivedLines, when given, is set when some sampled line reaches past
-// the generators unblocked without landing on a lit front (a back face, or
-// nothing): those lines' ends are not among the pieces. pieceRuns, when
+// lineEnds, when given, says where sampled lines that reach past the
+// generators unblocked without landing on a lit front end (those lines' ends
+// are not among the pieces). pieceRuns, when
 // given, receives the run of every piece. A line reaches past the first
 // polygon it meets only to polygons that one is `exempt` from hiding
 // (reachedHits), each receiving the event.

@@ -73,6 +73,9 @@ struct PencilFrontier {
   using Corner = std::array<double, 2>;
   std::vector<std::array<Corner, 3>> triangles;
   bool everywhere = false;  ///< not known (in-plane faces, or lines with no end and no reach)
+  /// EEE families: where sampled lines that land on no lit front end, with
+  /// their runs (EeeLineEnds::darkEnds).
+  std::vector<std::pair<int, Vec3>> darkEnds;
 };
 
 struct PencilCastResult {

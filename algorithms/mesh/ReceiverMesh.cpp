@@ -496,6 +496,25 @@ std::vector<MeshFace> ReceiverMesh::faces(FaceDetail detail) const {
   return out;
 }
 
+void ReceiverMesh::addInteriorPoints(std::vector<MeshFace>& faces, const std::set<int>& faceIds) const {
+  for (MeshFace& face : faces)
+    if (faceIds.count(face.faceId))
+      face.interiorPoint = interiorPointOf(impl_->faceById.at(face.faceId), impl_->chart);
+}
+
+std::set<int> ReceiverMesh::adjacentFaces(const std::set<int>& faceIds) const {
+  std::set<int> out;
+  for (int id : faceIds) {
+    const auto it = impl_->faceById.find(id);
+    if (it == impl_->faceById.end()) continue;
+    forEachCcbHalfedge(it->second, [&](Halfedge_const_handle h) {
+      const int other = h->twin()->face()->data().faceId;
+      if (other >= 0 && !faceIds.count(other)) out.insert(other);
+    });
+  }
+  return out;
+}
+
 std::vector<MeshEdge> ReceiverMesh::edges() const {
   std::vector<MeshEdge> out;
   const Arrangement& arr = impl_->arr;

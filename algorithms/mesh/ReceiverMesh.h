@@ -22,6 +22,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <set>
 #include <vector>
 
 #include "events/EventType.h"
@@ -143,6 +144,12 @@ class ReceiverMesh {
 
   /// The interior faces in ascending id.
   std::vector<MeshFace> faces(FaceDetail detail = FaceDetail::WithInteriorPoint) const;
+  /// Fills in the interior points of those of `faces` (ascending id, as
+  /// faces() gives them) whose ids are in `faceIds`: what an update needs
+  /// for a few faces of a receiver with thousands.
+  void addInteriorPoints(std::vector<MeshFace>& faces, const std::set<int>& faceIds) const;
+  /// The faces sharing an edge with one of `faceIds`, those themselves left out.
+  std::set<int> adjacentFaces(const std::set<int>& faceIds) const;
   std::vector<MeshEdge> edges() const;
   std::vector<ExactPoint2> vertices() const;
 

@@ -975,6 +975,7 @@ std::pair<EeeFamily, std::vector<std::pair<ExactFT, ExactFT>>> DiscontinuityMesh
 EeeCastOptions DiscontinuityMesher::Impl::eeeCastOptions() const {
   EeeCastOptions eeeOptions;
   eeeOptions.chordTolerance = 1e-6 * scene.size;
+  eeeOptions.bounds = grid.bounds();
   return eeeOptions;
 }
 
@@ -1015,7 +1016,7 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
     for (const ExactTriangle& t : triangles[polygonId]) blockers.push_back(&t);
   }
   ++stats.surfacesCast;
-  result.pieces = castEee(family, light.chart.plane(), intervals, blockers, eeeCastOptions(), &result.unreceivedLines,
+  result.pieces = castEee(family, light.chart.plane(), intervals, blockers, eeeCastOptions(), &result.lineEnds,
                           {}, castRun, &result.pieceRuns, hidingExemption());
   result.intervals = std::move(intervals);
   return result;
@@ -1108,7 +1109,8 @@ void DiscontinuityMesher::Impl::castEeeSurfaces(int lightId, const std::set<EeeK
     surface.pieces = std::move(cast->pieces);
     surface.pieceRuns = std::move(cast->pieceRuns);
     PencilFrontier frontier;
-    frontier.everywhere = cast->unreceivedLines;
+    frontier.everywhere = cast->lineEnds.unbounded;
+    frontier.darkEnds = std::move(cast->lineEnds.darkEnds);
     registerSurface(std::move(surface), cast->voxels, std::nullopt, std::move(frontier));
   }
 }

@@ -345,7 +345,7 @@ struct DiscontinuityMesher::Impl {
     std::vector<int> pieceRuns;  ///< see castEee
     std::vector<int> voxels;
     std::vector<std::pair<ExactFT, ExactFT>> intervals;  ///< the family's t-intervals (eeeIntervals)
-    bool unreceivedLines = false;  ///< see castEee
+    EeeLineEnds lineEnds;  ///< see castEee
   };
   /// The runs to cast: all when empty (see castEee).
   std::optional<EeeCast> castEeeFamily(const EeeKey& key, const EeeRunSelection& castRun = {});

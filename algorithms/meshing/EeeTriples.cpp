@@ -376,10 +376,8 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
       if (!planeTangentAtEdge(topology, frame, e, line.origin)) return false;
     return true;
   };
-  EeeCastOptions options;
-  options.chordTolerance = 1e-6 * scene.size;
   ++stats.surfacesCast;
-  result.pieces = castEee(family, light.chart.plane(), intervals, blockers, options, &result.unreceivedLines,
+  result.pieces = castEee(family, light.chart.plane(), intervals, blockers, eeeCastOptions(), &result.lineEnds,
                           allOutline, {}, nullptr, hidingExemption());
   return result;
 }
@@ -403,7 +401,8 @@ void DiscontinuityMesher::Impl::castEeeTripleSurfaces(int lightId) {
     surface.generators.edges = {key[1], key[2], key[3]};
     surface.pieces = std::move(cast->pieces);
     PencilFrontier frontier;
-    frontier.everywhere = cast->unreceivedLines;
+    frontier.everywhere = cast->lineEnds.unbounded;
+    frontier.darkEnds = std::move(cast->lineEnds.darkEnds);
     registerSurface(std::move(surface), cast->voxels, std::nullopt, std::move(frontier));
   }
 }

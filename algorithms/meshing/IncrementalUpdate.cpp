@@ -335,6 +335,7 @@ class IncrementalUpdate {
         }
         ++report_.staticSurfacesResswept;
         ++report_.staticEeeRecast;
+        if (!runs) ++report_.staticEeeRecastWhole;
         const auto eeeStart = std::chrono::steady_clock::now();
         const EeeKey key = Impl::eeeKeyOf(surface);
         EeeRunSelection castRun;
@@ -346,8 +347,16 @@ class IncrementalUpdate {
           m_.scope = CastScope{};
         }
         report_.secondsStaticEee += secondsSince(eeeStart);
-        // Runs not cast again had no unreceived lines (or all were cast).
-        m_.frontiers[id].everywhere = cast && cast->unreceivedLines;
+        // Runs not cast again had no unbounded lines (or all were cast); their
+        // lines' dark ends stay.
+        PencilFrontier& frontier = m_.frontiers[id];
+        frontier.everywhere = cast && cast->lineEnds.unbounded;
+        std::vector<std::pair<int, Vec3>> darkEnds = cast ? cast->lineEnds.darkEnds : std::vector<std::pair<int, Vec3>>{};
+        if (runs)
+          for (const auto& end : frontier.darkEnds)
+            if (end.first < 0 || end.first >= static_cast<int>(runs->size()) || !(*runs)[end.first])
+              darkEnds.push_back(end);
+        frontier.darkEnds = std::move(darkEnds);
         std::vector<ReceiverPiece> pieces;
         std::vector<int> pieceRuns;
         if (cast && !runs) {
@@ -374,14 +383,17 @@ class IncrementalUpdate {
         }
       } else if (surface.type == EventType::EeeOccluders && surface.generators.edges.size() == 3) {
         // Its lines run from the light past the three edges to their pieces.
-        if (!m_.frontiers[id].everywhere && !tripleRegionMeetsMovedObject(surface)) continue;
+        const bool unbounded = m_.frontiers[id].everywhere;
+        if (!unbounded && !tripleRegionMeetsMovedObject(surface)) continue;
         ++report_.staticSurfacesResswept;
         ++report_.staticEeeRecast;
+        if (unbounded) ++report_.staticEeeRecastWhole;
         const auto eeeStart = std::chrono::steady_clock::now();
         const auto& edges = surface.generators.edges;
         auto cast = m_.castEeeTripleFamily(Impl::eeeTripleKey(surface.lightId, edges[0], edges[1], edges[2]));
         report_.secondsStaticEee += secondsSince(eeeStart);
-        m_.frontiers[id].everywhere = cast && cast->unreceivedLines;
+        m_.frontiers[id].everywhere = cast && cast->lineEnds.unbounded;
+        m_.frontiers[id].darkEnds = cast ? cast->lineEnds.darkEnds : std::vector<std::pair<int, Vec3>>{};
         std::vector<ReceiverPiece> pieces = cast ? std::move(cast->pieces) : std::vector<ReceiverPiece>{};
         if (!samePieces(surface.pieces, pieces)) changedStatic_.emplace_back(id, std::move(pieces));
       }
@@ -443,10 +455,14 @@ class IncrementalUpdate {
   /// the hull of the lines' crossings at the run's ends (on a run the
   /// crossings with the light edge and both edges move monotonically, so
   /// each line's segment lies in that hull); beyond the generators, inside
-  /// the hull of the run's crossings with the edges and its pieces (each line ends on its piece,
-  /// within the chord tolerance). A line with no piece is blocked before the
-  /// generators, or ends on no lit front (then this is not asked). Nothing
-  /// when the pieces do not know their runs.
+  /// the hull of the run's crossings with the edges, its pieces and its dark
+  /// ends (each sampled line ends on its piece, within the chord tolerance,
+  /// where it first meets a polygon from behind, or where it leaves the
+  /// grid, which every pose an update takes stays inside). A sampled line
+  /// with none of these is blocked before the generators, or its end is not
+  /// known (then this is not asked). If the motion meets no sampled line, every sample and so
+  /// every bisection and piece comes out the same. Nothing when the pieces
+  /// do not know their runs.
   std::optional<std::vector<bool>> runsMeetingMovedObject(const DiscontinuitySurface& surface) {
     const double margin = 4e-6 * m_.scene.size;  // beyond the EEE chord tolerance (1e-6 of the size)
     if (surface.pieceRuns.size() != surface.pieces.size()) return std::nullopt;
@@ -471,8 +487,12 @@ class IncrementalUpdate {
       beyond.push_back(toVec3(piece.a));
       beyond.push_back(toVec3(piece.b));
     }
+    // Sampled lines that land on no lit front end at their dark ends.
+    const std::vector<std::pair<int, Vec3>>& darkEnds = m_.frontiers[surface.id].darkEnds;
+    for (const auto& end : darkEnds) beyond.push_back(end.second);
     const bool before = hullMeetsMovedBox(generators, boxOf(generators), margin);
-    const bool after = !surface.pieces.empty() && hullMeetsMovedBox(beyond, boxOf(beyond), margin);
+    const bool after =
+        (!surface.pieces.empty() || !darkEnds.empty()) && hullMeetsMovedBox(beyond, boxOf(beyond), margin);
     // The runs depend on the generators alone (static here): made once per
     // surface, on the first update that needs them.
     std::optional<std::vector<EeeRun>>& runs = m_.eeeRuns[surface.id];
@@ -481,6 +501,8 @@ class IncrementalUpdate {
     if (!runs) return meets;  // nothing near: no run
     for (int r : surface.pieceRuns)
       if (r < 0 || r >= static_cast<int>(meets.size())) return std::nullopt;
+    for (const auto& end : darkEnds)
+      if (end.first < 0 || end.first >= static_cast<int>(meets.size())) return std::nullopt;
     if (before)
       for (std::size_t r = 0; r < meets.size(); ++r) meets[r] = hullMeetsMovedBox((*runs)[r].points, (*runs)[r].box, margin);
     if (after) {
@@ -490,6 +512,7 @@ class IncrementalUpdate {
         piecesOfRun[r].push_back(toVec3(surface.pieces[i].a));
         piecesOfRun[r].push_back(toVec3(surface.pieces[i].b));
       }
+      for (const auto& end : darkEnds) piecesOfRun[static_cast<std::size_t>(end.first)].push_back(end.second);
       for (std::size_t r = 0; r < meets.size(); ++r) {
         if (meets[r] || piecesOfRun[r].empty()) continue;
         // The run's lines leave the edges between their crossings at the
@@ -519,6 +542,7 @@ class IncrementalUpdate {
       points.push_back(toVec3(piece.a));
       points.push_back(toVec3(piece.b));
     }
+    for (const auto& end : m_.frontiers[surface.id].darkEnds) points.push_back(end.second);
     Box3 bounds;
     for (const Vec3& p : points) bounds.add(p);
     return hullMeetsMovedBox(points, bounds, margin);

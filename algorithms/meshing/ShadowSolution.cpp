@@ -111,10 +111,14 @@ struct ShadowSolution::Impl {
   /// face's box to any light (the convex hull of both).
   bool shaftMeetsMovedObject(const Box3& faceBox, const UpdateReport& report) const {
     const double margin = 1e-7 * scene.size;
-    for (int l = 0; l < static_cast<int>(scene.lights.size()); ++l) {
-      const MotionVolume shaft = buildMotionVolume(l, scene.lights[l].polygon, {faceBox}, 0.0, margin);
+    for (const Light& light : scene.lights) {
+      // The shaft: the hull of the light and the face's box.
+      std::vector<Vec3> shaft = light.polygon;
+      for (int c = 0; c < 8; ++c)
+        shaft.push_back({c & 1 ? faceBox.hi.x : faceBox.lo.x, c & 2 ? faceBox.hi.y : faceBox.lo.y,
+                         c & 4 ? faceBox.hi.z : faceBox.lo.z});
       for (const Box3& moved : report.movedBoxes)
-        if (mayIntersect(shaft, moved, margin)) return true;
+        if (hullMayMeetBox(shaft, moved, margin)) return true;
     }
     return false;
   }
@@ -138,7 +142,9 @@ struct ShadowSolution::Impl {
       const ReceiverMesh& mesh = mesher.mesh(r);
       const std::vector<int> modifiedList = mesh.modifiedFaces();
       const std::set<int> modified(modifiedList.begin(), modifiedList.end());
-      const std::vector<MeshFace> meshFaces = mesh.faces();
+      // Interior points (about as costly as a triangulation) only where
+      // propagation reads them: the fresh faces and their neighbours.
+      std::vector<MeshFace> meshFaces = mesh.faces(FaceDetail::BoundaryOnly);
       std::set<int> alive;
       std::vector<int> fresh;
       for (const MeshFace& face : meshFaces) {
@@ -162,6 +168,10 @@ struct ShadowSolution::Impl {
         fresh.push_back(face.faceId);
       }
       if (!fresh.empty()) {
+        std::set<int> pointed(fresh.begin(), fresh.end());
+        const std::set<int> around = mesh.adjacentFaces(pointed);
+        pointed.insert(around.begin(), around.end());
+        mesh.addInteriorPoints(meshFaces, pointed);
         const std::vector<bool> lights = lightsToSolve(r);
         if (seedEveryFace()) {
           const std::set<int> freshSet(fresh.begin(), fresh.end());

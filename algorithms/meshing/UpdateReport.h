@@ -65,6 +65,7 @@ struct UpdateReport {
   int staticSurfacesConsidered = 0; ///< DS_s: static surfaces listed in the volume's voxels
   int staticSurfacesResswept = 0;   ///< their lists met the moving object: visibility re-swept
   int staticEeeRecast = 0;          ///< of which EEE families re-cast (no planar list)
+  int staticEeeRecastWhole = 0;     ///< of those, wholly: some line of theirs ends on no lit front (no bound)
   int staticSurfacesChanged = 0;    ///< whose visible pieces changed
   int dynamicEdgesDeleted = 0;      ///< dynEdgeDelList
   int staticEdgesDeleted = 0;       ///< statEdgeDelList

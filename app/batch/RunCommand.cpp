@@ -90,6 +90,7 @@ nlohmann::ordered_json updateJson(const UpdateReport& u) {
   j["static_surfaces_considered"] = u.staticSurfacesConsidered;
   j["static_surfaces_reswept"] = u.staticSurfacesResswept;
   j["static_eee_recast"] = u.staticEeeRecast;
+  j["static_eee_recast_whole"] = u.staticEeeRecastWhole;
   j["static_surfaces_changed"] = u.staticSurfacesChanged;
   j["dynamic_edges_deleted"] = u.dynamicEdgesDeleted;
   j["static_edges_deleted"] = u.staticEdgesDeleted;

@@ -113,6 +113,43 @@ TEST(ReceiverMesh, TwoCrossingSegmentsMakeFourFacesAndADegreeFourVertex) {
   expectFacesLocate(mesh);
 }
 
+// Three faces side by side: the middle one's neighbours are the two others,
+// an end one's the middle; interior points filled in for asked faces only,
+// equal to those faces() computes.
+TEST(ReceiverMesh, AdjacentFacesAndInteriorPointsOfSomeFaces) {
+  ReceiverMesh mesh(squareReceiver());
+  mesh.insertSegment(rational(1, 0, 3), rational(1, 3, 3), source(1));
+  mesh.insertSegment(rational(2, 0, 3), rational(2, 3, 3), source(2));
+  ASSERT_EQ(mesh.faceCount(), 3u);
+  const std::vector<MeshFace> full = mesh.faces();
+  std::map<int, ExactFT> leftOf;  // face id → its smallest x
+  for (const MeshFace& f : full) {
+    ExactFT x = f.boundary[0][0].x();
+    for (const ExactPoint2& q : f.boundary[0]) x = std::min(x, q.x());
+    leftOf[f.faceId] = x;
+  }
+  int left = -1, middle = -1, right = -1;
+  for (const auto& [id, x] : leftOf) (x == 0 ? left : x == ExactFT(1) / 3 ? middle : right) = id;
+  ASSERT_TRUE(left >= 0 && middle >= 0 && right >= 0);
+  EXPECT_EQ(mesh.adjacentFaces({middle}), (std::set<int>{left, right}));
+  EXPECT_EQ(mesh.adjacentFaces({left}), (std::set<int>{middle}));
+  EXPECT_EQ(mesh.adjacentFaces({left, middle}), (std::set<int>{right}));
+  EXPECT_TRUE(mesh.adjacentFaces({left, middle, right}).empty());
+
+  std::vector<MeshFace> some = mesh.faces(FaceDetail::BoundaryOnly);
+  mesh.addInteriorPoints(some, {right});
+  ASSERT_EQ(some.size(), full.size());
+  for (std::size_t i = 0; i < some.size(); ++i) {
+    ASSERT_EQ(some[i].faceId, full[i].faceId);
+    if (some[i].faceId == right) {
+      EXPECT_EQ(some[i].interiorPoint, full[i].interiorPoint);
+      EXPECT_EQ(mesh.locateFace(some[i].interiorPoint), right);
+    } else {
+      EXPECT_EQ(some[i].interiorPoint, ExactPoint2(CGAL::ORIGIN));
+    }
+  }
+}
+
 TEST(ReceiverMesh, NeighbourhoodOfAPointHasTheFacesAndEdgeTypesTouchingIt) {
   // A corner whose own face does not rebuild takes a value a hair inside
   // its face on a contact edge, else agreeing values of the other faces

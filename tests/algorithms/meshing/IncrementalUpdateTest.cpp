@@ -232,6 +232,32 @@ namespace {
 // Three bars at three heights whose images cross: EEE surfaces of three
 // occluder edges (type 5) appear, move and vanish as the lowest bar turns
 // and slides under the other two.
+// A floor smaller than the static box's penumbra: some EEE lines past the
+// box's edges meet nothing and leave the grid. Their ends are known (where
+// they leave it), so a small motion far from them casts none of those
+// families again, and not one wholly; the result is a full recompute's.
+TEST(IncrementalUpdate, EeeLinesLeavingTheSceneStillBoundWhatAMotionCanChange) {
+  SceneBuilder b;
+  b.light(test::horizontalRect(-0.4, -0.3, 0.4, 0.3, 2.0, false), 50.0);
+  b.object({test::horizontalRect(-1, -1, 1, 1, 0.0, true)});
+  b.object(test::boxFaces({0.3, -0.6, 0.0}, {0.9, 0.1, 0.5}));
+  b.object(test::boxFaces({-0.25, -0.2, 0.9}, {0.15, 0.2, 1.1}));
+  Scene scene = b.build();
+  scene.objects[2].dynamic = true;
+  scene.objects[2].poses = {translation(-0.7, 0.7, -0.5), translation(-0.72, 0.71, -0.5)};
+  scene.size = scene.computeSize();
+  ShadowSolution solution(scene, scene.frame(0));
+  int staticFamilies = 0;
+  for (const DiscontinuitySurface& s : solution.mesher().surfaces())
+    if (!s.removed && !s.dynamic && s.type == EventType::EeeLightEdge) ++staticFamilies;
+  ASSERT_GT(staticFamilies, 0);
+  const UpdateReport& report = solution.update(scene.frame(1));
+  expectReportSound(report, "frame 1");
+  EXPECT_EQ(report.staticEeeRecastWhole, 0);
+  EXPECT_LT(report.staticEeeRecast, staticFamilies);
+  expectSameAsFullRecompute(scene, solution, "frame 1");
+}
+
 TEST(IncrementalUpdate, ThreeCrossingBarsEqualFullRecompute) {
   SceneBuilder b;
   b.light(test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 2.0, false), 100.0);
