@@ -84,9 +84,13 @@ bool looksConvex(const std::vector<Vec3>& polygon, const Vec3& normal) {
   return true;
 }
 
+/// Removes one occurrence; the list's order is not kept (readers sort:
+/// sortedUnion), so nothing behind it shifts.
 void eraseValue(std::vector<int>& list, int value) {
   const auto it = std::find(list.begin(), list.end(), value);
-  if (it != list.end()) list.erase(it);
+  if (it == list.end()) return;
+  *it = list.back();
+  list.pop_back();
 }
 
 std::size_t listBytes(const std::vector<std::vector<int>>& lists) {

@@ -43,6 +43,7 @@ class UniformGrid {
   /// replaces its old entries.
   void insertPolygon(int id, const std::vector<Vec3>& polygon);
   void removePolygon(int id);
+  /// In no particular order once polygons have been removed.
   const std::vector<int>& polygonsInVoxel(int voxel) const { return polygons_[voxel]; }
   /// The voxels `id` was listed in (empty for an unknown id).
   const std::vector<int>& voxelsOfPolygon(int id) const;
@@ -52,6 +53,7 @@ class UniformGrid {
   void addSurface(const std::vector<int>& voxels, int surfaceId);
   /// Removes the surface from every voxel it was added to.
   void removeSurface(int surfaceId);
+  /// In no particular order once surfaces have been removed.
   const std::vector<int>& surfacesInVoxel(int voxel) const { return surfaces_[voxel]; }
   const std::vector<int>& voxelsOfSurface(int surfaceId) const;
 
