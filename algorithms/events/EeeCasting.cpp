@@ -30,7 +30,10 @@ std::optional<std::pair<ExactFT, ExactFT>> meetInPlane(const ExactPoint3& origin
 
 /// Möller–Trumbore in doubles with a generous margin: false only when the
 /// ray clearly misses the triangle; the exact test decides everything else.
-bool mayHit(const Vec3& o, const Vec3& d, const ExactTriangle& t) {
+/// Whether the ray o + s·d may meet the triangle (doubles with margins), and
+/// where (`s`, a guess for ordering; -inf when the ray runs nearly in its plane).
+bool mayHit(const Vec3& o, const Vec3& d, const ExactTriangle& t, double& s) {
+  s = -HUGE_VAL;
   const Vec3 e1 = t.db - t.da, e2 = t.dc - t.da;
   const Vec3 p = cross(d, e2);
   const double det = dot(e1, p);
@@ -44,7 +47,8 @@ bool mayHit(const Vec3& o, const Vec3& d, const ExactTriangle& t) {
   const Vec3 q = cross(tv, e1);
   const double v = dot(d, q) * inverse;
   if (v < -margin || u + v > 1 + margin) return false;
-  return dot(e2, q) * inverse >= -margin * (1 + norm(tv) / std::fmax(norm(d), 1e-300));
+  s = dot(e2, q) * inverse;
+  return s >= -margin * (1 + norm(tv) / std::fmax(norm(d), 1e-300));
 }
 
 struct Sample {
@@ -67,9 +71,17 @@ struct Sample {
 class EeeSampler {
  public:
   EeeSampler(const EeeFamily& family, const ExactAffine& lightPlane, const std::vector<const ExactTriangle*>& blockers,
-             const EeeLineFilter& isEvent, const HidingExemption& exempt, const Box3& bounds)
+             const EeeLineFilter& isEvent, const HidingExemption& exempt, const Box3& bounds,
+             const std::vector<bool>* nearLight)
       : family_(family), lightPlane_(lightPlane), blockers_(blockers), index_(blockers), isEvent_(isEvent),
         exempt_(exempt), bounds_(bounds) {
+    // Ending lines early (see EeeCastOptions::nearLight): the farthest a
+    // receiver can lie past a line's first hit is 1e-6 of the longest line
+    // (from the light, inside the bounds, to their far side).
+    stopEarly_ = nearLight && !bounds.empty();
+    for (const ExactTriangle* t : blockers)
+      stopEarly_ = stopEarly_ && !(*nearLight)[static_cast<std::size_t>(t->polygonId)];
+    if (stopEarly_) longestLine_ = bounds.diagonal();
     // A line through a generator edge meets a plane holding that edge only on
     // the edge (or runs in it): such a triangle's hit is always the
     // generator's own touch, known once here instead of by comparing each
@@ -130,10 +142,27 @@ class EeeSampler {
     const Vec3 origin = nearDoubles(line->origin);
     const Vec3 direction = nearDoubles(line->direction);
     index_.candidates(origin, direction, candidates_);
+    // Nearest first (by the doubles' guess), so that the first receiver is
+    // known early and triangles wholly beyond it (with a margin of 1e-5 of
+    // the longest line, ten times the farthest an exempt receiver lies
+    // past it) need no exact test.
+    ordered_.clear();
     for (const int b : candidates_) {
       const ExactTriangle* triangle = blockers_[static_cast<std::size_t>(b)];
       if ((generatorPlanes_[b] & kHoldsE12) || ((generatorPlanes_[b] & kHoldsE0) && line->throughE0)) continue;
-      if (!mayHit(origin, direction, *triangle)) continue;
+      double guess;
+      if (mayHit(origin, direction, *triangle, guess)) ordered_.emplace_back(guess, b);
+    }
+    if (stopEarly_) std::sort(ordered_.begin(), ordered_.end());
+    const double directionLength = norm(direction);
+    const double dd2 = dot(direction, direction);
+    std::optional<double> stopAt;  // s beyond which a triangle wholly lies: skipped
+    for (const auto& [guess, b] : ordered_) {
+      const ExactTriangle* triangle = blockers_[static_cast<std::size_t>(b)];
+      if (stopAt) {
+        auto along = [&](const Vec3& v) { return dot(v - origin, direction) / dd2; };
+        if (std::min({along(triangle->da), along(triangle->db), along(triangle->dc)}) > *stopAt) continue;
+      }
       const Triangle3 tri(triangle->a, triangle->b, triangle->c);
       if (tri.is_degenerate() || !CGAL::do_intersect(ray, tri)) continue;
       const auto meeting = CGAL::intersection(ray, tri);
@@ -145,6 +174,10 @@ class EeeSampler {
       if (CGAL::sign(s) != CGAL::POSITIVE) continue;
       if (s < last) return sample;  // blocked between the light and the generators
       hits.push_back({s, triangle, *point});
+      if (stopEarly_) {
+        const double bound = CGAL::to_interval(s).second + 1e-5 * longestLine_ / std::fmax(directionLength, 1e-300);
+        if (!stopAt || bound < *stopAt) stopAt = bound;
+      }
     }
     std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) {
       if (a.s != b.s) return a.s < b.s;
@@ -201,6 +234,9 @@ class EeeSampler {
   const std::vector<const ExactTriangle*>& blockers_;
   LineBlockerIndex index_;
   mutable std::vector<int> candidates_;  ///< scratch: the blockers near the line being sampled
+  mutable std::vector<std::pair<double, int>> ordered_;  ///< scratch: (guessed s, blocker) of those it may hit
+  bool stopEarly_ = false;
+  double longestLine_ = 0.0;
   static constexpr unsigned char kHoldsE12 = 1, kHoldsE0 = 2;
   std::vector<unsigned char> generatorPlanes_;  ///< per blocker: its plane holds E1 or E2, E0
   const EeeLineFilter& isEvent_;
@@ -409,7 +445,7 @@ std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& l
                                    std::vector<int>* pieceRuns, const HidingExemption& exempt) {
   std::vector<ReceiverPiece> pieces;
   std::vector<std::pair<int, Vec3>> darkEnds;  // (run, point), see EeeLineEnds
-  EeeSampler sampler(family, lightPlane, blockers, isEvent, exempt, options.bounds);
+  EeeSampler sampler(family, lightPlane, blockers, isEvent, exempt, options.bounds, options.nearLight);
   EeeRefiner refiner(sampler, options, pieces);
   // Layer 0: each line's nearest receiver. Deeper layers (the lines'
   // second, third… receivers: coincident copies) only on runs where one of

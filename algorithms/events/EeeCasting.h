@@ -56,6 +56,13 @@ struct EeeCastOptions {
   /// Where every object lies at every pose (the grid's bounds): a line
   /// leaving it meets nothing more. Empty: not known.
   Box3 bounds;
+  /// Per PolygonId, whether its plane passes within kNearLight of the light
+  /// on its front (DiscontinuityMesher's LightFrame::polygonNearLight). With
+  /// it, bounds, and no such polygon among the blockers, a sampled line
+  /// stops testing triangles wholly beyond its first receiver (past it a
+  /// line reaches only polygons within 1e-6 of its length: HidingRule).
+  /// Null: every triangle along every line is tested.
+  const std::vector<bool>* nearLight = nullptr;
 };
 
 /// Where castEee's sampled lines end when not on a lit front. Every sampled

@@ -1,9 +1,12 @@
 #include "events/PencilCasting.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <optional>
+#include <tuple>
+#include <unordered_map>
 
 #include "events/LineReceivers.h"
 #include "geometry/PlaneChart.h"
@@ -38,10 +41,17 @@ class PencilPlane {
         apex_(chart.toChart(pencil.apex)),
         from_(chart.toChart(pencil.from)),
         to_(chart.toChart(pencil.to)),
-        turn_(CGAL::orientation(apex_, from_, to_)) {}
+        turn_(CGAL::orientation(apex_, from_, to_)),
+        apex3_(nearDoubles(pencil.apex)),
+        from3_(nearDoubles(pencil.from)),
+        to3_(nearDoubles(pencil.to)) {}
 
   const PlaneChart& chart() const { return chart_; }
   const Point2& apex() const { return apex_; }
+  /// The apex and the parameter segment in space, as doubles (distances only).
+  const Vec3& apex3() const { return apex3_; }
+  const Vec3& from3() const { return from3_; }
+  const Vec3& to3() const { return to3_; }
   /// The parameter segment's ends, t = 0 and 1 (one number each: see clipHalfPlane).
   const ExactFT& zero() const { return zero_; }
   const ExactFT& one() const { return one_; }
@@ -53,9 +63,21 @@ class PencilPlane {
     return oFrom / (oFrom - oTo);
   }
 
+  /// The parameters of points already met, by the point's lazy object: a
+  /// point shared by several cuts (SharedCutPoints) gets one number, and
+  /// comparing identical numbers needs no exact evaluation.
+  using ParameterMemo = std::unordered_map<CGAL::Handle::Id_type, ExactFT>;
+
   /// Splits the segment into its parts inside the two nappes of the cone of
   /// pencil lines (lines through the apex and a point of the parameter segment).
-  void addPieces(int source, const Point2& a, const Point2& b, std::vector<ConePiece>& out) const {
+  void addPieces(int source, const Point2& a, const Point2& b, std::vector<ConePiece>& out,
+                 ParameterMemo* memo = nullptr) const {
+    auto parameterAt = [&](const Point2& point) {
+      if (!memo) return parameterOf(point);
+      const auto [it, added] = memo->try_emplace(point.id());
+      if (added) it->second = parameterOf(point);
+      return it->second;
+    };
     // A segment on a line through the apex meets each pencil line at most at
     // the apex or along one line: it bounds no interval of t.
     if (CGAL::orientation(apex_, a, b) == CGAL::COLLINEAR) return;
@@ -66,7 +88,7 @@ class PencilPlane {
       if (!clipHalfPlane(from_, nappe, p, q, zero_, tp, tq) || !clipHalfPlane(to_, -nappe, p, q, one_, tp, tq))
         continue;
       if (samePoint(p, q)) continue;
-      ConePiece piece{source, p, q, tp ? *tp : parameterOf(p), tq ? *tq : parameterOf(q)};
+      ConePiece piece{source, p, q, tp ? *tp : parameterAt(p), tq ? *tq : parameterAt(q)};
       if (piece.t0 == piece.t1) continue;
       if (piece.t1 < piece.t0) {
         std::swap(piece.t0, piece.t1);
@@ -74,14 +96,6 @@ class PencilPlane {
       }
       out.push_back(std::move(piece));
     }
-  }
-
-  /// Whether the segment has a part inside the cone: only then can it block
-  /// or receive a pencil line.
-  bool meetsCone(const Point2& a, const Point2& b) const {
-    std::vector<ConePiece> pieces;
-    addPieces(-1, a, b, pieces);
-    return !pieces.empty();
   }
 
   /// Position s along the pencil line through X(t): apex + s (X(t) − apex).
@@ -119,6 +133,7 @@ class PencilPlane {
   Point2 apex_, from_, to_;
   CGAL::Orientation turn_;
   ExactFT zero_{0}, one_{1};
+  Vec3 apex3_, from3_, to3_;
 };
 
 /// The segment in which the plane cuts a triangle (or a convex polygon), if
@@ -192,7 +207,7 @@ std::optional<std::pair<ExactFT, ExactFT>> chordOf(const PencilPlane& plane, con
 template <class Hits, class IsGenerator>
 void addFrontierCell(const Pencil& pencil, const PencilPlane& plane, const std::vector<ConePiece>& pieces,
                      const Hits& hits, const ExactFT& light, bool forward, const IsGenerator& isGenerator,
-                     const ExactFT& t0, const ExactFT& t1, PencilFrontier& frontier) {
+                     const ExactFT& t0, const ExactFT& t1, bool withTriangles, PencilFrontier& frontier) {
   const ConePiece* end = nullptr;
   const ConePiece* lightPiece = nullptr;
   std::optional<ExactFT> endS;
@@ -211,9 +226,21 @@ void addFrontierCell(const Pencil& pencil, const PencilPlane& plane, const std::
     frontier.everywhere = true;
     return;
   }
+  // A corner at position s along the line through X(t); its distance from
+  // the apex extends the frontier's reach beyond the parameter segment
+  // (s > 1) or behind the apex (s < 0).
   auto pointAt = [&](const ExactFT& t, const ConePiece* piece, std::optional<ExactFT> s) {
     const Point2 x = plane.parameterPoint(t);
-    return plane.pointOnLine(x, piece ? plane.positionOnLine(x, *piece) : *s);
+    const ExactFT position = piece ? plane.positionOnLine(x, *piece) : *s;
+    // From the intervals alone (never an exact evaluation), rounded outwards.
+    const CGAL::Interval_nt<> si = CGAL::to_interval(position);
+    const CGAL::Interval_nt<> ti = CGAL::to_interval(t);
+    auto lengthAt = [&](double u) { return norm(plane.from3() + (plane.to3() - plane.from3()) * u - plane.apex3()); };
+    const double length = std::max(lengthAt(ti.inf()), lengthAt(ti.sup()));  // convex in t
+    const double slack = 1.0 + 1e-9;
+    if (si.sup() > 1.0) frontier.beyondReach = std::max(frontier.beyondReach, si.sup() * length * slack);
+    if (si.inf() < 0.0) frontier.behindReach = std::max(frontier.behindReach, -si.inf() * length * slack);
+    return plane.pointOnLine(x, position);
   };
   // Where a line meets nothing: far along it, in the units of s (|X(t) − apex|).
   std::optional<ExactFT> farS;
@@ -231,9 +258,19 @@ void addFrontierCell(const Pencil& pencil, const PencilPlane& plane, const std::
   const Point2 e0 = pointAt(t0, end, farS), e1 = pointAt(t1, end, farS);
   const ExactFT endPosition = endS ? *endS : *farS;
   const bool throughApex = (light < 0 && endPosition > 0) || (light > 0 && endPosition < 0);
-  auto corner = [](const Point2& p) { return PencilFrontier::Corner{CGAL::to_double(p.x()), CGAL::to_double(p.y())}; };
+  // From the intervals where they are tight (far below the frontier's
+  // margin), else from the exact values (a costly evaluation).
+  auto corner = [](const Point2& p) {
+    const auto& approx = p.approx();
+    const double x = 0.5 * approx.x().inf() + 0.5 * approx.x().sup(), y = 0.5 * approx.y().inf() + 0.5 * approx.y().sup();
+    const double width = std::fmax(approx.x().sup() - approx.x().inf(), approx.y().sup() - approx.y().inf());
+    if (width <= 1e-12 * std::fmax(std::fabs(x), std::fabs(y)) && std::isfinite(x) && std::isfinite(y))
+      return PencilFrontier::Corner{x, y};
+    return PencilFrontier::Corner{CGAL::to_double(p.x()), CGAL::to_double(p.y())};
+  };
   auto add = [&](const Point2& a, const Point2& b, const Point2& c) {
-    frontier.triangles.push_back({corner(a), corner(b), corner(c)});
+    // Rounding the corners may evaluate them exactly: only when kept.
+    if (withTriangles) frontier.triangles.push_back({corner(a), corner(b), corner(c)});
   };
   if (throughApex) {
     add(l0, l1, plane.apex());
@@ -246,13 +283,14 @@ void addFrontierCell(const Pencil& pencil, const PencilPlane& plane, const std::
   }
 }
 
+/// The sweep over `intersections` whose pieces in the cone are `pieces`
+/// (PencilPlane::addPieces, in the list's order); without frontier
+/// triangles, only the frontier's reaches are found.
 PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
-                       std::vector<SurfaceIntersection> intersections,
-                       const std::function<const ExactTriangle&(int, int)>& triangleOf, const HidingExemption& exempt) {
+                       std::vector<SurfaceIntersection> intersections, std::vector<ConePiece> pieces,
+                       const std::function<const ExactTriangle&(int, int)>& triangleOf, const HidingExemption& exempt,
+                       bool frontierTriangles) {
   PencilCastResult result;
-  std::vector<ConePiece> pieces;
-  for (std::size_t i = 0; i < intersections.size(); ++i)
-    plane.addPieces(static_cast<int>(i), intersections[i].a, intersections[i].b, pieces);
   if (pencil.light == Pencil::Light::Crossing) {
     const auto cut = cutConvex(pencil.lightPolygon, plane.chart().plane(), false);
     if (cut) plane.addPieces(-1, plane.chart().toChart(cut->first), plane.chart().toChart(cut->second), pieces);
@@ -307,6 +345,13 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
             spans[j].hi[1] < spans[i].lo[1])
           continue;
         if (pieces[i].t1 < pieces[j].t0 || pieces[j].t1 < pieces[i].t0) continue;
+        // Cuts through one shared point (neighbouring faces' cuts at their
+        // common edge) meet only there, or overlap on one line: either way
+        // their order does not swap inside either (and the point's parameter
+        // is in ts already); an exact test would say so at great cost.
+        if (pieces[i].p0.identical(pieces[j].p0) || pieces[i].p0.identical(pieces[j].p1) ||
+            pieces[i].p1.identical(pieces[j].p0) || pieces[i].p1.identical(pieces[j].p1))
+          continue;
         addCrossing(ExactSegment2(pieces[i].p0, pieces[i].p1), ExactSegment2(pieces[j].p0, pieces[j].p1));
       }
     }
@@ -435,14 +480,14 @@ PencilCastResult sweep(const Pencil& pencil, const PencilPlane& plane,
     // The frontier runs to the farthest receiver: a change in front of it
     // can alter what it receives (with one, the nearest hit: all hits do).
     if (chord) result.frontier.everywhere = true;
-    else if (reached.size() <= 1) addFrontierCell(pencil, plane, pieces, hits, light, forward, isGenerator, ts[k], ts[k + 1], result.frontier);
+    else if (reached.size() <= 1) addFrontierCell(pencil, plane, pieces, hits, light, forward, isGenerator, ts[k], ts[k + 1], frontierTriangles, result.frontier);
     else {
       std::vector<Hit> toFarthest;
       for (const Hit& hit : hits)
         if (isGenerator(hit.s) || !(forward ? hit.s >= beyond[reached.front()]->s : hit.s <= beyond[reached.front()]->s) ||
             &hit == beyond[reached.back()])
           toFarthest.push_back(hit);
-      addFrontierCell(pencil, plane, pieces, toFarthest, light, forward, isGenerator, ts[k], ts[k + 1], result.frontier);
+      addFrontierCell(pencil, plane, pieces, toFarthest, light, forward, isGenerator, ts[k], ts[k + 1], frontierTriangles, result.frontier);
     }
     if (blocked || reached.empty()) continue;
     const ExactPoint3 lightPoint = plane.chart().lift(plane.pointOnLine(x, light));
@@ -503,22 +548,104 @@ std::optional<std::pair<ExactPoint3, ExactPoint3>> cutTriangle(const ExactTriang
 
 namespace {
 
+/// The chart points where the plane cuts triangle corners and edges, one
+/// object per point for every triangle that meets there (neighbours in one
+/// polygon, and polygons welded along an edge: the corners are the input
+/// doubles exactly, ExactTriangle), so that equal parameters downstream are
+/// one lazy number and compare without an exact evaluation.
+class SharedCutPoints {
+ public:
+  explicit SharedCutPoints(const PlaneChart& chart) : chart_(chart) {}
+
+  const ExactPoint2& corner(const Vec3& at, const ExactPoint3& p) {
+    const auto [it, added] = corners_.try_emplace({at.x, at.y, at.z});
+    if (added) it->second = chart_.toChart(p);
+    return it->second;
+  }
+
+  /// Where the plane crosses edge pq (values fp, fq of opposite signs).
+  const ExactPoint2& onEdge(const Vec3& atP, const ExactPoint3& p, const ExactFT& fp, const Vec3& atQ,
+                            const ExactPoint3& q, const ExactFT& fq) {
+    const bool pFirst = std::make_tuple(atP.x, atP.y, atP.z) < std::make_tuple(atQ.x, atQ.y, atQ.z);
+    const Vec3& lo = pFirst ? atP : atQ;
+    const Vec3& hi = pFirst ? atQ : atP;
+    const auto [it, added] = edges_.try_emplace({lo.x, lo.y, lo.z, hi.x, hi.y, hi.z});
+    if (added)  // from the lower end, whichever way the triangle runs
+      it->second = chart_.toChart(pFirst ? lerp(p, q, fp / (fp - fq)) : lerp(q, p, fq / (fq - fp)));
+    return it->second;
+  }
+
+ private:
+  const PlaneChart& chart_;
+  std::map<std::array<double, 3>, ExactPoint2> corners_;
+  std::map<std::array<double, 6>, ExactPoint2> edges_;
+};
+
+/// cutTriangle, in the chart, from shared points.
+std::optional<std::pair<ExactPoint2, ExactPoint2>> cutTriangleShared(const ExactTriangle& triangle,
+                                                                     const ExactAffine& plane,
+                                                                     SharedCutPoints& shared) {
+  const std::array<const ExactPoint3*, 3> corner{&triangle.a, &triangle.b, &triangle.c};
+  const std::array<const Vec3*, 3> at{&triangle.da, &triangle.db, &triangle.dc};
+  std::array<ExactFT, 3> value;
+  std::array<CGAL::Sign, 3> sign;
+  for (int i = 0; i < 3; ++i) {
+    value[i] = plane(*corner[i]);
+    sign[i] = CGAL::sign(value[i]);
+  }
+  const bool above = std::count(sign.begin(), sign.end(), CGAL::POSITIVE) > 0;
+  const bool below = std::count(sign.begin(), sign.end(), CGAL::NEGATIVE) > 0;
+  if (above && below) {  // cutConvex's two points: a corner on the plane, or edges crossing it
+    std::vector<ExactPoint2> points;
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      if (sign[i] == CGAL::ZERO) points.push_back(shared.corner(*at[i], *corner[i]));
+      if (sign[i] * sign[j] == CGAL::NEGATIVE)
+        points.push_back(shared.onEdge(*at[i], *corner[i], value[i], *at[j], *corner[j], value[j]));
+    }
+    if (points.size() != 2) return std::nullopt;
+    // A corner on the plane and a crossing: the same point only where the
+    // triangle is flat (cutConvex then finds one point).
+    if (std::count(sign.begin(), sign.end(), CGAL::ZERO) > 0 && points[0] == points[1]) return std::nullopt;
+    return std::make_pair(points[0], points[1]);
+  }
+  // A diagonal in the plane, the triangles on its two sides on its two sides.
+  for (int i = 0; i < 3; ++i) {
+    if (!triangle.across[i]) continue;
+    const int j = (i + 1) % 3, far = (i + 2) % 3;
+    if (sign[i] != CGAL::ZERO || sign[j] != CGAL::ZERO) continue;
+    if (sign[far] == CGAL::POSITIVE && CGAL::sign(plane(*triangle.across[i])) == CGAL::NEGATIVE)
+      return std::make_pair(shared.corner(*at[i], *corner[i]), shared.corner(*at[j], *corner[j]));
+  }
+  return std::nullopt;
+}
+
+/// The cuts of `triangles` that reach into the cone, and their pieces there
+/// (sources: indices into the cuts).
 std::vector<SurfaceIntersection> intersectInChart(const PencilPlane& plane,
-                                                  const std::vector<const ExactTriangle*>& triangles) {
+                                                  const std::vector<const ExactTriangle*>& triangles,
+                                                  std::vector<ConePiece>& pieces,
+                                                  std::vector<const ExactTriangle*>* cutTriangles = nullptr) {
   std::vector<SurfaceIntersection> intersections;
   const PlaneChart& chart = plane.chart();
   const ExactAffine& affine = chart.plane();
   const PlaneSignFilter side(affine.a, affine.b, affine.c, affine.d);
+  SharedCutPoints shared(chart);
+  PencilPlane::ParameterMemo parameters;
   for (const ExactTriangle* triangle : triangles) {
     // Most triangles of the fan's voxels lie wholly on one side of its plane:
     // the doubles (the triangle's own corners) tell, with no exact value.
     const auto sa = side.at(triangle->da);
     if (sa && *sa != CGAL::ZERO && side.at(triangle->db) == sa && side.at(triangle->dc) == sa) continue;
-    const auto cut = cutTriangle(*triangle, chart.plane());
+    const auto cut = cutTriangleShared(*triangle, chart.plane(), shared);
     if (!cut) continue;
-    const ExactPoint2 a = chart.toChart(cut->first), b = chart.toChart(cut->second);
-    if (!plane.meetsCone(a, b)) continue;  // off every pencil line: cannot matter
+    const ExactPoint2& a = cut->first;
+    const ExactPoint2& b = cut->second;
+    const std::size_t before = pieces.size();
+    plane.addPieces(static_cast<int>(intersections.size()), a, b, pieces, &parameters);
+    if (pieces.size() == before) continue;  // off every pencil line: cannot matter
     intersections.push_back({triangle->polygonId, triangle->index, a, b});
+    if (cutTriangles) cutTriangles->push_back(triangle);
   }
   return intersections;
 }
@@ -577,19 +704,24 @@ std::vector<SurfaceIntersection> intersectPencil(const Pencil& pencil,
                                                  const std::vector<const ExactTriangle*>& triangles) {
   const auto chart = pencilChart(pencil);
   if (!chart) return {};
-  return intersectInChart(PencilPlane(pencil, *chart), triangles);
+  std::vector<ConePiece> pieces;
+  return intersectInChart(PencilPlane(pencil, *chart), triangles, pieces);
 }
 
 PencilCastResult castPencil(const Pencil& pencil, const std::vector<const ExactTriangle*>& blockers,
-                            const HidingExemption& exempt) {
+                            const HidingExemption& exempt, bool frontierTriangles) {
   const auto chart = pencilChart(pencil);
   if (!chart) return {};
   const PencilPlane plane(pencil, *chart);
-  std::vector<SurfaceIntersection> intersections = intersectInChart(plane, blockers);
+  std::vector<ConePiece> pieces;
+  std::vector<const ExactTriangle*> cut;
+  std::vector<SurfaceIntersection> intersections = intersectInChart(plane, blockers, pieces, &cut);
   std::map<std::pair<int, int>, const ExactTriangle*> byId;
-  for (const ExactTriangle* t : blockers) byId[{t->polygonId, t->index}] = t;
-  return sweep(pencil, plane, std::move(intersections),
-               [&](int polygonId, int index) -> const ExactTriangle& { return *byId.at({polygonId, index}); }, exempt);
+  for (const ExactTriangle* t : cut) byId[{t->polygonId, t->index}] = t;
+  return sweep(
+      pencil, plane, std::move(intersections), std::move(pieces),
+      [&](int polygonId, int index) -> const ExactTriangle& { return *byId.at({polygonId, index}); }, exempt,
+      frontierTriangles);
 }
 
 PencilCastResult sweepPencil(const Pencil& pencil, const std::vector<SurfaceIntersection>& intersections,
@@ -597,7 +729,12 @@ PencilCastResult sweepPencil(const Pencil& pencil, const std::vector<SurfaceInte
                              const HidingExemption& exempt) {
   const auto chart = pencilChart(pencil);
   if (!chart) return {};
-  return sweep(pencil, PencilPlane(pencil, *chart), intersections, triangleOf, exempt);
+  const PencilPlane plane(pencil, *chart);
+  std::vector<ConePiece> pieces;
+  PencilPlane::ParameterMemo parameters;
+  for (std::size_t i = 0; i < intersections.size(); ++i)
+    plane.addPieces(static_cast<int>(i), intersections[i].a, intersections[i].b, pieces, &parameters);
+  return sweep(pencil, plane, intersections, std::move(pieces), triangleOf, exempt, true);
 }
 
 }  // namespace penumbra

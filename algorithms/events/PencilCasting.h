@@ -29,7 +29,7 @@ struct ExactTriangle {
   int polygonId = -1;
   int index = -1;  ///< within the polygon's triangulation
   ExactPoint3 a, b, c;
-  Vec3 da, db, dc;  ///< the same corners as the input doubles, for conservative culling
+  Vec3 da, db, dc;  ///< the same corners as the input doubles (a, b, c are these exactly): culling, shared cut points
   /// For each edge (ab, bc, ca) that is a diagonal of the polygon's
   /// triangulation, the far corner of the polygon's triangle on its other
   /// side; none on the polygon's boundary. A plane holding a diagonal cuts
@@ -76,6 +76,11 @@ struct PencilFrontier {
   /// EEE families: where sampled lines that land on no lit front end, with
   /// their runs (EeeLineEnds::darkEnds).
   std::vector<std::pair<int, Vec3>> darkEnds;
+  /// How far from the apex (metres) the triangles reach: beyond the
+  /// generator triangle (the lines' points past the parameter segment) and
+  /// behind the apex. Blockers covering the pencil's lines that far decide
+  /// its pieces as all of the scene's would (a truncated cast's test).
+  double beyondReach = 0.0, behindReach = 0.0;
 };
 
 struct PencilCastResult {
@@ -100,9 +105,10 @@ std::optional<std::pair<ExactPoint3, ExactPoint3>> cutTriangle(const ExactTriang
 /// Casts the pencil against `blockers`. A receiver piece is reported only on a
 /// triangle whose front faces the line's light point; a line reaches past
 /// the first polygon it meets only to polygons that one is `exempt` from
-/// hiding (reachedHits).
+/// hiding (reachedHits). Without `frontierTriangles` the frontier holds only
+/// its reaches (what a truncated cast checks; the triangles are for updates).
 PencilCastResult castPencil(const Pencil& pencil, const std::vector<const ExactTriangle*>& blockers,
-                            const HidingExemption& exempt = {});
+                            const HidingExemption& exempt = {}, bool frontierTriangles = true);
 
 /// The intersection list alone: the cuts of `triangles` by the pencil's plane
 /// that reach into the cone of its lines (others cannot block or receive

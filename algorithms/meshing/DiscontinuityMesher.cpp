@@ -75,6 +75,7 @@ DiscontinuityMesher::Impl::Impl(const Scene& s, const FrameGeometry& f, MesherOp
     lf.vertices = light.polygon;
     for (const Vec3& v : light.polygon) lf.exactVertices.push_back(toExact(v));
     lf.polygonInPlane.assign(frame.polygons.size(), false);
+    lf.polygonNearLight.assign(frame.polygons.size(), false);
     lights.push_back(std::move(lf));
   }
   for (const ScenePolygon& polygon : frame.polygons) placePolygon(polygon);
@@ -158,6 +159,17 @@ void DiscontinuityMesher::Impl::placePolygon(const ScenePolygon& polygon) {
     for (const Vec3& v : polygon.vertices)
       inPlane = inPlane && std::fabs(signedPlaneDistance(v, plane)) <= inPlaneTolerance;
     lights[l].polygonInPlane[polygon.id] = inPlane;
+    // How close the light comes to the polygon's plane on its front side
+    // (see cast: far reached polygons).
+    const PolygonPlane own = polygonPlane(polygon.vertices);
+    double nearest = HUGE_VAL, farthest = -HUGE_VAL;
+    for (const Vec3& v : scene.lights[l].polygon) {
+      const double d = signedPlaneDistance(v, own);
+      nearest = std::min(nearest, d);
+      farthest = std::max(farthest, d);
+    }
+    lights[l].polygonNearLight[polygon.id] = farthest > 0 && nearest <= kNearLight * scene.size;
+    lights[l].nearLightStale = true;
   }
 }
 
@@ -177,10 +189,16 @@ std::vector<int> DiscontinuityMesher::Impl::voxelsOfRegion(const std::vector<std
   return voxels;
 }
 
-std::vector<const ExactTriangle*> DiscontinuityMesher::Impl::blockersIn(const std::vector<int>& voxels,
-                                                                         int lightId) const {
+std::vector<const ExactTriangle*> DiscontinuityMesher::Impl::blockersIn(const std::vector<int>& voxels, int lightId,
+                                                                         const std::vector<int>* also) const {
+  std::vector<int> polygons = grid.polygonsNear(voxels);
+  if (also && !also->empty()) {
+    std::vector<int> both;
+    std::set_union(polygons.begin(), polygons.end(), also->begin(), also->end(), std::back_inserter(both));
+    polygons.swap(both);
+  }
   std::vector<const ExactTriangle*> blockers;
-  for (int polygonId : grid.polygonsNear(voxels)) {
+  for (int polygonId : polygons) {
     if (lights[lightId].polygonInPlane[polygonId]) continue;
     for (const ExactTriangle& t : triangles[polygonId]) blockers.push_back(&t);
   }
@@ -247,35 +265,108 @@ Box3 linesBeyondBox(const std::vector<Vec3>& origins, const std::vector<Vec3>& t
   return box;
 }
 
-void DiscontinuityMesher::Impl::cast(DiscontinuitySurface surface, const Pencil& given,
-                                     const std::vector<std::vector<Vec3>>& region, int ownPolygon) {
-  Pencil pencil = given;
-  pencil.reach = reach;
-  const std::vector<int> voxels = voxelsOfRegion(region);
-  std::vector<const ExactTriangle*> blockers = blockersIn(voxels, surface.lightId);
-  if (ownPolygon >= 0)
-    blockers.erase(std::remove_if(blockers.begin(), blockers.end(),
-                                  [&](const ExactTriangle* t) { return t->polygonId == ownPolygon; }),
-                   blockers.end());
-  if (pencil.inPlaneFace.empty()) {
-    // The generators' own convex faces meet the lines only at the generator
-    // (a plane polygon, by the contract): left out, so that the second
-    // triangle of a face whose corners are coplanar only to within rounding
-    // cannot block a sliver of the pencil (as the EEE casts do).
-    std::vector<int> own;
+std::vector<std::vector<Vec3>> PencilSpan::region(double reach) const {
+  switch (kind) {
+    case Kind::Beyond:
+      return fanRegion(apex, a, b, reach, false);
+    case Kind::Behind: {
+      std::vector<std::vector<Vec3>> fan = fanRegion(apex, a, b, reach, true);
+      fan.push_back({a, b, apex});
+      return fan;
+    }
+    case Kind::Both:
+      break;
+  }
+  return bothNappesRegion(apex, a, b, reach);
+}
+
+double PencilSpan::beyond(double reach) const {
+  // The fan towards [a, b] runs `reach` past its farther end (fanRegion);
+  // Behind holds only the triangle on that side.
+  return kind == Kind::Behind ? 0.0 : std::max(norm(a - apex), norm(b - apex)) + reach;
+}
+
+double PencilSpan::behind(double reach) const {
+  switch (kind) {
+    case Kind::Beyond:
+      return 0.0;
+    case Kind::Behind:
+      return reach;
+    case Kind::Both:
+      break;
+  }
+  return std::max(norm(a - apex), norm(b - apex)) + reach;  // bothNappesRegion's far nappe
+}
+
+void DiscontinuityMesher::Impl::cast(DiscontinuitySurface surface, const Pencil& given, const PencilSpan& span,
+                                     int ownPolygon) {
+  // The generators' own convex faces meet the lines only at the generator
+  // (a plane polygon, by the contract): left out, so that the second
+  // triangle of a face whose corners are coplanar only to within rounding
+  // cannot block a sliver of the pencil (as the EEE casts do).
+  std::vector<int> own;
+  if (given.inPlaneFace.empty()) {
     for (int v : surface.generators.vertices)
       for (int polygonId : topology.vertices()[v].polygons) own.push_back(polygonId);
     for (int e : surface.generators.edges)
       for (int polygonId : topology.edges()[e].polygons) own.push_back(polygonId);
     std::sort(own.begin(), own.end());
+  }
+  // Where a truncated cast's frontier stays inside the lines its blockers
+  // cover, every cut it left out lies beyond what its lines reach: its
+  // pieces are final (sweep: pieces depend only on cuts inside the
+  // frontier). One rule reaches farther: past a polygon A exempt from
+  // hiding B (A on or behind B's plane within the hiding slack) a line goes
+  // on to B. A receiving B faces the line's light point O, so along the line
+  // B's plane distance falls from d(O) > 0 through at most the slack at A to
+  // 0 at B: B lies at most slack·|OB|/d(O) past A. With every polygon whose
+  // plane passes within kNearLight·size of the light always a blocker, that
+  // is at most (slack/kNearLight)·|OB| ≤ 1e-6 of the longest line: the
+  // margin below (1e-5 of it) keeps B inside the covered lines.
+  const bool truncate = !incrementalStructures && options.firstCastReach > 0.0;
+  double castReach = truncate ? std::min(reach, options.firstCastReach * grid.bounds().diagonal()) : reach;
+  LightFrame& light = lights[surface.lightId];
+  if (truncate && light.nearLightStale) {
+    light.nearLightPolygons.clear();
+    for (std::size_t id = 0; id < light.polygonNearLight.size(); ++id)
+      if (light.polygonNearLight[id]) light.nearLightPolygons.push_back(static_cast<int>(id));
+    light.nearLightStale = false;
+  }
+  const double longestLine = reach;  // 2 × the grid's diagonal: the lights lie in the grid (sceneBounds)
+  auto blockersOf = [&](const std::vector<int>& voxels, bool truncated) {
+    std::vector<const ExactTriangle*> blockers =
+        blockersIn(voxels, surface.lightId, truncated ? &light.nearLightPolygons : nullptr);
     blockers.erase(std::remove_if(blockers.begin(), blockers.end(),
                                   [&](const ExactTriangle* t) {
-                                    return polygonConvex[t->polygonId] &&
-                                           std::binary_search(own.begin(), own.end(), t->polygonId);
+                                    return t->polygonId == ownPolygon ||
+                                           (polygonConvex[t->polygonId] &&
+                                            std::binary_search(own.begin(), own.end(), t->polygonId));
                                   }),
                    blockers.end());
+    return blockers;
+  };
+  Pencil pencil = given;
+  std::vector<int> voxels;
+  PencilCastResult result;
+  while (true) {
+    const std::vector<std::vector<Vec3>> region = span.region(castReach);
+    if (castReach < reach && std::any_of(region.begin(), region.end(), [](const auto& piece) { return piece.empty(); }))
+      castReach = reach;  // everywhere at any reach: nothing to save
+    pencil.reach = castReach;
+    voxels = voxelsOfRegion(region);
+    result = castPencil(pencil, blockersOf(voxels, castReach < reach), hidingExemption(), incrementalStructures);
+    if (castReach >= reach) break;
+    auto within = [&](double extent, double covered) { return extent <= covered * (1.0 - 1e-6) - 1e-5 * longestLine; };
+    const PencilFrontier& f = result.frontier;
+    if (!f.everywhere && (f.beyondReach == 0.0 || within(f.beyondReach, span.beyond(castReach))) &&
+        (f.behindReach == 0.0 || within(f.behindReach, span.behind(castReach)))) {
+      ++stats.castsShort;
+      break;
+    }
+    ++stats.castsWidened;
+    castReach = std::min(reach, 4.0 * castReach);
   }
-  PencilCastResult result = castPencil(pencil, blockers, hidingExemption());
+  pencil.reach = reach;
   ++stats.surfacesCast;
   surface.intersections = std::move(result.intersections);
   surface.pieces = std::move(result.pieces);
@@ -398,7 +489,7 @@ void DiscontinuityMesher::Impl::castApexEvents(const DiscontinuitySurface& proto
     pencil.to = b;
     pencil.light = Pencil::Light::AtApex;
     const Vec3 da = toVec3(a), db = toVec3(b);
-    cast(std::move(surface), pencil, fanRegion(v, da, db, reach, false));
+    cast(std::move(surface), pencil, {PencilSpan::Kind::Beyond, v, da, db});
   }
 }
 
@@ -456,9 +547,7 @@ void DiscontinuityMesher::Impl::castSegmentEvents(const DiscontinuitySurface& pr
       pencil.light = Pencil::Light::AtParameter;
       const Vec3 v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
       const Vec3& p = vertex.position;
-      std::vector<std::vector<Vec3>> region = fanRegion(p, v0, v1, reach, true);
-      region.push_back({v0, v1, p});
-      cast(std::move(surface), pencil, region);
+      cast(std::move(surface), pencil, {PencilSpan::Kind::Behind, p, v0, v1});
     }
   }
 }
@@ -681,7 +770,7 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
     pencil.light = Pencil::Light::Crossing;
     pencil.lightPolygon = light.exactVertices;
     const Vec3 p = vertex.position, start = toVec3(pencil.from), end = toVec3(pencil.to);
-    cast(std::move(surface), pencil, bothNappesRegion(p, start, end, reach));
+    cast(std::move(surface), pencil, {PencilSpan::Kind::Both, p, start, end});
   }
 }
 
@@ -761,7 +850,7 @@ void DiscontinuityMesher::Impl::castCrossingPointSurfaces(int lightId) {
           pencil.light = Pencil::Light::Crossing;
           pencil.lightPolygon = light.exactVertices;
           const Vec3 start = toVec3(pencil.from), end = toVec3(pencil.to);
-          cast(std::move(surface), pencil, bothNappesRegion(qd, start, end, reach));
+          cast(std::move(surface), pencil, {PencilSpan::Kind::Both, qd, start, end});
         }
       }
     }
@@ -972,10 +1061,11 @@ std::pair<EeeFamily, std::vector<std::pair<ExactFT, ExactFT>>> DiscontinuityMesh
   return {std::move(family), std::move(intervals)};
 }
 
-EeeCastOptions DiscontinuityMesher::Impl::eeeCastOptions() const {
+EeeCastOptions DiscontinuityMesher::Impl::eeeCastOptions(int lightId) const {
   EeeCastOptions eeeOptions;
   eeeOptions.chordTolerance = 1e-6 * scene.size;
   eeeOptions.bounds = grid.bounds();
+  if (lightId >= 0) eeeOptions.nearLight = &lights[lightId].polygonNearLight;
   return eeeOptions;
 }
 
@@ -1016,7 +1106,7 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
     for (const ExactTriangle& t : triangles[polygonId]) blockers.push_back(&t);
   }
   ++stats.surfacesCast;
-  result.pieces = castEee(family, light.chart.plane(), intervals, blockers, eeeCastOptions(), &result.lineEnds,
+  result.pieces = castEee(family, light.chart.plane(), intervals, blockers, eeeCastOptions(lightId), &result.lineEnds,
                           {}, castRun, &result.pieceRuns, hidingExemption());
   result.intervals = std::move(intervals);
   return result;
@@ -1082,7 +1172,7 @@ bool DiscontinuityMesher::Impl::castParallelEeeFamily(const EeeKey& key) {
   pencil.to = to;
   pencil.light = Pencil::Light::AtApex;
   ++stats.skips.eeeKeysConsidered;
-  cast(std::move(surface), pencil, fanRegion(toVec3(apex), toVec3(from), toVec3(to), reach, false));
+  cast(std::move(surface), pencil, {PencilSpan::Kind::Beyond, toVec3(apex), toVec3(from), toVec3(to)});
   return true;
 }
 
@@ -1265,7 +1355,7 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
           pencil.light = Pencil::Light::AtApex;
           pencil.inPlaneFace = face;
           const Vec3 a = toVec3(apex), from = toVec3(face[right]), to = toVec3(face[left]);
-          cast(surface, pencil, fanRegion(a, from, to, reach, false), polygon.id);
+          cast(surface, pencil, {PencilSpan::Kind::Beyond, a, from, to}, polygon.id);
         }
       }
       // The lines from the light's chord in this plane through the face fill
@@ -1290,9 +1380,7 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
         pencil.to = chordEnds.back();
         pencil.light = Pencil::Light::AtParameter;
         const Vec3 p = toVec3(face[i]), v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
-        std::vector<std::vector<Vec3>> region = fanRegion(p, v0, v1, reach, true);
-        region.push_back({v0, v1, p});
-        cast(std::move(surface), pencil, region, polygon.id);
+        cast(std::move(surface), pencil, {PencilSpan::Kind::Behind, p, v0, v1}, polygon.id);
       }
     }
   }
@@ -1399,9 +1487,7 @@ void DiscontinuityMesher::Impl::castFacePlaneCrossings(int lightId, const SceneP
       pencil.to = lerp(chordFrom, chordTo, t1);
       pencil.light = Pencil::Light::AtParameter;
       const Vec3 apex = toVec3(crossing), v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
-      std::vector<std::vector<Vec3>> fan = fanRegion(apex, v0, v1, reach, true);
-      fan.push_back({v0, v1, apex});
-      cast(std::move(surface), pencil, fan, polygon.id);
+      cast(std::move(surface), pencil, {PencilSpan::Kind::Behind, apex, v0, v1}, polygon.id);
     }
   }
 }

@@ -71,6 +71,12 @@ struct MesherOptions {
   /// is set (interactive editing moves objects the file does not: the app
   /// sets it). Without them update() recomputes a moved frame from scratch.
   bool keepForEditing = false;
+  /// Without incremental structures, EV and pencil-shaped EEE surfaces are
+  /// first cast against the blockers within this fraction of the grid's
+  /// diagonal of their generators, then four times as far while what their
+  /// lines reach leaves that (the same pieces; DiscontinuityMesher::Impl::
+  /// cast). 0: every cast takes the blockers to the scene's end. Default 1/16.
+  double firstCastReach = 1.0 / 16.0;
   /// Backprojections of the faces (ShadowSolution). Default: Propagate.
   BackprojectionMethod backprojection = BackprojectionMethod::Propagate;
 
@@ -122,6 +128,8 @@ struct SkipCounts {
 struct MesherStats {
   std::array<int, 7> surfacesByType{};  ///< indexed by EventType; cast surfaces with a visible piece
   int surfacesCast = 0;                 ///< all surfaces cast, visible or not
+  int castsShort = 0;                   ///< pencil casts final short of the scene's end (MesherOptions::firstCastReach)
+  int castsWidened = 0;                 ///< truncated pencil casts done again wider
   int contactEdges = 0;
   double secondsEnumerateAndCast = 0.0;
   double secondsInsert = 0.0;

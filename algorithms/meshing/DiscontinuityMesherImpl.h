@@ -41,6 +41,22 @@ std::vector<std::vector<Vec3>> fanRegion(const Vec3& apex, const Vec3& a, const 
 /// and away from it, each to the scene's end (`reach` beyond).
 std::vector<std::vector<Vec3>> bothNappesRegion(const Vec3& apex, const Vec3& a, const Vec3& b, double reach);
 
+/// Where a pencil's lines run, for the grid: from `apex` through [a, b] and
+/// on (Beyond: fanRegion), from [a, b] through the apex and on with the
+/// triangle of the three (Behind: a light edge behind an occluder vertex),
+/// or both nappes (Both: bothNappesRegion). `region(reach)` holds every
+/// point of those lines within `beyond(reach)` of the apex past [a, b] and
+/// within `behind(reach)` behind the apex, and the triangle of apex and
+/// [a, b] (PencilFrontier's reaches are measured the same way).
+struct PencilSpan {
+  enum class Kind { Beyond, Behind, Both };
+  Kind kind = Kind::Beyond;
+  Vec3 apex, a, b;
+  std::vector<std::vector<Vec3>> region(double reach) const;
+  double beyond(double reach) const;
+  double behind(double reach) const;
+};
+
 /// The box of the lines from points of the hull of `origins` through points
 /// of the hull of `through`, from the latter to `reach` beyond them (a
 /// filter for the grid: it may hold more, never less). Such a line's
@@ -77,11 +93,20 @@ struct LightCut {
 
 /// The light as the casting code sees it: its plane (positive side emits),
 /// its vertices, and which polygons lie in its plane (they do not occlude it).
+/// See LightFrame::polygonNearLight: relative to the scene size.
+constexpr double kNearLight = 1e-6;
+
 struct LightFrame {
   PlaneChart chart;
   std::vector<Vec3> vertices;
   std::vector<ExactPoint3> exactVertices;
   std::vector<bool> polygonInPlane;
+  /// Polygons whose plane passes within kNearLight of the light on its
+  /// front: a line from the light may reach one far past a polygon exempt
+  /// from hiding it (HidingRule), so truncated casts always take them.
+  std::vector<bool> polygonNearLight;
+  std::vector<int> nearLightPolygons;  ///< ascending; rebuilt when stale
+  bool nearLightStale = true;
   /// The cuts of the light by polygons crossing it, at the current frame.
   std::vector<LightCut> cuts;
 };
@@ -230,12 +255,18 @@ struct DiscontinuityMesher::Impl {
   void retireSurface(int id);
   void queuePieces(const DiscontinuitySurface& surface);
 
-  /// Casts one pencil: blockers from the grid voxels its region crosses.
+  /// Casts one pencil: blockers from the grid voxels its lines cross, to
+  /// the scene's end. Without incremental structures (nothing but the pieces
+  /// is kept) the first cast takes the blockers within firstCastReach of the
+  /// generators only, and a wider one follows while the frontier (what the
+  /// pieces depend on) leaves them: the same pieces, from far fewer cuts in
+  /// a cluttered scene.
   /// `ownPolygon`: a face-plane surface's polygon, never a blocker (it is edge-on).
-  void cast(DiscontinuitySurface surface, const Pencil& pencil, const std::vector<std::vector<Vec3>>& region,
-            int ownPolygon = -1);
+  void cast(DiscontinuitySurface surface, const Pencil& pencil, const PencilSpan& span, int ownPolygon = -1);
   std::vector<int> voxelsOfRegion(const std::vector<std::vector<Vec3>>& region) const;
-  std::vector<const ExactTriangle*> blockersIn(const std::vector<int>& voxels, int lightId) const;
+  /// The triangles of the polygons listed in `voxels` and of `also` (ascending).
+  std::vector<const ExactTriangle*> blockersIn(const std::vector<int>& voxels, int lightId,
+                                               const std::vector<int>* also = nullptr) const;
 
   /// Keeps the part of edge (a, b) in front of the light (fa, fb: the light
   /// plane's values at a and b, at least one positive): only that part sees it.
@@ -350,7 +381,8 @@ struct DiscontinuityMesher::Impl {
   /// The runs to cast: all when empty (see castEee).
   std::optional<EeeCast> castEeeFamily(const EeeKey& key, const EeeRunSelection& castRun = {});
   /// The sampling every type 4 family is cast with.
-  EeeCastOptions eeeCastOptions() const;
+  /// With a light: its near-light polygons (lines may end early, EeeCastOptions::nearLight).
+  EeeCastOptions eeeCastOptions(int lightId = -1) const;
   /// The family of a key and the parts of the light edge where both edges
   /// are outline edges seen along its lines (what castEeeFamily casts).
   std::pair<EeeFamily, std::vector<std::pair<ExactFT, ExactFT>>> eeeIntervals(const EeeKey& key) const;

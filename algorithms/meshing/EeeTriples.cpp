@@ -377,7 +377,7 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
     return true;
   };
   ++stats.surfacesCast;
-  result.pieces = castEee(family, light.chart.plane(), intervals, blockers, eeeCastOptions(), &result.lineEnds,
+  result.pieces = castEee(family, light.chart.plane(), intervals, blockers, eeeCastOptions(lightId), &result.lineEnds,
                           allOutline, {}, nullptr, hidingExemption());
   return result;
 }

@@ -271,6 +271,8 @@ int runRun(const RunOptions& options) {
       byType[eventTypeName(static_cast<EventType>(t))] = m.surfacesByType[static_cast<std::size_t>(t)];
     f["surfaces_by_type"] = std::move(byType);
     f["surfaces_cast"] = m.surfacesCast;
+    f["casts_short"] = m.castsShort;
+    f["casts_widened"] = m.castsWidened;
     f["contact_edges"] = m.contactEdges;
     f["phase_seconds"] = {{"enumerate_and_cast", wentIncremental ? 0.0 : m.secondsEnumerateAndCast},
                           {"insert", wentIncremental ? 0.0 : m.secondsInsert},

@@ -2,9 +2,11 @@
 // puts them, and the aspect constant inside every face.
 
 #include <cstdio>
+#include <random>
 
 #include <gtest/gtest.h>
 
+#include "MeshComparison.h"
 #include "MeshCompleteness.h"
 #include "SceneBuilders.h"
 #include "irradiance/Lambert.h"
@@ -313,6 +315,57 @@ TEST(DiscontinuityMesher, NoEeeFamilyOfEdgesMeetingAtAnEnd) {
     EXPECT_FALSE(meetAtAnEnd(edges[0], edges[1])) << "EEE surface " << surface.id << " of edges " << edges[0] << " and " << edges[1];
   }
   EXPECT_GT(eee, 0);
+}
+
+// Truncated casts (MesherOptions::firstCastReach): a static frame's pencils
+// are first cast against the blockers near their generators and again wider
+// while what their lines reach leaves those. A cluttered floor (boxes on the
+// floor, stacked, floating; lines that run to the floor's edge and past it)
+// gives the same mesh and irradiance from the default first reach and from a
+// tiny one (most casts widened, some several times) as with every blocker to
+// the scene's end. Accepting a cast whose frontier leaves its blockers would
+// lose pieces there: the edges would differ.
+TEST(DiscontinuityMesher, TruncatedCastsGiveTheSameMesh) {
+  std::mt19937 random(31);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  SceneBuilder b;
+  b.light(test::horizontalRect(-0.3, -0.25, 0.3, 0.25, 2.0, false), 80.0);
+  b.object({test::horizontalRect(-1.5, -1.5, 1.5, 1.5, 0.0, true)});
+  for (int i = 0; i < 7; ++i) {
+    const Vec3 lo{-1.0 + 2.0 * unit(random), -1.0 + 2.0 * unit(random), i < 4 ? 0.0 : 0.2 + 0.8 * unit(random)};
+    const Vec3 size{0.1 + 0.25 * unit(random), 0.1 + 0.25 * unit(random), 0.1 + 0.2 * unit(random)};
+    b.object(test::boxFaces(lo, lo + size));
+    if (i == 1) b.object(test::boxFaces(lo + Vec3{0.02, 0.02, size.z}, lo + Vec3{0.08, 0.09, size.z + 0.1}));  // stacked
+  }
+  const Scene scene = b.build();
+  const FrameGeometry frame = scene.frame(0);
+  auto solve = [&](double firstCastReach) {
+    MesherOptions options;
+    options.firstCastReach = firstCastReach;
+    return std::make_unique<ShadowSolution>(scene, frame, options);
+  };
+  const auto everything = solve(0.0);
+  EXPECT_FALSE(everything->mesher().stats().incrementalStructures);
+  EXPECT_EQ(everything->mesher().stats().castsShort, 0);
+  EXPECT_EQ(everything->mesher().stats().castsWidened, 0);
+  for (const double first : {MesherOptions{}.firstCastReach, 0.002}) {
+    const auto truncated = solve(first);
+    const std::string what = "first reach " + std::to_string(first);
+    const MesherStats& stats = truncated->mesher().stats();
+    EXPECT_GT(stats.castsShort, 0) << what;
+    if (first < 0.01) {
+      EXPECT_GT(stats.castsWidened, stats.castsShort) << what;
+    }
+    EXPECT_EQ(stats.surfacesCast, everything->mesher().stats().surfacesCast) << what;
+    const auto& a = truncated->mesher().meshes();
+    const auto& e = everything->mesher().meshes();
+    ASSERT_EQ(a.size(), e.size());
+    for (std::size_t r = 0; r < a.size(); ++r) {
+      EXPECT_TRUE(a[r].isValid()) << what;
+      test::expectSameEdges(a[r], e[r], what + ", receiver " + std::to_string(r));
+    }
+    test::expectSameIrradiance(*truncated, *everything, [](int) { return true; }, what);
+  }
 }
 
 }  // namespace
