@@ -245,6 +245,7 @@ void addFrontierCell(const Pencil& pencil, const PencilPlane& plane, const std::
   // Where a line meets nothing: far along it, in the units of s (|X(t) − apex|).
   std::optional<ExactFT> farS;
   if (!end) {
+    frontier.endless = true;
     double shortest = HUGE_VAL;
     for (const ExactFT& t : {t0, t1}) {
       const Point2 x = plane.parameterPoint(t);

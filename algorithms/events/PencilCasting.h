@@ -81,6 +81,9 @@ struct PencilFrontier {
   /// behind the apex. Blockers covering the pencil's lines that far decide
   /// its pieces as all of the scene's would (a truncated cast's test).
   double beyondReach = 0.0, behindReach = 0.0;
+  /// Some line met nothing past its light point: its cell runs to a point
+  /// `reach` far, and a truncated cast's lines are longer than its blockers.
+  bool endless = false;
 };
 
 struct PencilCastResult {

@@ -358,7 +358,7 @@ void DiscontinuityMesher::Impl::cast(DiscontinuitySurface surface, const Pencil&
     if (castReach >= reach) break;
     auto within = [&](double extent, double covered) { return extent <= covered * (1.0 - 1e-6) - 1e-5 * longestLine; };
     const PencilFrontier& f = result.frontier;
-    if (!f.everywhere && (f.beyondReach == 0.0 || within(f.beyondReach, span.beyond(castReach))) &&
+    if (!f.everywhere && !f.endless && (f.beyondReach == 0.0 || within(f.beyondReach, span.beyond(castReach))) &&
         (f.behindReach == 0.0 || within(f.behindReach, span.behind(castReach)))) {
       ++stats.castsShort;
       break;

@@ -319,12 +319,48 @@ TEST(DiscontinuityMesher, NoEeeFamilyOfEdgesMeetingAtAnEnd) {
 
 // Truncated casts (MesherOptions::firstCastReach): a static frame's pencils
 // are first cast against the blockers near their generators and again wider
-// while what their lines reach leaves those. A cluttered floor (boxes on the
-// floor, stacked, floating; lines that run to the floor's edge and past it)
-// gives the same mesh and irradiance from the default first reach and from a
-// tiny one (most casts widened, some several times) as with every blocker to
-// the scene's end. Accepting a cast whose frontier leaves its blockers would
-// lose pieces there: the edges would differ.
+// while what their lines reach leaves those. The default first reach and a
+// tiny one (most casts widened, some several times) give the same mesh and
+// irradiance as every blocker to the scene's end, on a cluttered floor (boxes
+// on the floor, stacked, floating; lines that run past the floor's edge) and
+// on the hard case whose receiver's plane cuts the light (fans from a light
+// vertex over an edge that ends close to it). Accepting a cast whose frontier
+// leaves its blockers, or whose lines meet nothing inside them, loses pieces
+// there: the edges differ.
+void expectTruncationChangesNothing(const Scene& scene, const std::string& name, bool cluttered) {
+  const FrameGeometry frame = scene.frame(0);
+  auto solve = [&](double firstCastReach) {
+    MesherOptions options;
+    options.firstCastReach = firstCastReach;
+    return std::make_unique<ShadowSolution>(scene, frame, options);
+  };
+  const auto everything = solve(0.0);
+  EXPECT_FALSE(everything->mesher().stats().incrementalStructures) << name;
+  EXPECT_EQ(everything->mesher().stats().castsShort, 0) << name;
+  EXPECT_EQ(everything->mesher().stats().castsWidened, 0) << name;
+  for (const double first : {MesherOptions{}.firstCastReach, 0.002}) {
+    const auto truncated = solve(first);
+    const std::string what = name + ", first reach " + std::to_string(first);
+    const MesherStats& stats = truncated->mesher().stats();
+    EXPECT_GT(stats.castsShort + stats.castsWidened, 0) << what;
+    if (cluttered) {
+      EXPECT_GT(stats.castsShort, 0) << what;
+      if (first < 0.01) {
+        EXPECT_GT(stats.castsWidened, stats.castsShort) << what;
+      }
+    }
+    EXPECT_EQ(stats.surfacesCast, everything->mesher().stats().surfacesCast) << what;
+    const auto& a = truncated->mesher().meshes();
+    const auto& e = everything->mesher().meshes();
+    ASSERT_EQ(a.size(), e.size());
+    for (std::size_t r = 0; r < a.size(); ++r) {
+      EXPECT_TRUE(a[r].isValid()) << what;
+      test::expectSameEdges(a[r], e[r], what + ", receiver " + std::to_string(r));
+    }
+    test::expectSameIrradiance(*truncated, *everything, [](int) { return true; }, what);
+  }
+}
+
 TEST(DiscontinuityMesher, TruncatedCastsGiveTheSameMesh) {
   std::mt19937 random(31);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -337,35 +373,8 @@ TEST(DiscontinuityMesher, TruncatedCastsGiveTheSameMesh) {
     b.object(test::boxFaces(lo, lo + size));
     if (i == 1) b.object(test::boxFaces(lo + Vec3{0.02, 0.02, size.z}, lo + Vec3{0.08, 0.09, size.z + 0.1}));  // stacked
   }
-  const Scene scene = b.build();
-  const FrameGeometry frame = scene.frame(0);
-  auto solve = [&](double firstCastReach) {
-    MesherOptions options;
-    options.firstCastReach = firstCastReach;
-    return std::make_unique<ShadowSolution>(scene, frame, options);
-  };
-  const auto everything = solve(0.0);
-  EXPECT_FALSE(everything->mesher().stats().incrementalStructures);
-  EXPECT_EQ(everything->mesher().stats().castsShort, 0);
-  EXPECT_EQ(everything->mesher().stats().castsWidened, 0);
-  for (const double first : {MesherOptions{}.firstCastReach, 0.002}) {
-    const auto truncated = solve(first);
-    const std::string what = "first reach " + std::to_string(first);
-    const MesherStats& stats = truncated->mesher().stats();
-    EXPECT_GT(stats.castsShort, 0) << what;
-    if (first < 0.01) {
-      EXPECT_GT(stats.castsWidened, stats.castsShort) << what;
-    }
-    EXPECT_EQ(stats.surfacesCast, everything->mesher().stats().surfacesCast) << what;
-    const auto& a = truncated->mesher().meshes();
-    const auto& e = everything->mesher().meshes();
-    ASSERT_EQ(a.size(), e.size());
-    for (std::size_t r = 0; r < a.size(); ++r) {
-      EXPECT_TRUE(a[r].isValid()) << what;
-      test::expectSameEdges(a[r], e[r], what + ", receiver " + std::to_string(r));
-    }
-    test::expectSameIrradiance(*truncated, *everything, [](int) { return true; }, what);
-  }
+  expectTruncationChangesNothing(b.build(), "clutter", true);
+  expectTruncationChangesNothing(loadDataScene("hard/light-below-horizon.scene.json"), "light below horizon", false);
 }
 
 }  // namespace
