@@ -71,12 +71,15 @@ struct MesherOptions {
   /// is set (interactive editing moves objects the file does not: the app
   /// sets it). Without them update() recomputes a moved frame from scratch.
   bool keepForEditing = false;
-  /// Without incremental structures, EV and pencil-shaped EEE surfaces are
-  /// first cast against the blockers within this fraction of the grid's
+  /// Without incremental structures, EV and pencil-shaped EEE surfaces may
+  /// be first cast against the blockers within this fraction of the grid's
   /// diagonal of their generators, then four times as far while what their
   /// lines reach leaves that (the same pieces; DiscontinuityMesher::Impl::
-  /// cast). 0: every cast takes the blockers to the scene's end. Default 1/16.
-  double firstCastReach = 1.0 / 16.0;
+  /// cast). 0 (the default): every cast takes the blockers to the scene's
+  /// end. Measured on clutter-1000, -2000 and -10000, 1/16 was slower (a
+  /// quarter of the casts widened and cast twice, while most of a fan's cuts
+  /// lie near its generators anyway): off until a scene shows a gain.
+  double firstCastReach = 0.0;
   /// Backprojections of the faces (ShadowSolution). Default: Propagate.
   BackprojectionMethod backprojection = BackprojectionMethod::Propagate;
 

@@ -319,7 +319,7 @@ TEST(DiscontinuityMesher, NoEeeFamilyOfEdgesMeetingAtAnEnd) {
 
 // Truncated casts (MesherOptions::firstCastReach): a static frame's pencils
 // are first cast against the blockers near their generators and again wider
-// while what their lines reach leaves those. The default first reach and a
+// while what their lines reach leaves those. A first reach of 1/16 and a
 // tiny one (most casts widened, some several times) give the same mesh and
 // irradiance as every blocker to the scene's end, on a cluttered floor (boxes
 // on the floor, stacked, floating; lines that run past the floor's edge) and
@@ -338,7 +338,8 @@ void expectTruncationChangesNothing(const Scene& scene, const std::string& name,
   EXPECT_FALSE(everything->mesher().stats().incrementalStructures) << name;
   EXPECT_EQ(everything->mesher().stats().castsShort, 0) << name;
   EXPECT_EQ(everything->mesher().stats().castsWidened, 0) << name;
-  for (const double first : {MesherOptions{}.firstCastReach, 0.002}) {
+  EXPECT_EQ(MesherOptions{}.firstCastReach, 0.0);  // off by default: it did not pay on the clutter scenes
+  for (const double first : {1.0 / 16.0, 0.002}) {
     const auto truncated = solve(first);
     const std::string what = name + ", first reach " + std::to_string(first);
     const MesherStats& stats = truncated->mesher().stats();
