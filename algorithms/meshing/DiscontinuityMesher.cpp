@@ -109,11 +109,15 @@ bool DiscontinuityMesher::Impl::silentFeature(int lightId, const std::vector<int
 }
 
 bool DiscontinuityMesher::Impl::wantsHorizon(int lightId, int receiverId) const {
+  return wantsHorizon(lightId, receiverId, analysis);
+}
+
+bool DiscontinuityMesher::Impl::wantsHorizon(int lightId, int receiverId, const SceneAnalysis& under) const {
   // Unseen by this light but lit by another: its edges there are kept, so
   // that the mesh stays the one without skips (they change no value).
-  const ReceiverLighting lighting = analysis.lighting(lightId, receiverId);
+  const ReceiverLighting lighting = under.lighting(lightId, receiverId);
   return !options.boundariesOnly && (lighting == ReceiverLighting::Shadowed ||
-                                     (lighting == ReceiverLighting::Unseen && analysis.seenByAnyLight(receiverId)));
+                                     (lighting == ReceiverLighting::Unseen && under.seenByAnyLight(receiverId)));
 }
 
 bool DiscontinuityMesher::Impl::supportsLight(int lightId, const ExactPoint3& apex, const ExactPoint3& a,
@@ -1542,12 +1546,20 @@ std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int li
   for (int i = 0; i < topology.polygonSize(receiver.id); ++i) corners.push_back(topology.polygonVertex(receiver.id, i));
   std::sort(corners.begin(), corners.end());
   auto isCorner = [&](int v) { return std::binary_search(corners.begin(), corners.end(), v); };
+  // Most polygons lie wholly on one side of the plane: the doubles (the
+  // input corners) tell, with no exact value built.
+  const PlaneSignFilter planeSign(f.a, f.b, f.c, f.d);
+  auto oneSide = [&](const Vec3& a, const Vec3& b) {
+    const std::optional<CGAL::Sign> s = planeSign.at(a);
+    return s && planeSign.at(b) == s;
+  };
   for (int polygonId : grid.polygonsNear(voxels)) {
     if (polygonId == receiver.id || light.polygonInPlane[polygonId]) continue;
     int shared = 0;
     for (int i = 0; i < topology.polygonSize(polygonId); ++i) shared += isCorner(topology.polygonVertex(polygonId, i));
     for (const ExactTriangle& t : triangles[polygonId]) {
       if (shared >= 2) break;  // a neighbour along an edge: no trace
+      if (oneSide(t.da, t.db) && planeSign.at(t.dc) == planeSign.at(t.da)) continue;
       const ExactFT fa = f(t.a), fb = f(t.b), fc = f(t.c);
       const std::array<const ExactPoint3*, 3> p{&t.a, &t.b, &t.c};
       const std::array<const ExactFT*, 3> v{&fa, &fb, &fc};
@@ -1570,6 +1582,9 @@ std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int li
       const int e = topology.polygonEdge(polygonId, i);
       if (!edgesSeen.insert(e).second) continue;
       if (isCorner(topology.edges()[e].v0) || isCorner(topology.edges()[e].v1)) continue;
+      if (oneSide(topology.vertices()[topology.edges()[e].v0].position,
+                  topology.vertices()[topology.edges()[e].v1].position))
+        continue;
       const ExactPoint3 a = toExact(topology.vertices()[topology.edges()[e].v0].position);
       const ExactPoint3 b = toExact(topology.vertices()[topology.edges()[e].v1].position);
       const ExactFT fa = f(a), fb = f(b);
@@ -1944,7 +1959,10 @@ UpdateReport DiscontinuityMesher::update(const FrameGeometry& next) {
   if (moved && !impl_->incrementalStructures) {
     report.reason = "no incremental structures (no dynamic object, keepForEditing off): recomputed from scratch";
   } else {
-    if (moved) impl_->analyse(next);  // the update's casts decide with the new frame's analysis
+    if (moved) {
+      impl_->previousAnalysis = impl_->analysis;  // what the stored surfaces were cast under
+      impl_->analyse(next);                       // the update's casts decide with the new frame's
+    }
     report = impl_->update(next);
   }
   if (report.incremental) return report;

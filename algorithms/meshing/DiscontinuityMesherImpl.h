@@ -203,6 +203,8 @@ struct DiscontinuityMesher::Impl {
 
   // --- Scene analysis and options asking for less (issue 9) ---------------
   SceneAnalysis analysis;
+  /// The analysis of the frame before an update's (set by update()).
+  SceneAnalysis previousAnalysis;
   bool incrementalStructures = true;  // see MesherOptions::keepForEditing
   /// The analysis of a frame (the current one, or the next of an update) under the options.
   void analyse(const FrameGeometry& of);
@@ -227,6 +229,7 @@ struct DiscontinuityMesher::Impl {
   }
   /// Horizon lines of (light, receiver) are called for (shadowed, asked, not a preview).
   bool wantsHorizon(int lightId, int receiverId) const;
+  bool wantsHorizon(int lightId, int receiverId, const SceneAnalysis& under) const;
   /// Boundaries only: the plane through the apex and segment a–b leaves the light on one side.
   bool supportsLight(int lightId, const ExactPoint3& apex, const ExactPoint3& a, const ExactPoint3& b) const;
 

@@ -19,9 +19,10 @@
 // - Static EEE surfaces with a light edge keep no intersection list (their
 //   lines do not lie in one plane): when a moved polygon is in their region
 //   they are re-cast against the grid's blockers.
-// - Horizon lines (in a receiver's own plane) of receivers near the object
-//   are recomputed and compared with the stored ones; only the ones that
-//   differ are replaced.
+// - Horizon lines (in a receiver's own plane) of receivers whose plane the
+//   object reaches across, or whose lines the new analysis asks for or no
+//   longer, are recomputed and compared with the stored ones; only the ones
+//   that differ are replaced.
 // Every other surface family of the moved objects is enumerated by the same
 // code as the full build, restricted to candidates with a generator on a
 // moved object (CastScope), so the result equals a full recompute.
@@ -40,6 +41,23 @@
 namespace penumbra {
 
 namespace {
+
+/// Whether a box may hold points strictly on both sides of a plane: false
+/// only where the doubles prove each corner on one side (the plane's sign
+/// is affine, so the corners bound it over the box).
+bool boxMayStraddlePlane(const ExactAffine& plane, const Box3& box) {
+  if (box.empty()) return false;
+  const PlaneSignFilter side(plane.a, plane.b, plane.c, plane.d);
+  bool positive = false, negative = false;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 p{corner & 1 ? box.hi.x : box.lo.x, corner & 2 ? box.hi.y : box.lo.y, corner & 4 ? box.hi.z : box.lo.z};
+    const std::optional<CGAL::Sign> sign = side.at(p);
+    if (!sign) return true;
+    positive = positive || *sign == CGAL::POSITIVE;
+    negative = negative || *sign == CGAL::NEGATIVE;
+  }
+  return positive && negative;
+}
 
 /// Pieces as a set of segments: each oriented from its lexicographically
 /// smaller end, sorted, so that two casts of one surface compare equal.
@@ -554,7 +572,6 @@ class IncrementalUpdate {
   void updateHorizonEvents() {
     std::vector<int> voxels;
     for (std::size_t l = 0; l < m_.lights.size(); ++l) {
-      if (!lightTouched_[l]) continue;
       // The stored horizon lines of static receivers, per receiver, in id
       // order: each is filed in the voxels of its receiver's horizon region
       // (fixed while the receiver and the light stay), so one pass finds what
@@ -568,8 +585,18 @@ class IncrementalUpdate {
         const std::optional<Box3> region = m_.horizonRegion(static_cast<int>(l), receiver);
         if (!region) continue;
         const bool receiverMoved = movedPolygon_[receiver.id];
-        bool near = receiverMoved;
-        for (int o : movedObjects_) near = near || region->overlaps(oldBoxes_[o]) || region->overlaps(newBoxes_[o]);
+        // A line in the receiver's plane changes only through edges piercing
+        // that plane or triangles cut by it: an object wholly on one side of
+        // it (at both poses) changes none.
+        const ExactAffine& plane = m_.meshes[receiver.id].chart().plane();
+        bool near = receiverMoved && lightTouched_[l];
+        if (lightTouched_[l])
+          for (int o : movedObjects_)
+            for (const Box3* box : {&oldBoxes_[o], &newBoxes_[o]})
+              near = near || (region->overlaps(*box) && boxMayStraddlePlane(plane, *box));
+        // Receivers whose lines the analysis now asks for, or no longer.
+        near = near || m_.wantsHorizon(static_cast<int>(l), receiver.id) !=
+                           m_.wantsHorizon(static_cast<int>(l), receiver.id, m_.previousAnalysis);
         if (!near) continue;
         ++report_.horizonReceiversRecomputed;
         std::vector<DiscontinuitySurface> fresh = m_.horizonLines(static_cast<int>(l), receiver, voxels);

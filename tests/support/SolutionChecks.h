@@ -62,6 +62,15 @@ inline void expectSameAsFullRecompute(const Scene& scene, const ShadowSolution& 
                                       const std::string& what) {
   const ShadowSolution full(scene, incremental.frame());
   const double tolerance = 1e-9 * std::max(1.0, maximumIrradiance(full));
+  // The same surfaces, counted per light and type (surfaces that leave no
+  // edge included: what a later frame's update starts from).
+  auto surfaceCounts = [](const ShadowSolution& solution) {
+    std::map<std::pair<int, int>, int> counts;
+    for (const DiscontinuitySurface& s : solution.mesher().surfaces())
+      if (!s.removed) ++counts[{s.lightId, static_cast<int>(s.type)}];
+    return counts;
+  };
+  EXPECT_EQ(surfaceCounts(incremental), surfaceCounts(full)) << what << ": surfaces per (light, type)";
   const auto& meshesA = incremental.mesher().meshes();
   const auto& meshesB = full.mesher().meshes();
   ASSERT_EQ(meshesA.size(), meshesB.size());
