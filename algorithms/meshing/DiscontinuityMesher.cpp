@@ -634,7 +634,22 @@ void DiscontinuityMesher::Impl::castNonEmitterSurfaces(int lightId, std::set<Eee
     if (!scope.everything())
       for (int w : verticesNear(voxelsOfBox(frustumBox({a, b})))) pairs.insert({w, e});
   }
-  for (const auto& [w, e] : pairs) castNonEmitter(lightId, w, e, eee);
+  // As in a full build, E must meet W's light cone (the pyramid or beyond):
+  // a pair that meets neither has no critical line, and W behind the light
+  // has no cone.
+  const double margin = 1e-9 * scene.size;
+  std::map<int, std::optional<LightCone>> cones;
+  for (const auto& [w, e] : pairs) {
+    auto [cone, fresh] = cones.try_emplace(w);
+    const Vec3& p = topology.vertices()[w].position;
+    if (fresh && CGAL::sign(light.chart.plane()(toExact(p))) == CGAL::POSITIVE)
+      cone->second.emplace(light.vertices, p, margin);
+    if (!cone->second) continue;
+    const Vec3& a = topology.vertices()[topology.edges()[e].v0].position;
+    const Vec3& b = topology.vertices()[topology.edges()[e].v1].position;
+    if (!cone->second->mayMeetPyramid(a, b) && !cone->second->mayMeetBeyond(a, b)) continue;
+    castNonEmitter(lightId, w, e, eee);
+  }
 }
 
 // A full build streams its pairs instead of collecting them in a set: in a
