@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <sstream>
 
 #include "geometry/Kernel.h"
@@ -110,7 +111,15 @@ const char* toString(ReceiverLighting lighting) {
   return "?";
 }
 
-SceneAnalysis::SceneAnalysis(const Scene& scene, const FrameGeometry& frame, const SceneAnalysisRequest& request) {
+SceneAnalysis::SceneAnalysis(const Scene& scene, const FrameGeometry& frame, const SceneAnalysisRequest& request)
+    : SceneAnalysis(scene, frame, request, nullptr, nullptr) {}
+
+SceneAnalysis::SceneAnalysis(const Scene& scene, const FrameGeometry& frame, const SceneAnalysisRequest& request,
+                             const SceneAnalysis& previous, const FrameGeometry& previousFrame)
+    : SceneAnalysis(scene, frame, request, &previous, &previousFrame) {}
+
+SceneAnalysis::SceneAnalysis(const Scene& scene, const FrameGeometry& frame, const SceneAnalysisRequest& request,
+                             const SceneAnalysis* previous, const FrameGeometry* previousFrame) {
   const auto start = std::chrono::steady_clock::now();
   analysed_ = true;
   const int lightCount = static_cast<int>(scene.lights.size());
@@ -126,12 +135,33 @@ SceneAnalysis::SceneAnalysis(const Scene& scene, const FrameGeometry& frame, con
   casts_.assign(lightCount, std::vector<char>(polygonCount, silentTested_ ? 0 : 1));
   counts_.assign(lightCount, {});
 
-  std::vector<std::vector<Triangle>> triangles(polygonCount);
-  std::vector<ExactAffine> receiverPlanes;
-  for (const ScenePolygon& polygon : frame.polygons) {
-    triangles[polygon.id] = trianglesOf(polygon);
-    receiverPlanes.push_back(PlaneChart(polygon.normal, polygon.centroid).plane());
-  }
+  // A receiver's lighting depends on the polygons in the box of it and the
+  // light only; with every polygon casting (no silent-occluder test, whose
+  // answers depend on all receivers at once) the previous frame's answer
+  // stands for a static receiver whose box no moved polygon enters or leaves.
+  const bool reuse = previous && previousFrame && previous->analysed_ && !silentTested_ && !previous->silentTested_ &&
+                     previous->lightAsked_ == lightAsked_ && previous->receiverAsked_ == receiverAsked_ &&
+                     previousFrame->polygons.size() == frame.polygons.size();
+  std::vector<Box3> movedBoxes;  // old and new bounds of each moved polygon
+  std::vector<char> moved(polygonCount, 0);
+  if (reuse)
+    for (const ScenePolygon& polygon : frame.polygons)
+      if (polygon.vertices != previousFrame->polygons[polygon.id].vertices) {
+        moved[polygon.id] = 1;
+        movedBoxes.push_back(previousFrame->polygons[polygon.id].bounds);
+        movedBoxes.push_back(polygon.bounds);
+      }
+
+  std::vector<std::optional<std::vector<Triangle>>> triangles(polygonCount);
+  auto trianglesOfPolygon = [&](int id) -> const std::vector<Triangle>& {
+    if (!triangles[id]) triangles[id] = trianglesOf(frame.polygons[id]);
+    return *triangles[id];
+  };
+  std::vector<std::optional<ExactAffine>> receiverPlanes(polygonCount);
+  auto receiverPlane = [&](int id) -> const ExactAffine& {
+    if (!receiverPlanes[id]) receiverPlanes[id] = PlaneChart(frame.polygons[id].normal, frame.polygons[id].centroid).plane();
+    return *receiverPlanes[id];
+  };
   const double margin = 1e-7 * scene.size;
   for (int l = 0; l < lightCount; ++l) {
     if (!lightAsked_[l]) continue;
@@ -144,30 +174,57 @@ SceneAnalysis::SceneAnalysis(const Scene& scene, const FrameGeometry& frame, con
       behind[polygon.id] = !signsOf(lightPlane, polygon.vertices).positive;
       counts.polygonsBehindLight += behind[polygon.id];
     }
+    Box3 lightBox;
+    for (const Vec3& v : light) lightBox.add(v);
     for (const ScenePolygon& receiver : frame.polygons) {
       if (!receiverAsked_[receiver.id]) continue;
       ReceiverLighting& status = lighting_[l][receiver.id];
-      bool lightBehindReceiver = !signsOf(receiverPlanes[receiver.id], light).positive;
-      for (const Triangle& t : triangles[receiver.id])
+      const bool mayReuse = reuse && !moved[receiver.id];
+      if (mayReuse) {
+        // Unseen depends on the receiver and the light alone.
+        status = previous->lighting_[l][receiver.id];
+        Box3 box = lightBox;
+        box.add(receiver.bounds);
+        if (status == ReceiverLighting::Unseen ||
+            std::none_of(movedBoxes.begin(), movedBoxes.end(), [&](const Box3& b) { return b.overlaps(box); }))
+          continue;
+      }
+      bool lightBehindReceiver = !signsOf(receiverPlane(receiver.id), light).positive;
+      for (const Triangle& t : trianglesOfPolygon(receiver.id))
         lightBehindReceiver = lightBehindReceiver && !signsAbout(t, light).positive;
       if (behind[receiver.id] || lightBehindReceiver) {
         status = ReceiverLighting::Unseen;
-        ++counts.unseenReceivers;
         continue;
       }
       status = ReceiverLighting::Unoccluded;
-      const Shaft shaft(receiver.vertices, light, margin, &receiverPlanes[receiver.id]);
+      const Shaft shaft(receiver.vertices, light, margin, &receiverPlane(receiver.id));
+      // A moved polygon's triangles lie in its boxes: boxes the shaft's hull
+      // test clears (at both poses) leave each of them cleared.
+      if (mayReuse && std::none_of(movedBoxes.begin(), movedBoxes.end(), [&](const Box3& b) {
+            return b.overlaps(shaft.box) && mayIntersect(shaft.hull, b, margin);
+          })) {
+        status = previous->lighting_[l][receiver.id];
+        continue;
+      }
       for (const ScenePolygon& occluder : frame.polygons) {
         if (occluder.id == receiver.id || behind[occluder.id]) continue;
         if (status == ReceiverLighting::Shadowed && casts_[l][occluder.id]) continue;  // nothing new to learn
         if (!occluder.bounds.overlaps(shaft.box)) continue;
-        const bool blocks = std::any_of(triangles[occluder.id].begin(), triangles[occluder.id].end(),
+        const std::vector<Triangle>& occluderTriangles = trianglesOfPolygon(occluder.id);
+        const bool blocks = std::any_of(occluderTriangles.begin(), occluderTriangles.end(),
                                         [&](const Triangle& t) { return shaft.mayBlock(t); });
         if (!blocks) continue;
         status = ReceiverLighting::Shadowed;
         casts_[l][occluder.id] = 1;
       }
-      ++(status == ReceiverLighting::Shadowed ? counts.shadowedReceivers : counts.unoccludedReceivers);
+    }
+    for (const ScenePolygon& receiver : frame.polygons) {
+      switch (lighting_[l][receiver.id]) {
+        case ReceiverLighting::Unseen: ++counts.unseenReceivers; break;
+        case ReceiverLighting::Unoccluded: ++counts.unoccludedReceivers; break;
+        case ReceiverLighting::Shadowed: ++counts.shadowedReceivers; break;
+        case ReceiverLighting::NotAsked: break;
+      }
     }
     for (int p = 0; p < polygonCount; ++p) {
       if (behind[p]) continue;

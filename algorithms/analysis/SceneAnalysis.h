@@ -67,6 +67,13 @@ class SceneAnalysis {
   /// Everything asked for, nothing proven empty (what sceneAnalysis = false gives).
   SceneAnalysis() = default;
   SceneAnalysis(const Scene& scene, const FrameGeometry& frame, const SceneAnalysisRequest& request);
+  /// The same analysis of `frame` after a motion from `previousFrame`,
+  /// which `previous` analysed with the same request: receivers that did not
+  /// move and whose box with the light no moved polygon enters or leaves
+  /// keep their answer (with the silent-occluder test on, everything is
+  /// analysed again).
+  SceneAnalysis(const Scene& scene, const FrameGeometry& frame, const SceneAnalysisRequest& request,
+                const SceneAnalysis& previous, const FrameGeometry& previousFrame);
   /// The same request with every skip off: all asked-for pairs Shadowed, every polygon casting.
   static SceneAnalysis withoutSkips(const Scene& scene, const FrameGeometry& frame,
                                     const SceneAnalysisRequest& request);
@@ -89,6 +96,9 @@ class SceneAnalysis {
   std::string summary() const;
 
  private:
+  SceneAnalysis(const Scene& scene, const FrameGeometry& frame, const SceneAnalysisRequest& request,
+                const SceneAnalysis* previous, const FrameGeometry* previousFrame);
+
   bool analysed_ = false;  // false: a default analysis, everything Shadowed and casting
   std::vector<char> lightAsked_;
   std::vector<char> receiverAsked_;

@@ -86,7 +86,7 @@ DiscontinuityMesher::Impl::Impl(const Scene& s, const FrameGeometry& f, MesherOp
   analyse(frame);
 }
 
-void DiscontinuityMesher::Impl::analyse(const FrameGeometry& of) {
+void DiscontinuityMesher::Impl::analyse(const FrameGeometry& of, const FrameGeometry* after) {
   const auto start = std::chrono::steady_clock::now();
   bool anyDynamic = false;
   for (const SceneObject& object : scene.objects) anyDynamic = anyDynamic || object.dynamic;
@@ -96,8 +96,9 @@ void DiscontinuityMesher::Impl::analyse(const FrameGeometry& of) {
   request.receivers = options.receivers;
   // A receiver that may still move can enter any polygon's shadow later.
   request.silentOccluders = !incrementalStructures;
-  analysis = options.sceneAnalysis ? SceneAnalysis(scene, of, request)
-                                   : SceneAnalysis::withoutSkips(scene, of, request);
+  if (!options.sceneAnalysis) analysis = SceneAnalysis::withoutSkips(scene, of, request);
+  else if (after) analysis = SceneAnalysis(scene, of, request, previousAnalysis, *after);
+  else analysis = SceneAnalysis(scene, of, request);
   stats.secondsAnalysis = secondsSince(start);
   stats.incrementalStructures = incrementalStructures;
 }
@@ -1976,7 +1977,7 @@ UpdateReport DiscontinuityMesher::update(const FrameGeometry& next) {
   } else {
     if (moved) {
       impl_->previousAnalysis = impl_->analysis;  // what the stored surfaces were cast under
-      impl_->analyse(next);                       // the update's casts decide with the new frame's
+      impl_->analyse(next, &impl_->frame);        // the update's casts decide with the new frame's
     }
     report = impl_->update(next);
   }

@@ -207,7 +207,9 @@ struct DiscontinuityMesher::Impl {
   SceneAnalysis previousAnalysis;
   bool incrementalStructures = true;  // see MesherOptions::keepForEditing
   /// The analysis of a frame (the current one, or the next of an update) under the options.
-  void analyse(const FrameGeometry& of);
+  /// The scene analysis of `of`; `after`: the frame an update moves from
+  /// (previousAnalysis is its analysis), whose answers away from the motion stand.
+  void analyse(const FrameGeometry& of, const FrameGeometry* after = nullptr);
   /// The light is asked for (MesherOptions::lights).
   bool castsFor(int lightId) const { return analysis.lightAsked(lightId); }
   /// Every point strictly in front of the light's plane (exact).

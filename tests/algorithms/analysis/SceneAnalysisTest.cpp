@@ -330,6 +330,45 @@ TEST(MesherOptions, StaticFrameBuildsNoIncrementalStructuresUnlessAskedFor) {
 
 // Per-frame locality: a box moving behind light 1's plane (light 1 hangs
 // below it, facing down) touches light 0 only; the update equals a full build.
+// An update analyses again only the receivers a motion can change (moved,
+// or whose box with the light a moved polygon's old or new box meets): the
+// answers equal a fresh analysis of the frame, and some of them change.
+TEST(SceneAnalysis, AnalysisAfterAMotionEqualsAFreshOne) {
+  std::mt19937 random(17);
+  std::uniform_real_distribution<double> step(-0.8, 0.8);
+  int changed = 0;
+  for (int k = 0; k < 4; ++k) {
+    Scene scene = randomScene(random);
+    scene.objects[1].dynamic = true;
+    std::vector<RigidScaleTransform> poses(6);
+    for (std::size_t i = 1; i < poses.size(); ++i)
+      poses[i].translate = poses[i - 1].translate + Vec3{step(random), step(random), 0.25 * step(random)};
+    scene.objects[1].poses = poses;
+    scene.size = scene.computeSize();
+    SceneAnalysisRequest request;
+    request.silentOccluders = false;  // as with incremental structures
+    SceneAnalysis previous(scene, scene.frame(0), request);
+    for (int f = 1; f < static_cast<int>(poses.size()); ++f) {
+      const SceneAnalysis fresh(scene, scene.frame(f), request);
+      const SceneAnalysis after(scene, scene.frame(f), request, previous, scene.frame(f - 1));
+      const std::string what = "scene " + std::to_string(k) + " frame " + std::to_string(f);
+      for (int l = 0; l < fresh.lightCount(); ++l) {
+        for (const ScenePolygon& p : scene.frame(f).polygons) {
+          ASSERT_EQ(after.lighting(l, p.id), fresh.lighting(l, p.id)) << what << " light " << l << " polygon " << p.id;
+          ASSERT_EQ(after.casts(l, p.id), fresh.casts(l, p.id)) << what;
+          changed += fresh.lighting(l, p.id) != previous.lighting(l, p.id);
+        }
+        EXPECT_EQ(after.counts(l).shadowedReceivers, fresh.counts(l).shadowedReceivers) << what;
+        EXPECT_EQ(after.counts(l).unoccludedReceivers, fresh.counts(l).unoccludedReceivers) << what;
+        EXPECT_EQ(after.counts(l).unseenReceivers, fresh.counts(l).unseenReceivers) << what;
+        EXPECT_EQ(after.counts(l).polygonsBehindLight, fresh.counts(l).polygonsBehindLight) << what;
+      }
+      previous = after;
+    }
+  }
+  EXPECT_GT(changed, 0);  // the motions change some answers
+}
+
 TEST(SceneAnalysis, MotionOutOfALightsViewCostsThatLightNothing) {
   SceneBuilder b;
   b.light(test::horizontalRect(-0.4, -0.3, 0.4, 0.3, 2.0, false), 50.0);
