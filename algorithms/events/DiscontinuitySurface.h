@@ -26,11 +26,22 @@ struct SurfaceGenerators {
 };
 
 /// Intersection of the surface with one occluder triangle, in the surface's
-/// plane chart, before visibility (the paper's intersection list).
+/// plane chart, before visibility (what a cast computes).
 struct SurfaceIntersection {
   int polygonId = -1;
   int triangle = -1;  ///< which triangle of the polygon's triangulation
   ExactPoint2 a, b;
+};
+
+/// One entry of a surface's stored intersection list (the paper's, §3.3):
+/// a triangle its plane cuts inside the cone of its lines, before
+/// visibility. An update that re-sweeps the surface cuts the listed
+/// triangles again; keeping each cut's exact ends instead (lazy values with
+/// their whole construction) grew faster than the scene: 0.7 of 1.75 GB at
+/// 2,000 polygons, over 15 GB a sixth into a 10,000-polygon build.
+struct IntersectedTriangle {
+  int polygonId = -1;
+  int triangle = -1;  ///< which triangle of the polygon's triangulation
 };
 
 /// A visible piece of the surface on a receiver: a segment on one of the
@@ -57,7 +68,7 @@ struct DiscontinuitySurface {
   /// for receiver-plane events), sorted: a motion of any of them replaces
   /// the surface (DS_d); other motions can only change its visibility.
   std::vector<int> objects;
-  std::vector<SurfaceIntersection> intersections;
+  std::vector<IntersectedTriangle> intersections;
   std::vector<ReceiverPiece> pieces;
   /// EEE with a light edge: the run of castEee's samples each piece came
   /// from (what lets an update re-cast only the runs a motion can touch).

@@ -725,17 +725,13 @@ PencilCastResult castPencil(const Pencil& pencil, const std::vector<const ExactT
       frontierTriangles);
 }
 
-PencilCastResult sweepPencil(const Pencil& pencil, const std::vector<SurfaceIntersection>& intersections,
+PencilCastResult sweepPencil(const Pencil& pencil, const std::vector<IntersectedTriangle>& intersections,
                              const std::function<const ExactTriangle&(int polygonId, int triangle)>& triangleOf,
                              const HidingExemption& exempt) {
-  const auto chart = pencilChart(pencil);
-  if (!chart) return {};
-  const PencilPlane plane(pencil, *chart);
-  std::vector<ConePiece> pieces;
-  PencilPlane::ParameterMemo parameters;
-  for (std::size_t i = 0; i < intersections.size(); ++i)
-    plane.addPieces(static_cast<int>(i), intersections[i].a, intersections[i].b, pieces, &parameters);
-  return sweep(pencil, plane, intersections, std::move(pieces), triangleOf, exempt, true);
+  std::vector<const ExactTriangle*> listed;
+  listed.reserve(intersections.size());
+  for (const IntersectedTriangle& i : intersections) listed.push_back(&triangleOf(i.polygonId, i.triangle));
+  return castPencil(pencil, listed, exempt, true);
 }
 
 }  // namespace penumbra

@@ -120,9 +120,10 @@ PencilCastResult castPencil(const Pencil& pencil, const std::vector<const ExactT
 std::vector<SurfaceIntersection> intersectPencil(const Pencil& pencil,
                                                  const std::vector<const ExactTriangle*>& triangles);
 
-/// Re-runs only the 2D visibility sweep from a stored intersection list (the
-/// incremental update's cheap path, paper §4.4).
-PencilCastResult sweepPencil(const Pencil& pencil, const std::vector<SurfaceIntersection>& intersections,
+/// Re-runs the 2D visibility sweep from a stored intersection list (the
+/// incremental update's cheap path, paper §4.4): the listed triangles are
+/// cut again and swept, no other blocker looked at.
+PencilCastResult sweepPencil(const Pencil& pencil, const std::vector<IntersectedTriangle>& intersections,
                              const std::function<const ExactTriangle&(int polygonId, int triangle)>& triangleOf,
                              const HidingExemption& exempt = {});
 

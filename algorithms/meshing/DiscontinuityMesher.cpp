@@ -373,7 +373,9 @@ void DiscontinuityMesher::Impl::cast(DiscontinuitySurface surface, const Pencil&
   }
   pencil.reach = reach;
   ++stats.surfacesCast;
-  surface.intersections = std::move(result.intersections);
+  surface.intersections.clear();
+  if (incrementalStructures)
+    for (const SurfaceIntersection& i : result.intersections) surface.intersections.push_back({i.polygonId, i.triangle});
   surface.pieces = std::move(result.pieces);
   registerSurface(std::move(surface), voxels, std::move(pencil), std::move(result.frontier));
 }
@@ -383,7 +385,7 @@ int DiscontinuityMesher::Impl::registerSurface(DiscontinuitySurface surface, con
   if (surface.pieces.empty() && !options.keepHiddenSurfaces) return -1;  // hidden everywhere: nothing to keep
   if (!incrementalStructures) {  // a frame that will not move: what only an update reads is not kept
     if (surface.pieces.empty()) return -1;
-    std::vector<SurfaceIntersection>().swap(surface.intersections);
+    std::vector<IntersectedTriangle>().swap(surface.intersections);
     frontier = PencilFrontier{};
   }
   std::vector<int>& objects = surface.objects;
@@ -1956,7 +1958,7 @@ void DiscontinuityMesher::Impl::build() {
   stats.secondsInsert = secondsSince(insertStart);
   for (int l = 0; l < static_cast<int>(lights.size()); ++l) stats.skips.lightsNotAsked += castsFor(l) ? 0 : 1;
   stats.intersectionListBytes = 0;
-  for (const DiscontinuitySurface& s : surfaces) stats.intersectionListBytes += s.intersections.capacity() * sizeof(SurfaceIntersection);
+  for (const DiscontinuitySurface& s : surfaces) stats.intersectionListBytes += s.intersections.capacity() * sizeof(IntersectedTriangle);
   stats.voxelSurfaceListBytes = grid.surfaceListBytes();
   checkpoint(1.0);
   building = false;

@@ -218,6 +218,7 @@ class IncrementalUpdate {
         return false;
       }
     for (int id : movedPolygons_) {
+      oldTriangles_[id] = m_.triangles[id];  // the old pose's cuts are made again from these
       m_.placePolygon(m_.frame.polygons[id]);
       // A moved polygon's mesh lives in its own plane: it starts afresh there.
       m_.meshes[id] = ReceiverMesh(m_.frame.polygons[id]);
@@ -320,18 +321,18 @@ class IncrementalUpdate {
       DiscontinuitySurface& surface = m_.surfaces[id];
       if (surface.lightId < 0 || !lightTouched_[surface.lightId]) continue;
       if (const std::optional<Pencil>& pencil = m_.pencils[id]) {
-        const bool crossedBefore = std::any_of(surface.intersections.begin(), surface.intersections.end(),
-                                               [&](const SurfaceIntersection& i) { return movedPolygon_[i.polygonId]; });
+        std::vector<IntersectedTriangle>& list = surface.intersections;
+        // The moved object's cuts at its old pose: its listed triangles, cut again.
+        std::vector<const ExactTriangle*> oldListed;
+        for (const IntersectedTriangle& i : list)
+          if (movedPolygon_[i.polygonId]) oldListed.push_back(&oldTriangles_.at(i.polygonId)[i.triangle]);
         std::vector<SurfaceIntersection> fresh = intersectPencil(*pencil, movedTriangles[surface.lightId]);
-        if (!crossedBefore && fresh.empty()) continue;
-        std::vector<SurfaceIntersection>& list = surface.intersections;
-        std::vector<SurfaceIntersection> old;
-        for (const SurfaceIntersection& i : list)
-          if (movedPolygon_[i.polygonId]) old.push_back(i);
+        if (oldListed.empty() && fresh.empty()) continue;
+        const std::vector<SurfaceIntersection> old = intersectPencil(*pencil, oldListed);
         list.erase(std::remove_if(list.begin(), list.end(),
-                                  [&](const SurfaceIntersection& i) { return movedPolygon_[i.polygonId]; }),
+                                  [&](const IntersectedTriangle& i) { return movedPolygon_[i.polygonId]; }),
                    list.end());
-        list.insert(list.end(), fresh.begin(), fresh.end());
+        for (const SurfaceIntersection& i : fresh) list.push_back({i.polygonId, i.triangle});
         // The stored list is up to date; the visibility can change only if
         // the object's cut, old or new, enters the lines' frontier.
         const PencilFrontier& frontier = m_.frontiers[id];
@@ -740,7 +741,7 @@ class IncrementalUpdate {
     report_.receiversTouched = static_cast<int>(edited_.size());
     for (const int r : edited_) report_.facesModified += static_cast<int>(m_.meshes[r].modifiedFaces().size());
     std::size_t listBytes = 0;
-    for (const DiscontinuitySurface& s : m_.surfaces) listBytes += s.intersections.capacity() * sizeof(SurfaceIntersection);
+    for (const DiscontinuitySurface& s : m_.surfaces) listBytes += s.intersections.capacity() * sizeof(IntersectedTriangle);
     report_.intersectionListBytes = listBytes;
     report_.voxelSurfaceListBytes = m_.grid.surfaceListBytes();
   }
@@ -759,6 +760,8 @@ class IncrementalUpdate {
   std::vector<int> dsDynamic_, dsStatic_;
   std::vector<std::pair<int, std::vector<ReceiverPiece>>> changedStatic_;
   std::vector<int> horizonRemoved_;
+  /// The moved polygons' triangles at the old pose.
+  std::map<int, std::vector<ExactTriangle>> oldTriangles_;
   std::vector<std::pair<DiscontinuitySurface, std::vector<int>>> horizonAdded_;
   std::vector<std::pair<int, int>> dynEdgeDelList_, statEdgeDelList_;  // (receiver, surface)
   std::set<int> edited_;
