@@ -303,11 +303,26 @@ void UniformGrid::addSurface(const std::vector<int>& voxels, int surfaceId) {
   if (mine.empty()) surfaceVoxels_.erase(surfaceId);
 }
 
-void UniformGrid::removeSurface(int surfaceId) {
-  const auto it = surfaceVoxels_.find(surfaceId);
-  if (it == surfaceVoxels_.end()) return;
-  for (int v : it->second) eraseValue(surfaces_[v], surfaceId);
-  surfaceVoxels_.erase(it);
+void UniformGrid::removeSurface(int surfaceId) { removeSurfaces({surfaceId}); }
+
+void UniformGrid::removeSurfaces(const std::vector<int>& surfaceIds) {
+  std::vector<char> gone;  // by id
+  std::vector<int> voxels;
+  for (int id : surfaceIds) {
+    const auto it = surfaceVoxels_.find(id);
+    if (it == surfaceVoxels_.end()) continue;
+    if (id >= static_cast<int>(gone.size())) gone.resize(id + 1, 0);
+    gone[id] = 1;
+    voxels.insert(voxels.end(), it->second.begin(), it->second.end());
+    surfaceVoxels_.erase(it);
+  }
+  std::sort(voxels.begin(), voxels.end());
+  voxels.erase(std::unique(voxels.begin(), voxels.end()), voxels.end());
+  const int bound = static_cast<int>(gone.size());
+  for (int v : voxels) {
+    std::vector<int>& list = surfaces_[v];
+    list.erase(std::remove_if(list.begin(), list.end(), [&](int id) { return id < bound && gone[id]; }), list.end());
+  }
 }
 
 const std::vector<int>& UniformGrid::voxelsOfSurface(int surfaceId) const {

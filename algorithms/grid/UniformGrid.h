@@ -53,6 +53,9 @@ class UniformGrid {
   void addSurface(const std::vector<int>& voxels, int surfaceId);
   /// Removes the surface from every voxel it was added to.
   void removeSurface(int surfaceId);
+  /// The same for many surfaces: one pass over each voxel list they are in
+  /// (removing them one by one searches those lists once per surface).
+  void removeSurfaces(const std::vector<int>& surfaceIds);
   /// In no particular order once surfaces have been removed.
   const std::vector<int>& surfacesInVoxel(int voxel) const { return surfaces_[voxel]; }
   const std::vector<int>& voxelsOfSurface(int surfaceId) const;

@@ -420,16 +420,21 @@ int DiscontinuityMesher::Impl::registerSurface(DiscontinuitySurface surface, con
   return id;
 }
 
-void DiscontinuityMesher::Impl::retireSurface(int id) {
-  DiscontinuitySurface& surface = surfaces[id];
-  grid.removeSurface(id);
-  surface = DiscontinuitySurface{};
-  surface.id = id;
-  surface.removed = true;
-  pencils[id].reset();
-  frontiers[id] = PencilFrontier{};
-  eeeRuns[id].reset();
-  freeSurfaceIds.push_back(id);
+void DiscontinuityMesher::Impl::retireSurface(int id) { retireSurfaces({id}); }
+
+void DiscontinuityMesher::Impl::retireSurfaces(const std::vector<int>& ids) {
+  grid.removeSurfaces(ids);
+  for (int id : ids) {
+    DiscontinuitySurface& surface = surfaces[id];
+    if (surface.removed) continue;
+    surface = DiscontinuitySurface{};
+    surface.id = id;
+    surface.removed = true;
+    pencils[id].reset();
+    frontiers[id] = PencilFrontier{};
+    eeeRuns[id].reset();
+    freeSurfaceIds.push_back(id);
+  }
 }
 
 void DiscontinuityMesher::Impl::queuePieces(const DiscontinuitySurface& surface) {

@@ -258,6 +258,8 @@ struct DiscontinuityMesher::Impl {
   /// Marks the surface removed, drops it from the grid, frees its slot.
   /// Its edges are the caller's to remove from the meshes.
   void retireSurface(int id);
+  /// retireSurface for each, the grid's lists edited once.
+  void retireSurfaces(const std::vector<int>& ids);
   void queuePieces(const DiscontinuitySurface& surface);
 
   /// Casts one pencil: blockers from the grid voxels its lines cross, to

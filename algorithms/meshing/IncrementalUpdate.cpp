@@ -654,8 +654,9 @@ class IncrementalUpdate {
       m_.meshes[receiver].removeSources(ids);
       edited_.insert(receiver);
     }
-    for (int id : dsDynamic_) m_.retireSurface(id);
-    for (int id : horizonRemoved_) m_.retireSurface(id);
+    std::vector<int> retired = dsDynamic_;
+    retired.insert(retired.end(), horizonRemoved_.begin(), horizonRemoved_.end());
+    m_.retireSurfaces(retired);
     std::set<int> changed;
     for (auto& [id, pieces] : changedStatic_) {
       m_.surfaces[id].pieces = std::move(pieces);

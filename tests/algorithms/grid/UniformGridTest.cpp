@@ -305,6 +305,29 @@ TEST(UniformGrid, SurfacesAreAddedOnceAndRemovedEverywhere) {
   EXPECT_THROW(grid.addSurface(grid.voxelCount(), 5), std::out_of_range);
 }
 
+TEST(UniformGrid, ManySurfacesRemovedAtOnceLeaveTheOthers) {
+  UniformGrid grid = tenCube();
+  const std::vector<int> wedge = grid.voxelsOfConvexPolygon({{0, 0, 5}, {10, 0, 5}, {10, 10, 6}});
+  ASSERT_GT(wedge.size(), 2u);
+  for (int id = 0; id < 40; ++id) grid.addSurface(id % 2 ? wedge : std::vector<int>{wedge[id % 3]}, id);
+  std::vector<int> gone, kept;
+  for (int id = 0; id < 40; ++id) (id % 3 == 0 ? gone : kept).push_back(id);
+  gone.push_back(3);    // twice
+  gone.push_back(500);  // unknown
+  grid.removeSurfaces(gone);
+  for (int id : gone) EXPECT_TRUE(grid.voxelsOfSurface(id).empty()) << id;
+  std::vector<int> left;
+  for (int v : wedge) {
+    const std::vector<int>& list = grid.surfacesInVoxel(v);
+    for (int id : list) EXPECT_NE(id % 3, 0) << "voxel " << v;
+    left.insert(left.end(), list.begin(), list.end());
+  }
+  std::sort(left.begin(), left.end());
+  left.erase(std::unique(left.begin(), left.end()), left.end());
+  EXPECT_EQ(left, kept);
+  EXPECT_EQ(grid.surfacesNear(wedge), kept);
+}
+
 TEST(UniformGrid, PolygonsAreReplacedRemovedAndGatheredNear) {
   UniformGrid grid = tenCube();
   grid.insertPolygon(4, {{1, 1, 1}, {2, 1, 1}, {1, 2, 1}});
