@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -69,18 +70,20 @@ struct Shaft {
   const std::vector<Vec3>& light;
   std::vector<Vec3> points;  // both
   Box3 box;
-  MotionVolume hull;
+  std::shared_ptr<const MotionVolume> hull;
   double margin;
   /// The receiver's plane (its chart: the plane its horizon events and the
   /// reference's horizon clipping use).
   const ExactAffine* receiverPlane = nullptr;
 
-  Shaft(const std::vector<Vec3>& r, const std::vector<Vec3>& l, double margin_, const ExactAffine* exactPlane)
+  /// `known`: the hull of receiver and light from an earlier frame, if any.
+  Shaft(const std::vector<Vec3>& r, const std::vector<Vec3>& l, double margin_, const ExactAffine* exactPlane,
+        std::shared_ptr<const MotionVolume> known = nullptr)
       : receiver(r), light(l), margin(margin_), receiverPlane(exactPlane) {
     points = receiver;
     points.insert(points.end(), light.begin(), light.end());
     for (const Vec3& p : points) box.add(p);
-    hull = convexHullVolume(points);
+    hull = known ? std::move(known) : std::make_shared<const MotionVolume>(convexHullVolume(points));
   }
 
   /// False only when the triangle provably meets no open segment receiver–light
@@ -95,7 +98,7 @@ struct Shaft {
     // a light point in front of it runs in front (points behind give nothing),
     // and no edge of the triangle pierces the plane (no horizon event).
     if (receiverPlane && !signsOf(*receiverPlane, {t.corners.begin(), t.corners.end()}).positive) return false;
-    return mayIntersect(hull, t.box, margin);
+    return mayIntersect(*hull, t.box, margin);
   }
 };
 
@@ -134,6 +137,7 @@ SceneAnalysis::SceneAnalysis(const Scene& scene, const FrameGeometry& frame, con
   lighting_.assign(lightCount, std::vector<ReceiverLighting>(polygonCount, ReceiverLighting::NotAsked));
   casts_.assign(lightCount, std::vector<char>(polygonCount, silentTested_ ? 0 : 1));
   counts_.assign(lightCount, {});
+  shaftHulls_.assign(silentTested_ ? 0 : lightCount, std::vector<std::shared_ptr<const MotionVolume>>(polygonCount));
 
   // A receiver's lighting depends on the polygons in the box of it and the
   // light only; with every polygon casting (no silent-occluder test, whose
@@ -186,8 +190,10 @@ SceneAnalysis::SceneAnalysis(const Scene& scene, const FrameGeometry& frame, con
         Box3 box = lightBox;
         box.add(receiver.bounds);
         if (status == ReceiverLighting::Unseen ||
-            std::none_of(movedBoxes.begin(), movedBoxes.end(), [&](const Box3& b) { return b.overlaps(box); }))
+            std::none_of(movedBoxes.begin(), movedBoxes.end(), [&](const Box3& b) { return b.overlaps(box); })) {
+          if (!shaftHulls_.empty()) shaftHulls_[l][receiver.id] = previous->shaftHulls_[l][receiver.id];
           continue;
+        }
       }
       bool lightBehindReceiver = !signsOf(receiverPlane(receiver.id), light).positive;
       for (const Triangle& t : trianglesOfPolygon(receiver.id))
@@ -197,11 +203,13 @@ SceneAnalysis::SceneAnalysis(const Scene& scene, const FrameGeometry& frame, con
         continue;
       }
       status = ReceiverLighting::Unoccluded;
-      const Shaft shaft(receiver.vertices, light, margin, &receiverPlane(receiver.id));
+      const Shaft shaft(receiver.vertices, light, margin, &receiverPlane(receiver.id),
+                        mayReuse ? previous->shaftHulls_[l][receiver.id] : nullptr);
+      if (!shaftHulls_.empty()) shaftHulls_[l][receiver.id] = shaft.hull;  // for the next frame's analysis
       // A moved polygon's triangles lie in its boxes: boxes the shaft's hull
       // test clears (at both poses) leave each of them cleared.
       if (mayReuse && std::none_of(movedBoxes.begin(), movedBoxes.end(), [&](const Box3& b) {
-            return b.overlaps(shaft.box) && mayIntersect(shaft.hull, b, margin);
+            return b.overlaps(shaft.box) && mayIntersect(*shaft.hull, b, margin);
           })) {
         status = previous->lighting_[l][receiver.id];
         continue;

@@ -27,12 +27,15 @@
 //   kept (dynamic objects, interactive editing) a receiver may later move into
 //   any shaft, so every polygon casts.
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "scene/Scene.h"
 
 namespace penumbra {
+
+struct MotionVolume;
 
 /// What one light can do on the front of one receiver.
 enum class ReceiverLighting : unsigned char {
@@ -105,6 +108,9 @@ class SceneAnalysis {
   std::vector<std::vector<ReceiverLighting>> lighting_;  // [light][polygon]
   std::vector<std::vector<char>> casts_;                 // [light][polygon]
   std::vector<LightAnalysisCounts> counts_;
+  /// [light][polygon]: the hull of receiver and light, kept for the next
+  /// frame's analysis where receivers may move (no silent-occluder test).
+  std::vector<std::vector<std::shared_ptr<const MotionVolume>>> shaftHulls_;
   bool silentTested_ = false;
   double seconds_ = 0.0;
 };
