@@ -779,7 +779,7 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
     // F's crossing lies on a line through W and a point of E: in the fan of
     // those lines, both nappes (far fewer voxels than the box of the region).
     collectEevTriples(lightId, w, e, a, b, plane, chord,
-                      voxelsOfRegion(bothNappesRegion(vertex.position, toVec3(a), toVec3(b), reach)), false);
+                      edgesNear(voxelsOfRegion(bothNappesRegion(vertex.position, toVec3(a), toVec3(b), reach))), false);
     eevPairs[lightId].push_back(std::move(pair));
   }
   if (!planeTangentAtEdge(topology, frame, e, vertex.position)) return;

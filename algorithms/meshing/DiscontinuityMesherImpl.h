@@ -406,12 +406,13 @@ struct DiscontinuityMesher::Impl {
   /// of its parameter range, unless a light edge ends it, which is an EEEE
   /// line of a type 4 family (see collectTriplesFromEee). `plane` holds W
   /// and E, `chord` is the light's section by it, (a, b) is E's part in
-  /// front of the light; F is looked for among the edges of `voxels` (which
-  /// must hold every point of the lines through W and E). Only edges F of
-  /// `scope` objects when `movedOnly`.
+  /// front of the light; F is looked for among `candidates` (which must hold
+  /// every edge meeting the lines through W and E; the tests are exact, so
+  /// more candidates find the same triples). Only edges F of `scope` objects
+  /// when `movedOnly`.
   void collectEevTriples(int lightId, int w, int e, const ExactPoint3& a, const ExactPoint3& b,
                          const ExactPlane3& plane, const std::vector<ExactPoint3>& chord,
-                         const std::vector<int>& voxels, bool movedOnly);
+                         const std::vector<int>& candidates, bool movedOnly);
   /// The lines of a type 4 family (light edge, E1, E2) that also meet a
   /// third edge F (EEEE lines) end type 5 families (E1, E2, F) at the light's
   /// boundary. Found by sampling the family densely in doubles and looking

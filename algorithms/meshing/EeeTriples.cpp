@@ -135,7 +135,7 @@ EeeTripleKey DiscontinuityMesher::Impl::eeeTripleKey(int light, int e0, int e1, 
 
 void DiscontinuityMesher::Impl::collectEevTriples(int lightId, int w, int e, const ExactPoint3& a, const ExactPoint3& b,
                                                   const ExactPlane3& plane, const std::vector<ExactPoint3>& chord,
-                                                  const std::vector<int>& voxels, bool movedOnly) {
+                                                  const std::vector<int>& candidates, bool movedOnly) {
   const LightFrame& light = lights[lightId];
   const TopologyVertex& vertex = topology.vertices()[w];
   const ExactPoint3 pw = toExact(vertex.position);
@@ -145,7 +145,7 @@ void DiscontinuityMesher::Impl::collectEevTriples(int lightId, int w, int e, con
     return CGAL::sign(CGAL::cross_product(through - pw, x - pw) * normal);
   };
   const PlaneSignFilter planeSign(plane);
-  for (int f : edgesNear(voxels)) {
+  for (int f : candidates) {
     const TopologyEdge& third = topology.edges()[f];
     if (f == e || third.v0 == w || third.v1 == w || sharesVertex(f, e)) continue;
     if (movedOnly && !scope.wants(third.object)) continue;
@@ -294,13 +294,32 @@ void DiscontinuityMesher::Impl::collectEevTriplesOfStaticPairs(int lightId, cons
                                return scope.wants(objectOfVertex(pair.vertex)) || scope.wants(objectOfEdge(pair.edge));
                              }),
               pairs.end());
+  // The moved objects' edges are few: each is tried against every pair
+  // whose region its object may reach (a union of voxel lists per pair cost
+  // most of an update's own casting in a cluttered scene).
+  std::vector<std::pair<int, Box3>> movedEdges;
+  for (int f = 0; f < topology.edgeCount(); ++f) {
+    const TopologyEdge& edge = topology.edges()[f];
+    if (!scope.wants(edge.object)) continue;
+    Box3 box;
+    box.add(topology.vertices()[edge.v0].position);
+    box.add(topology.vertices()[edge.v1].position);
+    movedEdges.emplace_back(f, box);
+  }
+  std::vector<int> candidates;
   for (const EevPair& pair : pairs) {
     bool near = false;
     for (const Box3& box : movedBoxes) near = near || pair.region.overlaps(box);
     if (!near) continue;
+    // The region holds every point of the pair's lines: an edge crossing one
+    // has its box meet it.
+    candidates.clear();
+    for (const auto& [f, box] : movedEdges)
+      if (box.overlaps(pair.region)) candidates.push_back(f);
+    if (candidates.empty()) continue;
     const ExactPoint3 pw = toExact(topology.vertices()[pair.vertex].position);
     collectEevTriples(lightId, pair.vertex, pair.edge, pair.a, pair.b, ExactPlane3(pw, pair.a, pair.b), pair.chord,
-                      voxelsOfBox(pair.region), true);
+                      candidates, true);
   }
 }
 
