@@ -1557,6 +1557,7 @@ std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int li
   const ExactPoint2 h0 = chart.toChart(ends[0]), h1 = chart.toChart(ends[1]);
   std::vector<HorizonPierce> pierces;
   std::vector<ExactSegment2> traces;
+  std::vector<int> tracePolygons;  // whose trace each is
   std::set<int> edgesSeen;
   voxels = voxelsOfBox(*region);
   // (After `voxels`: an update finds the stored lines there and drops them.)
@@ -1599,7 +1600,10 @@ std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int li
         if (CGAL::sign(*v[i]) * CGAL::sign(*v[j]) == CGAL::NEGATIVE)
           cut.push_back(chart.toChart(lerp(*p[i], *p[j], *v[i] / (*v[i] - *v[j]))));
       }
-      if (cut.size() == 2 && cut[0] != cut[1]) traces.emplace_back(cut[0], cut[1]);
+      if (cut.size() == 2 && cut[0] != cut[1]) {
+        traces.emplace_back(cut[0], cut[1]);
+        tracePolygons.push_back(polygonId);
+      }
     }
     for (int i = 0; i < topology.polygonSize(polygonId); ++i) {
       const int e = topology.polygonEdge(polygonId, i);
@@ -1637,7 +1641,7 @@ std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int li
     }
   std::vector<DiscontinuitySurface> lines;
   for (const Candidate& c : candidates)
-    if (auto line = horizonLine(lightId, receiver, chart, c.apex, c.generators, c.type, pierces, traces))
+    if (auto line = horizonLine(lightId, receiver, chart, c.apex, c.generators, c.type, pierces, traces, tracePolygons))
       lines.push_back(std::move(*line));
   return lines;
 }
@@ -1645,7 +1649,7 @@ std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int li
 std::optional<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLine(
     int lightId, const ScenePolygon& receiver, const PlaneChart& chart, const ExactPoint2& apex,
     const std::vector<int>& generators, EventType type, const std::vector<HorizonPierce>& pierces,
-    const std::vector<ExactSegment2>& traces) const {
+    const std::vector<ExactSegment2>& traces, const std::vector<int>& tracePolygons) const {
   const ExactPoint3 eye = chart.lift(apex);
   for (int g : generators)
     if (!planeTangentAtEdge(topology, frame, pierces[g].edge, eye)) return std::nullopt;
@@ -1658,7 +1662,16 @@ std::optional<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLine(
   for (int g : generators) generatorPositions.push_back(positionOf(pierces[g].q));
   const ExactKernel::Line_2 line(apex, last);
   std::optional<ExactFT> end;
-  for (const ExactSegment2& trace : traces) {
+  // A polygon along a generator edge traces a line through that generator's
+  // point, which meets this line there only (or runs along it: grazing):
+  // skipped without proving the two points equal exactly.
+  std::vector<int> generatorPolygons;
+  for (int g : generators)
+    for (int polygonId : topology.edges()[pierces[g].edge].polygons) generatorPolygons.push_back(polygonId);
+  for (std::size_t k = 0; k < traces.size(); ++k) {
+    if (std::find(generatorPolygons.begin(), generatorPolygons.end(), tracePolygons[k]) != generatorPolygons.end())
+      continue;
+    const ExactSegment2& trace = traces[k];
     const auto meeting = CGAL::intersection(line, trace);
     const ExactPoint2* p = meeting ? boost::get<ExactPoint2>(&*meeting) : nullptr;
     if (!p) continue;  // misses, or runs along the line: grazing

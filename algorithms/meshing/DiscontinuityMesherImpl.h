@@ -458,7 +458,8 @@ struct DiscontinuityMesher::Impl {
   std::optional<DiscontinuitySurface> horizonLine(int lightId, const ScenePolygon& receiver, const PlaneChart& chart,
                                                   const ExactPoint2& apex, const std::vector<int>& generators,
                                                   EventType type, const std::vector<HorizonPierce>& pierces,
-                                                  const std::vector<ExactSegment2>& traces) const;
+                                                  const std::vector<ExactSegment2>& traces,
+                                                  const std::vector<int>& tracePolygons) const;
   /// The box the horizon lines of a receiver search for occluders; empty
   /// when the receiver's plane does not cut the light.
   std::optional<Box3> horizonRegion(int lightId, const ScenePolygon& receiver) const;
