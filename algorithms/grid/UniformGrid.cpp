@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
-#include <unordered_set>
 
 #include "geometry/PolygonTriangulation.h"
 #include "scene/PolygonPlane.h"
@@ -289,18 +288,28 @@ void UniformGrid::addSurface(int voxel, int surfaceId) { addSurface(std::vector<
 
 void UniformGrid::addSurface(const std::vector<int>& voxels, int surfaceId) {
   // A voxel lists the surface exactly when the surface lists the voxel, so
-  // repeats are found among the surface's own voxels, not by searching the
-  // voxel's list (thousands of surfaces long in a large scene: quadratic).
-  std::vector<int>& mine = surfaceVoxels_[surfaceId];
-  std::unordered_set<int> listed(mine.begin(), mine.end());
-  for (int voxel : voxels) {
+  // repeats are found among the surface's own voxels (kept sorted), not by
+  // searching the voxel's list (thousands of surfaces long in a large scene:
+  // quadratic); sorting costs no allocation per voxel, as a hash set did.
+  for (int voxel : voxels)
     if (voxel < 0 || voxel >= voxelCount())
       throw std::out_of_range("UniformGrid::addSurface: no voxel " + std::to_string(voxel));
-    if (!listed.insert(voxel).second) continue;
-    surfaces_[voxel].push_back(surfaceId);
-    mine.push_back(voxel);
+  std::vector<int> fresh = voxels;
+  std::sort(fresh.begin(), fresh.end());
+  fresh.erase(std::unique(fresh.begin(), fresh.end()), fresh.end());
+  const auto known = surfaceVoxels_.find(surfaceId);
+  if (known != surfaceVoxels_.end()) {
+    const std::vector<int>& mine = known->second;
+    fresh.erase(std::remove_if(fresh.begin(), fresh.end(),
+                               [&](int v) { return std::binary_search(mine.begin(), mine.end(), v); }),
+                fresh.end());
   }
-  if (mine.empty()) surfaceVoxels_.erase(surfaceId);
+  if (fresh.empty()) return;
+  for (int voxel : fresh) surfaces_[voxel].push_back(surfaceId);
+  std::vector<int>& mine = surfaceVoxels_[surfaceId];
+  const std::size_t before = mine.size();
+  mine.insert(mine.end(), fresh.begin(), fresh.end());
+  std::inplace_merge(mine.begin(), mine.begin() + static_cast<std::ptrdiff_t>(before), mine.end());
 }
 
 void UniformGrid::removeSurface(int surfaceId) { removeSurfaces({surfaceId}); }

@@ -58,6 +58,7 @@ class UniformGrid {
   void removeSurfaces(const std::vector<int>& surfaceIds);
   /// In no particular order once surfaces have been removed.
   const std::vector<int>& surfacesInVoxel(int voxel) const { return surfaces_[voxel]; }
+  /// Ascending.
   const std::vector<int>& voxelsOfSurface(int surfaceId) const;
 
   /// Visits, in order along the segment from `a` to `b`, each voxel whose
