@@ -420,8 +420,6 @@ int DiscontinuityMesher::Impl::registerSurface(DiscontinuitySurface surface, con
   return id;
 }
 
-void DiscontinuityMesher::Impl::retireSurface(int id) { retireSurfaces({id}); }
-
 void DiscontinuityMesher::Impl::retireSurfaces(const std::vector<int>& ids) {
   grid.removeSurfaces(ids);
   for (int id : ids) {

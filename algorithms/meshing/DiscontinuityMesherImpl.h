@@ -255,10 +255,9 @@ struct DiscontinuityMesher::Impl {
   /// hidden everywhere are kept (for a later motion) when the options say so.
   int registerSurface(DiscontinuitySurface surface, const std::vector<int>& voxels, std::optional<Pencil> pencil,
                       PencilFrontier frontier = {});
-  /// Marks the surface removed, drops it from the grid, frees its slot.
-  /// Its edges are the caller's to remove from the meshes.
-  void retireSurface(int id);
-  /// retireSurface for each, the grid's lists edited once.
+  /// Marks the surfaces removed, drops them from the grid (each voxel list
+  /// edited once), frees their slots. Their edges are the caller's to
+  /// remove from the meshes.
   void retireSurfaces(const std::vector<int>& ids);
   void queuePieces(const DiscontinuitySurface& surface);
 
