@@ -88,10 +88,19 @@ void BM_Backprojections(benchmark::State& state, const std::string& sceneFile) {
     state.counters["carried"] = propagated.carried;
     state.counters["edited"] = propagated.edited;
     state.counters["edited_strips"] = propagated.editedStrips;
-    static const char* const kRefusals[] = {"", "refused_kind", "refused_degenerate", "refused_not_separating",
-                                            "refused_no_match", "refused_occupied", "refused_invalid"};
     for (std::size_t r = 1; r < propagated.editRefused.size(); ++r)
-      state.counters[kRefusals[r]] = propagated.editRefused[r];
+      state.counters[std::string("refused_") + refusalName(static_cast<AspectEditRefusal>(r))] =
+          propagated.editRefused[r];
+    // Per step of the default, the cost of each way (ms): what grows with the scene.
+    auto perStep = [](double seconds, int steps) { return steps > 0 ? 1e3 * seconds / steps : 0.0; };
+    state.counters["clip_ms_each"] = perStep(propagated.secondsClipping, propagated.clipped);
+    state.counters["carry_ms_each"] = perStep(propagated.secondsCarrying, propagated.carried);
+    const int editAttempts = propagated.edited + [&] {
+      int refused = 0;
+      for (std::size_t r = 1; r < propagated.editRefused.size(); ++r) refused += propagated.editRefused[r];
+      return refused;
+    }();
+    state.counters["edit_attempt_ms_each"] = perStep(propagated.secondsEditing, editAttempts);
     state.counters["reclipped"] = propagated.reclipped;
     state.counters["hidden_parts"] = propagated.hiddenParts;
   }

@@ -1523,6 +1523,19 @@ AspectEditResult editAcrossStrip(const VisibleRegion& from, const Vec3& fromPoin
 
 }  // namespace
 
+const char* refusalName(AspectEditRefusal refusal) {
+  switch (refusal) {
+    case Refusal::None: return "none";
+    case Refusal::EventKind: return "event_kind";
+    case Refusal::Degenerate: return "degenerate";
+    case Refusal::NotSeparating: return "not_separating";
+    case Refusal::NoMatch: return "no_match";
+    case Refusal::Occupied: return "occupied";
+    case Refusal::Invalid: return "invalid";
+  }
+  return "unknown";
+}
+
 AspectEditContext::AspectEditContext(const FrameGeometry& frame, const SceneTopology& topology, double sceneSize)
     : frame(frame), topology(topology), sceneSize(sceneSize), margin(1e-9 * sceneSize) {
   for (const TopologyVertex& v : topology.vertices()) {

@@ -50,6 +50,9 @@ enum class AspectEditRefusal {
   Invalid,        ///< the edited aspect does not rebuild validly at the face's point
 };
 
+/// A short snake_case name (stats.json, benchmark counters).
+const char* refusalName(AspectEditRefusal refusal);
+
 struct AspectEditResult {
   std::optional<VisibleRegion> aspect;
   AspectEditRefusal refusal = AspectEditRefusal::None;

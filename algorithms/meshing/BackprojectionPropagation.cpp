@@ -1,6 +1,7 @@
 #include "meshing/BackprojectionPropagation.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <deque>
 #include <map>
@@ -12,6 +13,23 @@
 
 namespace penumbra {
 
+namespace {
+
+/// Adds the seconds from construction to destruction to a counter.
+class ScopedSeconds {
+ public:
+  explicit ScopedSeconds(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedSeconds() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  ScopedSeconds(const ScopedSeconds&) = delete;
+  ScopedSeconds& operator=(const ScopedSeconds&) = delete;
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
 BackprojectionCounts& BackprojectionCounts::operator+=(const BackprojectionCounts& o) {
   clipped += o.clipped;
   carried += o.carried;
@@ -20,6 +38,9 @@ BackprojectionCounts& BackprojectionCounts::operator+=(const BackprojectionCount
   for (std::size_t i = 0; i < editRefused.size(); ++i) editRefused[i] += o.editRefused[i];
   reclipped += o.reclipped;
   hiddenParts += o.hiddenParts;
+  secondsClipping += o.secondsClipping;
+  secondsCarrying += o.secondsCarrying;
+  secondsEditing += o.secondsEditing;
   return *this;
 }
 
@@ -72,6 +93,7 @@ SolvedFace BackprojectionPropagation::seed(const ReceiverMesh& mesh, const MeshF
                                            const std::vector<bool>& solveLight, BackprojectionCounts& counts) const {
   return solveFace(mesh, face, solveLight, [&](int l, const Vec3& point) {
     ++counts.clipped;
+    const ScopedSeconds timed(counts.secondsClipping);
     return reference_.visibleRegion(point, mesh.polygonId(), l);
   });
 }
@@ -200,6 +222,7 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
       bool event = false;
       for (const MeshEdge* edge : sharedEdges) event = event || hasEventOfLight(edge->sources, l);
       if (event) continue;
+      const ScopedSeconds timed(counts.secondsCarrying);
       if (std::optional<VisibleRegion> aspect = moveAspect(other->aspects[l], scene_.lights[l], point, normal)) {
         ++counts.carried;
         return aspect;
@@ -216,6 +239,7 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
         continue;
       }
       for (const std::vector<int>& events : eventSets) {
+        const ScopedSeconds timed(counts.secondsEditing);
         std::vector<const DiscontinuitySurface*> eventSurfaces;
         for (int id : events) eventSurfaces.push_back(&surfaces_.at(static_cast<std::size_t>(id)));
         AspectEditResult edit =
@@ -259,6 +283,7 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
     }
     const std::optional<std::vector<int>> objects =
         other ? objectsToReclip(other->aspects[l], *sharedEdges) : std::nullopt;
+    const ScopedSeconds timed(counts.secondsClipping);
     if (!objects) {
       ++counts.clipped;
       return reference_.visibleRegion(point, mesh.polygonId(), l);

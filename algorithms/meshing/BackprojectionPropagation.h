@@ -93,6 +93,9 @@ struct BackprojectionCounts {
   std::array<int, 7> editRefused{};
   int reclipped = 0;  ///< across an event: the neighbour's and the event's objects clipped
   int hiddenParts = 0;  ///< parts of a light those left visible that another object hides whole
+  /// Where the time went (seconds): whole clippings (seeds and faces no
+  /// neighbour gave), carrying, and edits (refused ones included).
+  double secondsClipping = 0, secondsCarrying = 0, secondsEditing = 0;
 
   BackprojectionCounts& operator+=(const BackprojectionCounts& o);
 };

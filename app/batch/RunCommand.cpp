@@ -286,7 +286,12 @@ int runRun(const RunOptions& options) {
                            {"edited", b.edited},
                            {"edited_strips", b.editedStrips},
                            {"reclipped", b.reclipped},
-                           {"hidden_parts", b.hiddenParts}};
+                           {"hidden_parts", b.hiddenParts},
+                           {"seconds_clipping", b.secondsClipping},
+                           {"seconds_carrying", b.secondsCarrying},
+                           {"seconds_editing", b.secondsEditing}};
+    for (std::size_t r = 1; r < b.editRefused.size(); ++r)
+      f["backprojection"]["edits_refused"][refusalName(static_cast<AspectEditRefusal>(r))] = b.editRefused[r];
     const RefinementStats& r = lit.stats;
     f["refinement"] = {{"tolerance", options.tolerance},
                        {"maximum_irradiance", r.maximumIrradiance},
