@@ -5,7 +5,7 @@
 #   penumbra_fuzz_geometry_random
 #                            the geometry target on random inputs, other compilers
 add_executable(penumbra-soak SoakRunner.cpp)
-target_link_libraries(penumbra-soak PRIVATE Penumbra::algorithms)
+target_link_libraries(penumbra-soak PRIVATE penumbra_allocator Penumbra::algorithms)
 target_compile_options(penumbra-soak PRIVATE ${PENUMBRA_WARNINGS})
 
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

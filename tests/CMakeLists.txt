@@ -7,7 +7,7 @@ include(GoogleTest)
 file(GLOB_RECURSE PENUMBRA_ALGORITHM_TESTS CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/algorithms/*.cpp)
 add_executable(penumbra_algorithms_tests ${PENUMBRA_ALGORITHM_TESTS})
-target_link_libraries(penumbra_algorithms_tests PRIVATE Penumbra::algorithms GTest::gtest_main)
+target_link_libraries(penumbra_algorithms_tests PRIVATE penumbra_allocator Penumbra::algorithms GTest::gtest_main)
 target_include_directories(penumbra_algorithms_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_options(penumbra_algorithms_tests PRIVATE ${PENUMBRA_WARNINGS})
 target_compile_definitions(penumbra_algorithms_tests PRIVATE

@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(build-essential cmake ninja-build ccache libvtk9-dev libvtk9-qt-dev qtbase5-dev
   libcgal-dev libopenmesh-dev libgtest-dev libbenchmark-dev libembree-dev xvfb xauth
-  libgl1-mesa-dri nlohmann-json3-dev libcli11-dev python3-vtk9 python3-dev)
+  libgl1-mesa-dri nlohmann-json3-dev libcli11-dev python3-vtk9 python3-dev libgoogle-perftools-dev)
 
 missing=()
 for package in "${PACKAGES[@]}"; do

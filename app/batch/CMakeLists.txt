@@ -8,7 +8,7 @@ add_executable(penumbra-batch
   RunCommand.cpp
   SensorGridCommand.cpp
   StudyCommand.cpp)
-target_link_libraries(penumbra-batch PRIVATE
+target_link_libraries(penumbra-batch PRIVATE penumbra_allocator
   Penumbra::Filters
   Penumbra::algorithms
   penumbra_study_charts

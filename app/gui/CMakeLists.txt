@@ -37,7 +37,7 @@ add_executable(penumbra
   SolutionQueries.cpp
   SolutionQueries.h
   ViewsPanel.ui)
-target_link_libraries(penumbra PRIVATE
+target_link_libraries(penumbra PRIVATE penumbra_allocator
   Penumbra::Filters
   Penumbra::algorithms
   penumbra_study_charts

@@ -22,7 +22,7 @@ add_executable(penumbra-render
   SurfaceSelection.cpp
   CameraFraming.cpp
   MeshPicture.cpp)
-target_link_libraries(penumbra-render PRIVATE
+target_link_libraries(penumbra-render PRIVATE penumbra_allocator
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::CommonTransforms

@@ -124,7 +124,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 file(GLOB PENUMBRA_BATCH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(penumbra_batch_tests ${PENUMBRA_BATCH_TESTS})
 add_dependencies(penumbra_batch_tests penumbra-batch)
-target_link_libraries(penumbra_batch_tests PRIVATE
+target_link_libraries(penumbra_batch_tests PRIVATE penumbra_allocator
   Penumbra::Filters
   Penumbra::algorithms
   VTK::CommonCore

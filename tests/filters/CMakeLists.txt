@@ -4,7 +4,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOImage IOXM
 
 file(GLOB PENUMBRA_FILTER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(penumbra_filters_tests ${PENUMBRA_FILTER_TESTS})
-target_link_libraries(penumbra_filters_tests PRIVATE
+target_link_libraries(penumbra_filters_tests PRIVATE penumbra_allocator
   Penumbra::Filters
   Penumbra::algorithms
   VTK::CommonCore
