@@ -73,6 +73,10 @@ struct DiscontinuitySurface {
   /// EEE with a light edge: the run of castEee's samples each piece came
   /// from (what lets an update re-cast only the runs a motion can touch).
   std::vector<int> pieceRuns;
+  /// EEE surfaces whose lines lie in one plane (eeeFamilyIsPlanar): pieces
+  /// that follow each other end to end (the same point object) on one
+  /// receiver are collinear, and are inserted as one segment.
+  bool straightTrace = false;
 };
 
 }  // namespace penumbra

@@ -291,8 +291,16 @@ double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
 
 class EeeRefiner {
  public:
-  EeeRefiner(const EeeSampler& sampler, const EeeCastOptions& options, std::vector<ReceiverPiece>& out)
-      : sampler_(sampler), options_(options), out_(out) {}
+  /// `straight`: the family's lines lie in one plane (eeeFamilyIsPlanar), so the
+  /// pieces one run leaves on one receiver are collinear and are given as
+  /// one segment (the arrangement would merge them back anyway; inserting
+  /// each, with vertices whose every comparison is an exact evaluation, was
+  /// most of the insertion of axis-aligned scenes).
+  EeeRefiner(const EeeSampler& sampler, const EeeCastOptions& options, bool straight, std::vector<ReceiverPiece>& out)
+      : sampler_(sampler), options_(options), straight_(straight), out_(out) {}
+
+  /// Pieces of different runs stay apart: a run is what an update re-casts.
+  void beginRun() { runStart_ = out_.size(); }
 
   void refine(const Sample& a, const Sample& b, int depth) {
     if (sameReceiver(a, b)) {
@@ -342,20 +350,40 @@ class EeeRefiner {
   void overshoot(const Sample& visible, const Sample& other) {
     if (!visible.visible || sameReceiver(visible, other)) return;
     const auto p = sampler_.planeHit(other.t, *visible.receiver);
-    if (p && *p != visible.hit && norm(nearDoubles(*p) - visible.hitApprox) <= 2 * options_.chordTolerance)
-      out_.push_back({visible.polygonId, visible.hit, *p});
+    if (p && norm(nearDoubles(*p) - visible.hitApprox) <= 2 * options_.chordTolerance)
+      push(visible.polygonId, visible.hit, *p);
   }
 
-  void emit(const Sample& a, const Sample& b) {
-    if (a.hit != b.hit) out_.push_back({a.polygonId, a.hit, b.hit});
+  void emit(const Sample& a, const Sample& b) { push(a.polygonId, a.hit, b.hit); }
+
+  void push(int receiver, const ExactPoint3& from, const ExactPoint3& to) {
+    // On from the run's last piece where that ends at this one's very point
+    // (the same lazy object: the sample both came from).
+    if (straight_ && out_.size() > runStart_ && out_.back().receiverId == receiver &&
+        out_.back().b.id() == from.id()) {
+      if (out_.back().a != to) out_.back().b = to;
+      return;
+    }
+    if (from != to) out_.push_back({receiver, from, to});
   }
 
   const EeeSampler& sampler_;
   const EeeCastOptions& options_;
+  bool straight_;
   std::vector<ReceiverPiece>& out_;
+  std::size_t runStart_ = 0;
 };
 
+
 }  // namespace
+
+bool eeeFamilyIsPlanar(const EeeFamily& f) {
+  auto coplanar = [](const ExactPoint3& p, const ExactPoint3& q, const ExactPoint3& r, const ExactPoint3& s) {
+    return CGAL::orientation(p, q, r, s) == CGAL::COPLANAR;
+  };
+  return coplanar(f.lightFrom, f.lightTo, f.a1, f.b1) || coplanar(f.lightFrom, f.lightTo, f.a2, f.b2) ||
+         coplanar(f.a1, f.b1, f.a2, f.b2);
+}
 
 std::optional<EeeLine> eeeLineAt(const EeeFamily& family, const ExactAffine& lightPlane, const ExactFT& t) {
   EeeLine line;
@@ -446,7 +474,7 @@ std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& l
   std::vector<ReceiverPiece> pieces;
   std::vector<std::pair<int, Vec3>> darkEnds;  // (run, point), see EeeLineEnds
   EeeSampler sampler(family, lightPlane, blockers, isEvent, exempt, options.bounds, options.nearLight);
-  EeeRefiner refiner(sampler, options, pieces);
+  EeeRefiner refiner(sampler, options, eeeFamilyIsPlanar(family), pieces);
   // Layer 0: each line's nearest receiver. Deeper layers (the lines'
   // second, third… receivers: coincident copies) only on runs where one of
   // the two initial samples sees that layer.
@@ -473,6 +501,7 @@ std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& l
           if (sampleAt(k).darkEnd) darkEnds.emplace_back(run, *sampleAt(k).darkEnd);
         if (layer > 0 && !sampleAt(i).visible && !sampleAt(i + 1).visible) continue;
         const std::size_t before = pieces.size();
+        refiner.beginRun();
         refiner.refine(sampleAt(i), sampleAt(i + 1), 0);
         if (pieceRuns) pieceRuns->insert(pieceRuns->end(), pieces.size() - before, run);
         const auto& log = sampler.lineEnds().darkEnds;  // the lines the bisections sampled

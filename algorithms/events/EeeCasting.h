@@ -49,6 +49,17 @@ std::optional<EeeLine> eeeLineAt(const EeeFamily& family, const ExactAffine& lig
 /// Whether the line at t meets both segments (and E0 and the light, type 5), beyond the light.
 bool eeeLineValid(const EeeLine& line);
 
+/// Whether the family's lines all lie in one plane: when two of its three
+/// lines are coplanar (parallel or meeting; under axis-aligned occluders a
+/// light edge is parallel to many occluder edges). The lines meeting two
+/// coplanar lines and a third lie in their plane (through where the third
+/// crosses it) or pass through their meeting point; both ways, every line of
+/// a family parameterised along one of the three that meets the other two
+/// lies in one plane, and so does its trace on a receiver: castEee's pieces
+/// that meet end to end on one receiver triangle are collinear. Otherwise
+/// the three are pairwise skew and rule a quadric: a curved trace.
+bool eeeFamilyIsPlanar(const EeeFamily& family);
+
 struct EeeCastOptions {
   double chordTolerance = 1e-6;  ///< metres: chord error of the polyline and bisection stop
   int initialSamples = 16;       ///< per interval, before adaptive refinement

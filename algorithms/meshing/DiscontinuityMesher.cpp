@@ -436,14 +436,23 @@ void DiscontinuityMesher::Impl::retireSurfaces(const std::vector<int>& ids) {
 }
 
 void DiscontinuityMesher::Impl::queuePieces(const DiscontinuitySurface& surface) {
+  const ReceiverPiece* previous = nullptr;  // the last piece queued
   for (const ReceiverPiece& piece : surface.pieces) {
     if (!analysis.receiverAsked(piece.receiverId)) {
       ++stats.skips.piecesOnReceiversNotAsked;
+      previous = nullptr;
       continue;
     }
     const PlaneChart& chart = meshes[piece.receiverId].chart();
-    pending[piece.receiverId].push_back(
-        {chart.toChart(piece.a), chart.toChart(piece.b), {surface.id, surface.type, surface.lightId}});
+    std::vector<SourcedSegment>& queue = pending[piece.receiverId];
+    const bool continues = previous && previous->receiverId == piece.receiverId && previous->b.id() == piece.a.id() &&
+                           !queue.empty() && queue.back().source.surfaceId == surface.id;
+    if (surface.straightTrace && continues) {
+      queue.back().b = chart.toChart(piece.b);  // straight on (DiscontinuitySurface::straightTrace)
+    } else {
+      queue.push_back({chart.toChart(piece.a), chart.toChart(piece.b), {surface.id, surface.type, surface.lightId}});
+    }
+    previous = &piece;
   }
 }
 
@@ -1133,6 +1142,7 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
   ++stats.surfacesCast;
   result.pieces = castEee(family, light.chart.plane(), intervals, blockers, eeeCastOptions(lightId), &result.lineEnds,
                           {}, castRun, &result.pieceRuns, hidingExemption());
+  result.planar = eeeFamilyIsPlanar(family);
   result.intervals = std::move(intervals);
   return result;
 }
@@ -1223,6 +1233,7 @@ void DiscontinuityMesher::Impl::castEeeSurfaces(int lightId, const std::set<EeeK
     surface.generators = eeeGenerators(key);
     surface.pieces = std::move(cast->pieces);
     surface.pieceRuns = std::move(cast->pieceRuns);
+    surface.straightTrace = cast->planar;
     PencilFrontier frontier;
     frontier.everywhere = cast->lineEnds.unbounded;
     frontier.darkEnds = std::move(cast->lineEnds.darkEnds);

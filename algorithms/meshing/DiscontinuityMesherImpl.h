@@ -383,6 +383,7 @@ struct DiscontinuityMesher::Impl {
     std::vector<int> voxels;
     std::vector<std::pair<ExactFT, ExactFT>> intervals;  ///< the family's t-intervals (eeeIntervals)
     EeeLineEnds lineEnds;  ///< see castEee
+    bool planar = false;   ///< eeeFamilyIsPlanar
   };
   /// The runs to cast: all when empty (see castEee).
   std::optional<EeeCast> castEeeFamily(const EeeKey& key, const EeeRunSelection& castRun = {});

@@ -398,6 +398,7 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
   ++stats.surfacesCast;
   result.pieces = castEee(family, light.chart.plane(), intervals, blockers, eeeCastOptions(lightId), &result.lineEnds,
                           allOutline, {}, nullptr, hidingExemption());
+  result.planar = eeeFamilyIsPlanar(family);
   return result;
 }
 
@@ -419,6 +420,7 @@ void DiscontinuityMesher::Impl::castEeeTripleSurfaces(int lightId) {
     surface.lightId = lightId;
     surface.generators.edges = {key[1], key[2], key[3]};
     surface.pieces = std::move(cast->pieces);
+    surface.straightTrace = cast->planar;
     PencilFrontier frontier;
     frontier.everywhere = cast->lineEnds.unbounded;
     frontier.darkEnds = std::move(cast->lineEnds.darkEnds);

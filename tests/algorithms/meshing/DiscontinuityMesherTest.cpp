@@ -2,6 +2,7 @@
 // puts them, and the aspect constant inside every face.
 
 #include <cstdio>
+#include <map>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -93,6 +94,44 @@ TEST(DiscontinuityMesher, OverlappingShadowsProduceEeeEdges) {
     for (const EdgeSource& s : edge.sources) eeeEdges += s.type == EventType::EeeLightEdge;
   EXPECT_GT(eeeEdges, 4);
   EXPECT_TRUE(mesher.mesh(0).isValid());
+}
+
+// A planar EEE family's trace is straight: its pieces on a receiver are
+// collinear (what lets a run's pieces be one segment and consecutive ones be
+// inserted as one), and a run leaves no two pieces meeting end to end there.
+// A curved family's are not collinear.
+TEST(DiscontinuityMesher, PlanarEeeFamiliesHaveStraightTraces) {
+  const Scene scene = twoBoxes();
+  const FrameGeometry frame = scene.frame(0);
+  DiscontinuityMesher mesher(scene, frame);
+  mesher.build();
+  int straight = 0, curved = 0, bent = 0, chained = 0;
+  for (const DiscontinuitySurface& surface : mesher.surfaces()) {
+    if (surface.removed || surface.type != EventType::EeeLightEdge || surface.pieces.empty()) continue;
+    std::map<int, std::vector<ExactPoint3>> ends;  // per receiver
+    for (const ReceiverPiece& piece : surface.pieces) {
+      ends[piece.receiverId].push_back(piece.a);
+      ends[piece.receiverId].push_back(piece.b);
+    }
+    bool collinear = true;
+    for (const auto& [receiver, points] : ends)
+      for (std::size_t i = 2; i < points.size(); ++i)
+        collinear = collinear && CGAL::collinear(points[0], points[1], points[i]);
+    if (surface.straightTrace) {
+      ++straight;
+      bent += !collinear;
+      for (std::size_t i = 1; i < surface.pieces.size(); ++i)
+        chained += surface.pieceRuns[i] == surface.pieceRuns[i - 1] &&
+                   surface.pieces[i].receiverId == surface.pieces[i - 1].receiverId &&
+                   surface.pieces[i].a.id() == surface.pieces[i - 1].b.id();
+    } else {
+      curved += !collinear;
+    }
+  }
+  EXPECT_GT(straight, 0);
+  EXPECT_GT(curved, 0);
+  EXPECT_EQ(bent, 0);
+  EXPECT_EQ(chained, 0);
 }
 
 TEST(DiscontinuityMesher, OverlappingShadowsMeshIsComplete) {
