@@ -44,12 +44,17 @@ class PlaneChart {
   ExactPoint2 toChart(const Vec3& q) const { return toChart(toExact(q)); }
   ExactPoint3 lift(const ExactFT& u, const ExactFT& v) const;
   ExactPoint3 lift(const ExactPoint2& q) const { return lift(q.x(), q.y()); }
+  /// The lift in doubles, from q's intervals and the plane's rounded
+  /// coefficients (a few ulps off: for boxes and filters with margins),
+  /// without building exact numbers.
+  Vec3 liftApprox(const ExactPoint2& q) const;
   /// The point where the line through `from` and `through` meets the plane;
   /// the line must not be parallel to it.
   ExactPoint3 intersectLine(const ExactPoint3& from, const ExactPoint3& through) const;
 
  private:
   ExactAffine plane_{0, 0, 1, 0};
+  double rounded_[4] = {0, 0, 1, 0};  ///< plane_'s coefficients as doubles
   int axis_ = 2;
   bool preserves_ = true;
 };

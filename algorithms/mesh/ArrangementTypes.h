@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <iterator>
 #include <unordered_set>
+#include <optional>
 #include <vector>
 
 #include <CGAL/Arr_curve_data_traits_2.h>
@@ -46,6 +47,9 @@ struct FaceData {
   int faceId = -1;  ///< -1: the exterior, or not assigned yet
   int aspectId = -1;
   bool modified = false;
+  /// interiorPointOf the face, once asked for (a function of the face's
+  /// geometry alone); dropped whenever an edge of the face changes.
+  mutable std::optional<ExactPoint2> interiorPoint;
 };
 
 /// The extended DCEL, plus the cleanup CGAL 5.5 misses: when remove_edge

@@ -202,6 +202,14 @@ ExactPoint2 interiorPointOf(Face_const_handle f, const PlaneChart& chart) {
   return keptInsideWhenRounded(f, best, bestClearance, chart);
 }
 
+/// interiorPointOf, kept in the face's data until an edge of the face
+/// changes: an update asks again for the faces around the ones it changed.
+const ExactPoint2& cachedInteriorPoint(Face_const_handle f, const PlaneChart& chart) {
+  std::optional<ExactPoint2>& cached = f->data().interiorPoint;
+  if (!cached) cached = interiorPointOf(f, chart);
+  return *cached;
+}
+
 }  // namespace
 
 struct ReceiverMesh::Impl {
@@ -233,15 +241,19 @@ struct ReceiverMesh::Impl {
     }
     data.faceId = nextFaceId++;
     data.modified = true;
+    data.interiorPoint.reset();
     faceById[data.faceId] = f;
   }
   void forgetFace(Face_handle f) {
     if (f->data().faceId >= 0) faceById.erase(f->data().faceId);
     f->data().faceId = -1;
+    f->data().interiorPoint.reset();
   }
   void touchEdge(Halfedge_handle e) {
-    e->face()->data().modified = true;
-    e->twin()->face()->data().modified = true;
+    for (Face_handle f : {e->face(), e->twin()->face()}) {
+      f->data().modified = true;
+      f->data().interiorPoint.reset();
+    }
     for (Vertex_handle v : {e->source(), e->target()})
       if (pending.insert(&*v).second) pendingOrder.emplace_back(&*v, v);
   }
@@ -268,6 +280,12 @@ class ReceiverMesh::Impl::Observer : public CGAL::Arr_observer<Arrangement::Base
   }
   void before_remove_edge(Halfedge_handle e) override { impl_.touchEdge(e); }
   void before_remove_vertex(Vertex_handle v) override { impl_.pending.erase(&*v); }
+  // Merging two edges at a vertex leaves the faces as they were (not
+  // modified) but changes their edges, which interiorPointOf reads.
+  void after_merge_edge(Halfedge_handle e) override {
+    e->face()->data().interiorPoint.reset();
+    e->twin()->face()->data().interiorPoint.reset();
+  }
   void after_split_face(Face_handle f, Face_handle created, bool) override {
     // Both halves are new regions; each starts from the parent's aspect.
     created->data().aspectId = f->data().aspectId;
@@ -488,7 +506,7 @@ std::vector<MeshFace> ReceiverMesh::faces(FaceDetail detail) const {
     face.boundary.push_back(loop(f->outer_ccb()));
     for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h)
       face.boundary.push_back(loop(*h));
-    if (detail == FaceDetail::WithInteriorPoint) face.interiorPoint = interiorPointOf(f, impl_->chart);
+    if (detail == FaceDetail::WithInteriorPoint) face.interiorPoint = cachedInteriorPoint(f, impl_->chart);
     out.push_back(std::move(face));
   }
   std::sort(out.begin(), out.end(),
@@ -499,7 +517,7 @@ std::vector<MeshFace> ReceiverMesh::faces(FaceDetail detail) const {
 void ReceiverMesh::addInteriorPoints(std::vector<MeshFace>& faces, const std::set<int>& faceIds) const {
   for (MeshFace& face : faces)
     if (faceIds.count(face.faceId))
-      face.interiorPoint = interiorPointOf(impl_->faceById.at(face.faceId), impl_->chart);
+      face.interiorPoint = cachedInteriorPoint(impl_->faceById.at(face.faceId), impl_->chart);
 }
 
 std::set<int> ReceiverMesh::adjacentFaces(const std::set<int>& faceIds) const {

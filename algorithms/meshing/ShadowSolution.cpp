@@ -156,7 +156,7 @@ struct ShadowSolution::Impl {
           // volume may have changed there (its seed point may lie there).
           Box3 box;
           for (const auto& loop : face.boundary)
-            for (const ExactPoint2& q : loop) box.add(toVec3(mesh.chart().lift(q)));
+            for (const ExactPoint2& q : loop) box.add(mesh.chart().liftApprox(q));
           for (const MotionVolume& volume : report.motionVolumes)
             isFresh = isFresh || mayIntersect(volume, box, margin);
           // Inside a volume: changed only if a moved object (old or new
