@@ -1544,6 +1544,18 @@ std::optional<Box3> DiscontinuityMesher::Impl::horizonRegion(int lightId, const 
   return region;
 }
 
+namespace {
+
+/// a and b strictly on one side of the line through p and q: the segment
+/// ab misses the line. Two filtered orientation tests, where the exact
+/// intersection of the line with ab would often build its exact values.
+bool strictlyOnOneSide(const ExactPoint2& p, const ExactPoint2& q, const ExactPoint2& a, const ExactPoint2& b) {
+  const CGAL::Orientation sa = CGAL::orientation(p, q, a);
+  return sa != CGAL::COLLINEAR && CGAL::orientation(p, q, b) == sa;
+}
+
+}  // namespace
+
 std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int lightId, const ScenePolygon& receiver,
                                                                           std::vector<int>& voxels) const {
   voxels.clear();
@@ -1641,6 +1653,7 @@ std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int li
   for (std::size_t i = 0; i < pierces.size(); ++i)
     for (std::size_t j = i + 1; j < pierces.size(); ++j) {
       if (pierces[i].q == pierces[j].q || sharesVertex(pierces[i].edge, pierces[j].edge)) continue;
+      if (strictlyOnOneSide(pierces[i].q, pierces[j].q, h0, h1)) continue;
       const auto meeting = CGAL::intersection(ExactKernel::Line_2(pierces[i].q, pierces[j].q), horizon);
       const ExactPoint2* h = meeting ? boost::get<ExactPoint2>(&*meeting) : nullptr;
       if (!h || *h == h0 || *h == h1) continue;
@@ -1681,6 +1694,7 @@ std::optional<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLine(
     if (std::find(generatorPolygons.begin(), generatorPolygons.end(), tracePolygons[k]) != generatorPolygons.end())
       continue;
     const ExactSegment2& trace = traces[k];
+    if (strictlyOnOneSide(apex, last, trace.source(), trace.target())) continue;
     const auto meeting = CGAL::intersection(line, trace);
     const ExactPoint2* p = meeting ? boost::get<ExactPoint2>(&*meeting) : nullptr;
     if (!p) continue;  // misses, or runs along the line: grazing
