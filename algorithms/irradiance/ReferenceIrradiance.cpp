@@ -530,14 +530,25 @@ VisibleRegion ReferenceIrradiance::Impl::compute(const Vec3& p, int receiverId, 
       if (!handled[polygon.id]) clipPolygon(polygon.id);
   }
 
-  PolygonSet2 visible(lightPolygon);
-  if (!shadows.empty()) {
-    PolygonSet2 hidden;
-    hidden.join(shadows.begin(), shadows.end());
-    visible.difference(hidden);
-  }
+  // In an umbra one shadow often covers the whole light: nothing is
+  // visible, known without the Boolean operations. Shadows are convex and
+  // counter-clockwise (cleanConvexPolygon).
+  auto coversLight = [&](const Polygon2& shadow) {
+    for (auto v = lightPolygon.vertices_begin(); v != lightPolygon.vertices_end(); ++v)
+      for (auto e = shadow.edges_begin(); e != shadow.edges_end(); ++e)
+        if (CGAL::orientation(e->source(), e->target(), *v) == CGAL::RIGHT_TURN) return false;
+    return true;
+  };
   std::vector<PolygonWithHoles2> parts;
-  visible.polygons_with_holes(std::back_inserter(parts));
+  if (std::none_of(shadows.begin(), shadows.end(), coversLight)) {
+    PolygonSet2 visible(lightPolygon);
+    if (!shadows.empty()) {
+      PolygonSet2 hidden;
+      hidden.join(shadows.begin(), shadows.end());
+      visible.difference(hidden);
+    }
+    visible.polygons_with_holes(std::back_inserter(parts));
+  }
 
   // Occluder features for labels: original polygon edges, not triangulation diagonals.
   std::vector<std::pair<Vec3, Vec3>> occluderEdges;
