@@ -374,7 +374,6 @@ class EeeRefiner {
   std::size_t runStart_ = 0;
 };
 
-
 }  // namespace
 
 bool eeeFamilyIsPlanar(const EeeFamily& f) {
