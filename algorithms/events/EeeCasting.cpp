@@ -1,7 +1,9 @@
 #include "events/EeeCasting.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <optional>
 
 #include "events/LineBlockerIndex.h"
@@ -26,6 +28,21 @@ std::optional<std::pair<ExactFT, ExactFT>> meetInPlane(const ExactPoint3& origin
   const ExactFT s = CGAL::cross_product(a - origin, e) * de / denominator;
   const ExactFT u = CGAL::cross_product(a - origin, d) * de / denominator;
   return std::make_pair(s, u);
+}
+
+/// Two points of the line through a and b that depend on the line (and
+/// `origin`) alone, relative to `origin`: the line's point nearest it, and
+/// that plus the direction scaled to a largest component of 1 (its sign that
+/// of the first nonzero one), each exact and then rounded.
+std::pair<Vec3, Vec3> canonicalLinePoints(const ExactPoint3& a, const ExactPoint3& b, const ExactPoint3& origin) {
+  Vector3 d = b - a;
+  const ExactPoint3 nearest = CGAL::ORIGIN + ((a - origin) - d * (((a - origin) * d) / (d * d)));
+  ExactFT largest = CGAL::abs(d.x());
+  for (const ExactFT& c : {d.y(), d.z()}) largest = CGAL::max(largest, CGAL::abs(c));
+  const CGAL::Sign sign = CGAL::sign(d.x()) != CGAL::ZERO ? CGAL::sign(d.x())
+                          : CGAL::sign(d.y()) != CGAL::ZERO ? CGAL::sign(d.y()) : CGAL::sign(d.z());
+  if (sign == CGAL::NEGATIVE) d = -d;
+  return {roundedExactly(nearest), roundedExactly(nearest + d / largest)};
 }
 
 /// Möller–Trumbore in doubles with a generous margin: false only when the
@@ -62,6 +79,8 @@ struct Sample {
   int triangle = -1;
   ExactPoint3 hit;
   Vec3 hitApprox;
+  bool inside = false;   ///< t is a double inside a family interval (EeeSampler::at)
+  bool rounded = false;  ///< hit is roundedHit's (EeeSampler::roundedOn)
   const ExactTriangle* receiver = nullptr;
   /// Past the generators the line lands on no lit front: where it ends
   /// (EeeLineEnds::darkEnds).
@@ -72,8 +91,8 @@ class EeeSampler {
  public:
   EeeSampler(const EeeFamily& family, const ExactAffine& lightPlane, const std::vector<const ExactTriangle*>& blockers,
              const EeeLineFilter& isEvent, const HidingExemption& exempt, const Box3& bounds,
-             const std::vector<bool>* nearLight)
-      : family_(family), lightPlane_(lightPlane), blockers_(blockers), index_(blockers), isEvent_(isEvent),
+             const std::vector<bool>* nearLight, bool roundCurved)
+      : round_(roundCurved), family_(family), lightPlane_(lightPlane), blockers_(blockers), index_(blockers), isEvent_(isEvent),
         exempt_(exempt), bounds_(bounds) {
     // Ending lines early (see EeeCastOptions::nearLight): the farthest a
     // receiver can lie past a line's first hit is 1e-6 of the longest line
@@ -90,6 +109,24 @@ class EeeSampler {
     auto holds = [](const ExactTriangle& t, const ExactPoint3& a, const ExactPoint3& b) {
       return CGAL::coplanar(t.a, t.b, t.c, a) && CGAL::coplanar(t.a, t.b, t.c, b);
     };
+    if (round_) {
+      planar_ = eeeFamilyIsPlanar(family);
+      // In coordinates about the parameter edge's first point (rounding
+      // then keeps to the scene's scale wherever the scene lies), E1 and E2
+      // by their lines' canonical points (canonicalLinePoints): families on
+      // the same lines (collinear occluder edges) round their common curve
+      // alike, and it stays one edge of the mesh.
+      const std::array<const ExactPoint3*, 6> points{&family.lightFrom, &family.lightTo, &family.a1,
+                                                      &family.b1,        &family.a2,      &family.b2};
+      bool exact = true;
+      for (const ExactPoint3* point : points) exact = exact && isPlainDouble(*point);
+      if (exact) {
+        const auto [a1, b1] = canonicalLinePoints(family.a1, family.b1, family.lightFrom);
+        const auto [a2, b2] = canonicalLinePoints(family.a2, family.b2, family.lightFrom);
+        origin_ = nearDoubles(family.lightFrom);
+        plain_ = std::array<Vec3, 5>{nearDoubles(family.lightTo) - origin_, a1, b1, a2, b2};
+      }
+    }
     const bool typeFive = !family.lightPolygon.empty();
     generatorPlanes_.reserve(blockers.size());
     for (const ExactTriangle* t : blockers) {
@@ -114,16 +151,22 @@ class EeeSampler {
     interval_ = interval;
   }
 
+  /// The sample at a bisection's parameter (inside a run: see at below).
   Sample at(double t) const {
-    Sample sample = at(narrow_ ? eeeFractionOf(interval_, t) : ExactFT(t));
+    Sample sample = at(narrow_ ? eeeFractionOf(interval_, t) : ExactFT(t), !narrow_);
     sample.td = t;
     return sample;
   }
 
-  Sample at(const ExactFT& t) const {
+  /// `inside`: t is a double strictly inside a family interval, so the
+  /// sample becomes an interior vertex of a curved trace; its hit is then
+  /// rounded (roundedHit). The intervals' ends stay exact constructions:
+  /// they are where the trace meets other events.
+  Sample at(const ExactFT& t, bool inside) const {
     Sample sample;
     sample.t = t;
     sample.td = CGAL::to_double(t);
+    sample.inside = inside;
     const auto line = eeeLineAt(family_, lightPlane_, t);
     if (!line || !eeeLineValid(*line)) return sample;
     if (isEvent_ && !isEvent_(*line)) return sample;
@@ -211,7 +254,68 @@ class EeeSampler {
     sample.hit = hit.point;
     sample.hitApprox = nearDoubles(sample.hit);
     sample.receiver = hit.triangle;
+    if (inside && round_)
+      if (std::optional<ExactPoint3> rounded = roundedOn(sample.td, *hit.triangle, sample.hitApprox)) {
+        sample.hit = std::move(*rounded);
+        sample.hitApprox = nearDoubles(sample.hit);
+        sample.rounded = true;
+      }
     return sample;
+  }
+
+  /// The parameter edge's first point plus roundedHit, where the trace is
+  /// curved (curvedOn) and that lies within 1e-9 (relative) of `exact`, the
+  /// exact point's approximation; nothing otherwise (the point then stays
+  /// exact). One shallow node over two points of doubles.
+  std::optional<ExactPoint3> roundedOn(double t, const ExactTriangle& triangle, const Vec3& exact) const {
+    if (planar_ || !curvedOn(triangle)) return std::nullopt;
+    const std::optional<Vec3> local = roundedHit(t, triangle);
+    if (!local || !(norm(origin_ + *local - exact) <= 1e-9 * (1 + norm(exact)))) return std::nullopt;
+    return family_.lightFrom + Vector3(local->x, local->y, local->z);
+  }
+
+  /// Whether the family's trace on `triangle`'s plane is curved. A
+  /// non-planar family can still leave a straight trace on some plane (its
+  /// conic there degenerates into a line meeting all its lines), which
+  /// other events may share exactly; such traces keep exact vertices, so
+  /// that they merge as they would unrounded. Decided once per triangle,
+  /// exactly, from three of the family's lines at fixed parameters (a
+  /// proper conic holds no three collinear points), so every cast, whatever
+  /// runs it covers, decides alike; where a line is undefined, straight.
+  bool curvedOn(const ExactTriangle& triangle) const {
+    const auto key = std::make_pair(triangle.polygonId, triangle.index);
+    if (const auto known = curvedOn_.find(key); known != curvedOn_.end()) return known->second;
+    std::array<ExactPoint3, 3> points;
+    bool curved = true;
+    for (std::size_t i = 0; i < 3 && curved; ++i) {
+      const std::optional<ExactPoint3> p = planeHit(ExactFT(0.25 * static_cast<double>(i + 1)), triangle);
+      if (p) points[i] = *p;
+      curved = p.has_value();
+    }
+    curved = curved && !CGAL::collinear(points[0], points[1], points[2]);
+    curvedOn_.emplace(key, curved);
+    return curved;
+  }
+
+  /// Where the line at t meets `triangle`'s plane, in doubles from the
+  /// generators' own doubles, relative to the parameter edge's first point
+  /// (origin_). An interior vertex of a curved trace is one of
+  /// the chord ends approximating it, so rounding it costs nothing the chord
+  /// tolerance has not already allowed, and it spares keeping the exact
+  /// construction's whole DAG with every mesh vertex (most of the heap of
+  /// EEE-rich scenes). These doubles do not depend on what was evaluated
+  /// before (the exact hit's intervals do), so every cast of the family,
+  /// full or incremental, places its vertices alike. Nothing where the
+  /// generators are not plain doubles or the line is nearly in the plane.
+  std::optional<Vec3> roundedHit(double t, const ExactTriangle& triangle) const {
+    if (!plain_) return std::nullopt;
+    const auto& [to, a1, b1, a2, b2] = *plain_;
+    const Vec3 at = to * t;
+    const Vec3 d = cross(cross(a1 - at, b1 - at), cross(a2 - at, b2 - at));
+    const Vec3& normal = triangle.planeNormal;
+    const double rise = dot(normal, d);
+    if (!(std::fabs(rise) > 1e-6 * norm(normal) * norm(d))) return std::nullopt;
+    return at + d * (dot(normal, (triangle.planePoint - origin_) - at) / rise);
   }
 
   /// Where the line at t meets the plane of `triangle` (on the conic, even
@@ -227,6 +331,7 @@ class EeeSampler {
   }
 
  private:
+  bool round_ = false;  ///< EeeCastOptions::roundCurvedVertices
   bool narrow_ = false;
   std::pair<ExactFT, ExactFT> interval_;
   const EeeFamily& family_;
@@ -237,6 +342,10 @@ class EeeSampler {
   mutable std::vector<std::pair<double, int>> ordered_;  ///< scratch: (guessed s, blocker) of those it may hit
   bool stopEarly_ = false;
   double longestLine_ = 0.0;
+  mutable std::map<std::pair<int, int>, bool> curvedOn_;  ///< (polygon, triangle) → curvedOn
+  bool planar_ = false;  ///< eeeFamilyIsPlanar: straight traces, whose every vertex stays exact
+  Vec3 origin_;  ///< the parameter edge's first point, where the generators are doubles
+  std::optional<std::array<Vec3, 5>> plain_;  ///< then the others about it: to, a1, b1, a2, b2
   static constexpr unsigned char kHoldsE12 = 1, kHoldsE0 = 2;
   std::vector<unsigned char> generatorPlanes_;  ///< per blocker: its plane holds E1 or E2, E0
   const EeeLineFilter& isEvent_;
@@ -350,8 +459,15 @@ class EeeRefiner {
   void overshoot(const Sample& visible, const Sample& other) {
     if (!visible.visible || sameReceiver(visible, other)) return;
     const auto p = sampler_.planeHit(other.t, *visible.receiver);
-    if (p && norm(nearDoubles(*p) - visible.hitApprox) <= 2 * options_.chordTolerance)
-      push(visible.polygonId, visible.hit, *p);
+    if (!p || !(norm(nearDoubles(*p) - visible.hitApprox) <= 2 * options_.chordTolerance)) return;
+    // Rounded like a sample where the other line's is: across a diagonal
+    // of one polygon the two runs' overshoots are then the same chord.
+    if (visible.rounded && other.inside)
+      if (const std::optional<ExactPoint3> rounded = sampler_.roundedOn(other.td, *visible.receiver, nearDoubles(*p))) {
+        push(visible.polygonId, visible.hit, *rounded);
+        return;
+      }
+    push(visible.polygonId, visible.hit, *p);
   }
 
   void emit(const Sample& a, const Sample& b) { push(a.polygonId, a.hit, b.hit); }
@@ -472,7 +588,8 @@ std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& l
                                    std::vector<int>* pieceRuns, const HidingExemption& exempt) {
   std::vector<ReceiverPiece> pieces;
   std::vector<std::pair<int, Vec3>> darkEnds;  // (run, point), see EeeLineEnds
-  EeeSampler sampler(family, lightPlane, blockers, isEvent, exempt, options.bounds, options.nearLight);
+  EeeSampler sampler(family, lightPlane, blockers, isEvent, exempt, options.bounds, options.nearLight,
+                       options.roundCurvedVertices);
   EeeRefiner refiner(sampler, options, eeeFamilyIsPlanar(family), pieces);
   // Layer 0: each line's nearest receiver. Deeper layers (the lines'
   // second, third… receivers: coincident copies) only on runs where one of
@@ -487,7 +604,7 @@ std::vector<ReceiverPiece> castEee(const EeeFamily& family, const ExactAffine& l
       std::vector<std::optional<Sample>> samples(ts.size());
       auto sampleAt = [&](std::size_t i) -> const Sample& {
         if (!samples[i]) {
-          samples[i] = sampler.at(ts[i]);
+          samples[i] = sampler.at(ts[i], !narrow && i > 0 && i + 1 < ts.size());
           if (narrow) samples[i]->td = static_cast<double>(i) / static_cast<double>(ts.size() - 1);
         }
         return *samples[i];

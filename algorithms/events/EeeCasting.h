@@ -74,6 +74,13 @@ struct EeeCastOptions {
   /// line reaches only polygons within 1e-6 of its length: HidingRule).
   /// Null: every triangle along every line is tested.
   const std::vector<bool>* nearLight = nullptr;
+  /// Interior vertices of curved traces (samples at double parameters
+  /// inside an interval, on receivers where the trace is a proper conic) as
+  /// doubles computed from the generators' doubles instead of exact
+  /// constructions: a chord end moved by rounding, well inside the chord
+  /// tolerance, without the construction's DAG kept with every mesh vertex.
+  /// Straight traces and interval ends stay exact (they meet other events).
+  bool roundCurvedVertices = false;
 };
 
 /// Where castEee's sampled lines end when not on a lit front. Every sampled

@@ -30,6 +30,10 @@ struct ExactTriangle {
   int index = -1;  ///< within the polygon's triangulation
   ExactPoint3 a, b, c;
   Vec3 da, db, dc;  ///< the same corners as the input doubles (a, b, c are these exactly): culling, shared cut points
+  /// The polygon's plane in doubles (its normal and first vertex), one for
+  /// all its triangles: rounded hits on the polygon do not depend on which
+  /// triangle a line met.
+  Vec3 planeNormal, planePoint;
   /// For each edge (ab, bc, ca) that is a diagonal of the polygon's
   /// triangulation, the far corner of the polygon's triangle on its other
   /// side; none on the polygon's boundary. A plane holding a diagonal cuts

@@ -56,6 +56,14 @@ Vec3 nearDoubles(const Lazy& p) {
   if (width <= 1e-12 * largest && std::isfinite(largest)) return {mid[0], mid[1], mid[2]};
   return {CGAL::to_double(p[0]), CGAL::to_double(p[1]), CGAL::to_double(p[2])};
 }
+/// Whether the point is exactly a triple of doubles (its intervals are
+/// points: an input vertex, or a construction that happened to round to one).
+inline bool isPlainDouble(const ExactPoint3& p) {
+  const auto& approx = p.approx();
+  for (int i = 0; i < 3; ++i)
+    if (!(approx[i].inf() == approx[i].sup())) return false;
+  return true;
+}
 inline FilteredKernel::Point_3 toFiltered(const Vec3& v) { return {v.x, v.y, v.z}; }
 
 /// a == b, with exact values asked for only where the intervals cannot

@@ -140,7 +140,7 @@ void DiscontinuityMesher::Impl::placePolygon(const ScenePolygon& polygon) {
   for (const auto& t : corners)
     list.push_back({polygon.id, index++, toExact(polygon.vertices[t[0]]), toExact(polygon.vertices[t[1]]),
                     toExact(polygon.vertices[t[2]]), polygon.vertices[t[0]], polygon.vertices[t[1]],
-                    polygon.vertices[t[2]]});
+                    polygon.vertices[t[2]], polygon.normal, polygon.vertices.front()});
   // Diagonals: an edge of two triangles, (i, j) in one and (j, i) in the other.
   for (std::size_t s = 0; s < corners.size(); ++s)
     for (int i = 0; i < 3; ++i) {
@@ -1099,6 +1099,7 @@ EeeCastOptions DiscontinuityMesher::Impl::eeeCastOptions(int lightId) const {
   EeeCastOptions eeeOptions;
   eeeOptions.chordTolerance = 1e-6 * scene.size;
   eeeOptions.bounds = grid.bounds();
+  eeeOptions.roundCurvedVertices = options.roundCurvedEeeVertices;
   if (lightId >= 0) eeeOptions.nearLight = &lights[lightId].polygonNearLight;
   return eeeOptions;
 }

@@ -80,6 +80,11 @@ struct MesherOptions {
   /// quarter of the casts widened and cast twice, while most of a fan's cuts
   /// lie near its generators anyway): off until a scene shows a gain.
   double firstCastReach = 0.0;
+  /// Interior vertices of curved EEE traces at doubles computed from the
+  /// generators (EeeCastOptions::roundCurvedVertices). Default: on (a
+  /// third less casting and half the insertion of EEE-rich scenes, a sixth
+  /// less memory; docs/discontinuity-mesh.md, "Session 21").
+  bool roundCurvedEeeVertices = true;
   /// Backprojections of the faces (ShadowSolution). Default: Propagate.
   BackprojectionMethod backprojection = BackprojectionMethod::Propagate;
 
