@@ -402,6 +402,40 @@ class PictureBuilder {
     return pic;
   }
 
+ /// The side of E's line (the sign of the strip picture's offset) e's image
+  /// lies on seen from x; nothing where e is no outline edge there or the
+  /// image is nearly on the line.
+  std::optional<int> stripSide(const StripEvent& event, const Vec3& x) const {
+    const std::optional<SidedLine> lightLine = lightEdgeLine(event.lightEdge, x),
+                                   image = occluderEdgeLine(event.occluderEdge, x);
+    if (!lightLine || !image || !(std::fabs(cross2(lightLine->g, image->g)) < kSmallestSine)) return std::nullopt;
+    const double sigma = dot2(image->g, lightLine->g) > 0 ? 1.0 : -1.0;
+    const double offset = -sigma * image->h + lightLine->h;
+    double size = 0;
+    for (const Vec3& v : light_.polygon) size = std::max(size, length2(chart_.of(v)));
+    if (!(std::fabs(offset) > 1e-9 * size)) return std::nullopt;
+    return offset > 0 ? 1 : -1;
+  }
+
+  /// Whether occluder edge `edge`'s image seen from x lies clearly outside
+  /// the light: both ends' images beyond one light edge's line (by a margin
+  /// of 1e-9 of the light's size), the light being convex.
+  bool imageOutsideLight(int edge, const Vec3& x) const {
+    const TopologyEdge& e = topology_.edges()[static_cast<std::size_t>(edge)];
+    const std::optional<P2> p = projected(chart_, x, position(e.v0)), q = projected(chart_, x, position(e.v1));
+    if (!p || !q) return false;
+    double size = 0;
+    for (const Vec3& v : light_.polygon) size = std::max(size, length2(chart_.of(v)));
+    const double margin = 1e-9 * size;
+    for (std::size_t k = 0; k < light_.polygon.size(); ++k) {
+      const std::optional<SidedLine> line = lightEdgeLine(static_cast<int>(k), x);
+      if (!line) return false;
+      auto beyond = [&](P2 y) { return (dot2(line->g, y) + line->h) * line->bad > margin; };
+      if (beyond(*p) && beyond(*q)) return true;
+    }
+    return false;
+  }
+
  private:
   const Light& light_;
   const FrameGeometry& frame_;
@@ -1486,10 +1520,22 @@ AspectEditResult editAcrossStrip(const VisibleRegion& from, const Vec3& fromPoin
   if (!(norm(x - fromPoint) > 1e3 * context.margin)) return refuse(Refusal::Degenerate);
   const PictureBuilder builder(light, context.frame, context.topology, mirroredLoops(from, light));
   const std::optional<StripPicture> after = builder.strip(*event, x), before = builder.strip(*event, fromPoint);
-  if (!after || !before || after->ends != before->ends || after->endFeature != before->endFeature)
-    return refuse(Refusal::Degenerate);
+  if (!after) return refuse(Refusal::Degenerate);
+  // Seen from the neighbour's point e's image may lie wholly outside the
+  // light, across E's line, where its stretch (and so its picture) is
+  // empty: the before-picture is then only the side e's image is on there;
+  // the splice still finds the boundary it expects in the neighbour's loops
+  // or refuses.
+  std::optional<int> beforeSide;
+  if (before) {
+    if (after->ends != before->ends || after->endFeature != before->endFeature) return refuse(Refusal::Degenerate);
+    beforeSide = before->offset > 0 ? 1 : -1;
+  } else if (builder.imageOutsideLight(event->occluderEdge, fromPoint)) {
+    beforeSide = builder.stripSide(*event, fromPoint);
+  }
+  if (!beforeSide) return refuse(Refusal::Degenerate);
   const int side = after->offset > 0 ? 1 : -1;
-  if ((before->offset > 0 ? 1 : -1) == side) return refuse(Refusal::NotSeparating);
+  if (*beforeSide == side) return refuse(Refusal::NotSeparating);
   const std::optional<LocalBoundary> was = stripBoundary(*after, -side), now = stripBoundary(*after, side);
   if (!was || !now) return refuse(Refusal::Degenerate);
   for (const RegionLoop& loop : from.loops)
@@ -1518,6 +1564,7 @@ AspectEditResult editAcrossStrip(const VisibleRegion& from, const Vec3& fromPoin
   lines.forward.assign(after->forward.begin(), after->forward.end());
   AspectEditResult edit = splice(from, *was, *now, lines, builder.chart(), light, x, normal);
   edit.strip = edit.aspect.has_value();
+  edit.oneSided = edit.strip && !before;
   return edit;
 }
 

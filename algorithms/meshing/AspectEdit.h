@@ -57,6 +57,9 @@ struct AspectEditResult {
   std::optional<VisibleRegion> aspect;
   AspectEditRefusal refusal = AspectEditRefusal::None;
   bool strip = false;  ///< edited by the strip picture (editAspectAcrossEvents)
+  /// A strip edited from the face's picture alone: seen from the neighbour's
+  /// point, the occluder edge's image lies wholly outside the light.
+  bool oneSided = false;
 };
 
 /// What the edits of one frame share: the frame, its topology, which objects

@@ -32,11 +32,13 @@ struct EditTally {
   int wrong = 0;
   int severalEdited = 0, severalRefused = 0;  ///< across edges holding several surfaces of the light
   int stripsWithCrossings = 0;  ///< strip edits across EEE surfaces too (an outline crossing the strip)
+  int oneSidedStrips = 0;       ///< strip edits with the edge's image outside the light from the neighbour
   std::string examples;
 };
 
-/// Every crossing of an edge with events of a light, both ways, on frame k of `scene`.
-EditTally editEveryEventEdge(const Scene& scene, int k = 0) {
+/// Every crossing of an edge with events of a light, both ways, on frame k
+/// of `scene` (on receiver `only` alone where that is not -1).
+EditTally editEveryEventEdge(const Scene& scene, int k = 0, int only = -1) {
   MesherOptions options;
   options.backprojection = BackprojectionMethod::Seed;  // the solution only provides the mesh
   const ShadowSolution solution(scene, scene.frame(k), options);
@@ -48,6 +50,7 @@ EditTally editEveryEventEdge(const Scene& scene, int k = 0) {
   const AspectEditContext context(solution.frame(), solution.mesher().topology(), scene.size);
   EditTally tally;
   for (const ReceiverMesh& mesh : solution.mesher().meshes()) {
+    if (only >= 0 && mesh.polygonId() != only) continue;
     std::map<int, Vec3> points;
     for (const MeshFace& face : mesh.faces()) points[face.faceId] = mesh.solvePoint(face);
     for (const MeshEdge& edge : mesh.edges()) {
@@ -88,6 +91,7 @@ EditTally editEveryEventEdge(const Scene& scene, int k = 0) {
                 return s->type == EventType::EeeLightEdge;
               }))
             ++tally.stripsWithCrossings;
+          if (edit.oneSided) ++tally.oneSidedStrips;
           const bool sameKey = edit.aspect->aspectKey() == after.aspectKey();
           const bool sameValue = std::fabs(edit.aspect->irradiance - after.irradiance) <= 1e-9 * maximum;
           if (!sameKey || !sameValue) {
@@ -157,6 +161,21 @@ TEST(AspectEdit, EqualsTheClippingAcrossStripsEndingAtAnotherOutline) {
   EditTally tally = editEveryEventEdge(scene);
   EXPECT_EQ(tally.wrong, 0) << tally.examples;
   EXPECT_GT(tally.stripsWithCrossings, 0) << describe(tally);
+}
+
+// The 145-polygon office: boxes on the desk with edges parallel to the
+// light's. Seen from faces on one side of a strip's plane, an edge's image
+// lies wholly outside the light (no picture of the strip there), from the
+// other side across the light's edge; the strip is edited from the face's
+// picture alone.
+TEST(AspectEdit, EqualsTheClippingAcrossStripsSeenOutsideTheLightFromOneSide) {
+  const MeshFileReader noMeshes = [](const std::string& mesh, std::vector<std::string>&) -> std::vector<std::vector<Vec3>> {
+    throw SceneError(mesh + ": office-145 has inline polygons only");
+  };
+  const Scene scene = loadScene(std::string(PENUMBRA_SOURCE_DATA_DIR) + "/office-145.scene.json", noMeshes).scene;
+  EditTally tally = editEveryEventEdge(scene, 0, 0);  // the floor
+  EXPECT_EQ(tally.wrong, 0) << tally.examples;
+  EXPECT_GT(tally.oneSidedStrips, 0) << describe(tally);
 }
 
 // Three bars crossing at three heights: EEE of three occluder edges and
