@@ -411,9 +411,7 @@ class PictureBuilder {
     if (!lightLine || !image || !(std::fabs(cross2(lightLine->g, image->g)) < kSmallestSine)) return std::nullopt;
     const double sigma = dot2(image->g, lightLine->g) > 0 ? 1.0 : -1.0;
     const double offset = -sigma * image->h + lightLine->h;
-    double size = 0;
-    for (const Vec3& v : light_.polygon) size = std::max(size, length2(chart_.of(v)));
-    if (!(std::fabs(offset) > 1e-9 * size)) return std::nullopt;
+    if (!(std::fabs(offset) > 1e-9 * lightReach())) return std::nullopt;
     return offset > 0 ? 1 : -1;
   }
 
@@ -424,9 +422,7 @@ class PictureBuilder {
     const TopologyEdge& e = topology_.edges()[static_cast<std::size_t>(edge)];
     const std::optional<P2> p = projected(chart_, x, position(e.v0)), q = projected(chart_, x, position(e.v1));
     if (!p || !q) return false;
-    double size = 0;
-    for (const Vec3& v : light_.polygon) size = std::max(size, length2(chart_.of(v)));
-    const double margin = 1e-9 * size;
+    const double margin = 1e-9 * lightReach();
     for (std::size_t k = 0; k < light_.polygon.size(); ++k) {
       const std::optional<SidedLine> line = lightEdgeLine(static_cast<int>(k), x);
       if (!line) return false;
@@ -437,6 +433,13 @@ class PictureBuilder {
   }
 
  private:
+  /// How far the light reaches from the chart's origin (its centroid).
+  double lightReach() const {
+    double reach = 0;
+    for (const Vec3& v : light_.polygon) reach = std::max(reach, length2(chart_.of(v)));
+    return reach;
+  }
+
   const Light& light_;
   const FrameGeometry& frame_;
   const SceneTopology& topology_;
