@@ -117,5 +117,8 @@ BENCHMARK_CAPTURE(BM_Backprojections, clutter_2000, std::string("clutter-2000.sc
     ->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Backprojections, clutter_10000, std::string("clutter-10000.scene.json"))
     ->Unit(benchmark::kSecond)->Iterations(1);
+// clutter-10000's crowding with 1,500 polygons: cost per face at equal crowding.
+BENCHMARK_CAPTURE(BM_Backprojections, clutter_dense_1500, std::string("clutter-dense-1500.scene.json"))
+    ->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

@@ -852,25 +852,29 @@ def office(level, test):
 # Clutter (larger rooms for timing)
 # --------------------------------------------------------------------------
 
-def clutter(target, lights, seed, cell_mm, sub_n, max_stack, table_prob):
+def clutter(target, lights, seed, cell_mm, sub_n, max_stack, table_prob, room_mm=(10000, 8000), name=None):
     """A 10 x 8 x 3 m room: a central table under the floating box, and a grid of
     cells (with jitter) each holding a table with boxes on top or stacks of boxes
     on the floor.  Built with more boxes than needed, then stack tops are taken
     away at random until the count fits, and a few top boxes become hexagonal
-    prisms to land on the target exactly."""
+    prisms to land on the target exactly.  room_mm: another floor size, the
+    central table and the floating box kept at its centre (a smaller room at
+    the clutter of a larger one: the same shafts with fewer polygons)."""
     rng = random.Random(seed)
     R = lambda a, b: a + (b - a) * rng.random()        # uniform in [a, b)
     RI = lambda a, b: a + int(rng.random() * (b - a + 1))  # integer in [a, b]
-    Lmm = (10000, 8000, 3000)
-    name = "clutter-%d" % target
+    Lmm = (room_mm[0], room_mm[1], 3000)
+    sx, sy = (Lmm[0] - 10000) / 2000.0, (Lmm[1] - 8000) / 2000.0   # m, from the 10 x 8 m layout
+    name = name or "clutter-%d" % target
     sb = SceneBuilder(name, "", tuple(v / 1000.0 for v in Lmm))
     for (i, (lx, ly)) in enumerate(lights):
         sb.add_light("ceiling-panel-%d" % (i + 1), light_square(lx, ly, 2.99, 1.0, 1.0),
                      "1 x 1 m, centre (%g, %g, 2.99), normal -z" % (lx, ly))
     # central table and floating box
-    sb.add_solids("central-table", desk("central-table", 4.4, 3.6, 5.6, 4.4),
+    sb.add_solids("central-table", desk("central-table", 4.4 + sx, 3.6 + sy, 5.6 + sx, 4.4 + sy),
                   "table 1.2 x 0.8 m under the floating box, top at z = 0.75")
-    reserved = (4100, 3300, 5900, 4700)   # mm, kept free of other cells
+    smx, smy = int(round(1000 * sx)), int(round(1000 * sy))
+    reserved = (4100 + smx, 3300 + smy, 5900 + smx, 4700 + smy)   # mm, kept free of other cells
 
     margin = 200
     nx = (Lmm[0] - 2 * margin) // cell_mm
@@ -972,21 +976,22 @@ def clutter(target, lights, seed, cell_mm, sub_n, max_stack, table_prob):
         nh = len(boxes) - nb
         what = ("table with " if table else "") + "%d boxes" % nb + (" and %d hexagonal prisms" % nh if nh else "")
         sb.add_solids(cname, table + boxes, what + (" on top" if table else " on the floor"))
-    box = Solid("floating-box", 4.9, 4.0, 0.125, 0.125, 1.25, 1.50)
+    box = Solid("floating-box", 4.9 + sx, 4.0 + sy, 0.125, 0.125, 1.25, 1.50)
     poses = [(0.0, 0.0, 0.0, 0.0), (0.05, 0.0, 0.0, 0.0), (0.10, 0.0, 0.0, 15.0), (0.15, 0.0, 0.0, 0.0)]
     sb.add_dynamic("floating-box", box, poses,
-                   "0.25 m box, x 4.775..5.025, y 3.875..4.125, z 1.25..1.50 at pose 0, "
+                   "0.25 m box, x %g..%g, y %g..%g, z 1.25..1.50 at pose 0, "
+                   % (4.775 + sx, 5.025 + sx, 3.875 + sy, 4.125 + sy) +
                    "0.5 m above the central table; Test-1-like: +x 0, 0.05, 0.10 (turned 15 "
                    "degrees about z), 0.15 m")
     n_boxes = sum(1 for (_, _, stacks) in cells for st in stacks for b in st)
     n_tables = sum(1 for (_, t, _) in cells if t)
     sb.description = (
-        "Clutter for timing: a closed 10 x 8 x 3 m room, %d ceiling light%s (1 x 1 m, "
+        "Clutter for timing: a closed %g x %g x 3 m room, %d ceiling light%s (1 x 1 m, "
         "radiance 100, 1 cm below the ceiling), a central table with a 0.25 m box floating "
         "0.5 m above it (4 frames, Test-1-like motion), and a jittered grid of %d tables "
         "and %d boxes / hexagonal prisms, axis-aligned or turned about z, standing on the "
         "floor, on tables and on each other (random seed %d)."
-        % (len(lights), "" if len(lights) == 1 else "s", n_tables, n_boxes, seed))
+        % (Lmm[0] / 1000.0, Lmm[1] / 1000.0, len(lights), "" if len(lights) == 1 else "s", n_tables, n_boxes, seed))
     if sb.polygon_count() != target:
         raise CheckError("%s: %d polygons, expected %d" % (name, sb.polygon_count(), target))
     return sb
@@ -1188,6 +1193,7 @@ PURPOSE = {
     "clutter-1000": "timing at about 1000 polygons, two lights (the 1k end of the 10k growth goal)",
     "clutter-2000": "timing at about 2000 polygons, one light",
     "clutter-10000": "timing at about 10000 polygons, two lights",
+    "clutter-dense-1500": "clutter-10000's density on a 5 x 4 m floor, one light: backprojection cost at equal crowding, fewer polygons",
     "unoccluded-square": "known answer: Lambert's formula, no occlusion",
     "half-occluder": "known answer: exactly half the light hidden on a line, umbra and penumbra bounds",
     "full-block": "known answer: an umbra square with E = 0",
@@ -1282,6 +1288,11 @@ def main():
         (clutter(10000, [(3.5, 4.0), (6.5, 4.0)], seed=10000, cell_mm=800, sub_n=4, max_stack=4,
                  table_prob=0.3),
          "clutter-10000.scene.json"),
+        # clutter-10000's clutter on a quarter of its floor (the same share of each cell's boxes
+        # kept: 49 %), one light over the centre: shafts as crowded as there with 1,500 polygons
+        (clutter(1500, [(2.5, 2.0)], seed=10000, cell_mm=800, sub_n=4, max_stack=4, table_prob=0.3,
+                 room_mm=(5000, 4000), name="clutter-dense-1500"),
+         "clutter-dense-1500.scene.json"),
     ] + [(sb, rel) for (sb, rel) in known_scenes()]
     infos = []
     for sb, rel in jobs:

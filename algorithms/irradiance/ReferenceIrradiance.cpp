@@ -7,6 +7,7 @@
 #include <CGAL/convex_hull_2.h>
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <cmath>
 #include <optional>
@@ -15,6 +16,7 @@
 #include "geometry/Kernel.h"
 #include "geometry/PlaneChart.h"
 #include "geometry/PolygonTriangulation.h"
+#include "grid/UniformGrid.h"
 #include "irradiance/Lambert.h"
 #include "scene/HidingRule.h"
 #include "scene/PolygonPlane.h"
@@ -230,7 +232,41 @@ struct ReferenceIrradiance::Impl {
   std::vector<OccluderPiece> pieces;
   std::vector<std::size_t> firstPiece;  // polygon id → its pieces [first[id], first[id + 1])
   std::vector<ConvexSolid> solids;
+  std::vector<int> solidOfPolygon;  // index into solids, -1 for none
   std::vector<std::vector<int>> polygonsOfObject;
+  /// The polygons by voxel: a clipping visits those near its shaft, not the
+  /// scene, so that its cost follows the shaft, not the polygon count.
+  std::optional<UniformGrid> occluderGrid;
+
+  /// Sorted ids of the polygons listed in the voxels of `box` that
+  /// `outside` (conservative) does not rule out.
+  template <class Outside>
+  std::vector<int> polygonsNear(const Box3& box, const Outside& outside) const {
+    if (!occluderGrid) return {};
+    const UniformGrid& grid = *occluderGrid;
+    const Box3& bounds = grid.bounds();
+    const std::array<int, 3> resolution = grid.resolution();
+    std::array<int, 3> first{}, last{};
+    for (int axis = 0; axis < 3; ++axis) {
+      const double cell = (bounds.hi[axis] - bounds.lo[axis]) / resolution[axis];
+      // One cell of slack each way: the floor of a rounded quotient may miss a boundary.
+      first[axis] = std::max(0, static_cast<int>(std::floor((box.lo[axis] - bounds.lo[axis]) / cell)) - 1);
+      last[axis] = std::min(resolution[axis] - 1, static_cast<int>(std::floor((box.hi[axis] - bounds.lo[axis]) / cell)) + 1);
+      if (first[axis] > last[axis]) return {};
+    }
+    std::vector<int> voxels;
+    for (int k = first[2]; k <= last[2]; ++k)
+      for (int j = first[1]; j <= last[1]; ++j)
+        for (int i = first[0]; i <= last[0]; ++i) {
+          const int voxel = grid.voxelIndex(i, j, k);
+          const Box3 b = grid.voxelBounds(voxel);
+          std::vector<Vec3> corners;
+          for (int c = 0; c < 8; ++c)
+            corners.push_back({(c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y, (c & 4) ? b.hi.z : b.lo.z});
+          if (!outside(corners)) voxels.push_back(voxel);
+        }
+    return grid.polygonsNear(voxels);
+  }
 
   /// visibleRegionAmong's restriction: the objects clipped, and which loops
   /// are known.
@@ -260,6 +296,16 @@ struct ReferenceIrradiance::Impl {
     }
     firstPiece.push_back(pieces.size());
     findConvexSolids();
+    solidOfPolygon.assign(frame.polygons.size(), -1);
+    for (std::size_t i = 0; i < solids.size(); ++i)
+      for (int id : solids[i].polygons) solidOfPolygon[id] = static_cast<int>(i);
+    Box3 all;
+    for (const ScenePolygon& polygon : frame.polygons) all.add(polygon.bounds);
+    if (!all.empty()) {
+      const int side = std::clamp(static_cast<int>(std::lround(std::cbrt(frame.polygons.size()))), 1, 32);
+      occluderGrid.emplace(all, std::array<int, 3>{side, side, side});
+      for (const ScenePolygon& polygon : frame.polygons) occluderGrid->insertPolygon(polygon.id, polygon.vertices);
+    }
     const double inPlaneTolerance = 1e-9 * scene.size;
     for (const Light& light : scene.lights) {
       PreparedLight prepared;
@@ -493,11 +539,24 @@ VisibleRegion ReferenceIrradiance::Impl::compute(const Vec3& p, int receiverId, 
       if (occluderIds.empty() || occluderIds.back() != occluder.polygonId) occluderIds.push_back(occluder.polygonId);
     }
   };
-  std::vector<char> handled(frame.polygons.size(), 0);
-  for (const ConvexSolid& solid : solids) {
+  // The polygons that may meet the shaft (every one where `among` names the
+  // objects), and the solids they belong to, in scene order.
+  const std::vector<int> nearShaft = among ? std::vector<int>{} : polygonsNear(shaftBounds, outsideShaft);
+  std::vector<int> solidsNear;
+  if (among) {
+    for (std::size_t i = 0; i < solids.size(); ++i) solidsNear.push_back(static_cast<int>(i));
+  } else {
+    for (int id : nearShaft)
+      if (solidOfPolygon[id] >= 0) solidsNear.push_back(solidOfPolygon[id]);
+    std::sort(solidsNear.begin(), solidsNear.end());
+    solidsNear.erase(std::unique(solidsNear.begin(), solidsNear.end()), solidsNear.end());
+  }
+  std::vector<int> handled;  // polygons done with their solid
+  for (int solidIndex : solidsNear) {
+    const ConvexSolid& solid = solids[static_cast<std::size_t>(solidIndex)];
     if (solid.objectIndex == receiver.objectIndex || (among && !among->has(solid.objectIndex))) continue;
     if (!solid.bounds.overlaps(shaftBounds) || outsideShaft(solid.vertices)) {
-      for (int id : solid.polygons) handled[id] = 1;  // wholly outside the shaft
+      handled.insert(handled.end(), solid.polygons.begin(), solid.polygons.end());  // wholly outside the shaft
       continue;
     }
     std::vector<ExactPoint3> corners;
@@ -511,7 +570,7 @@ VisibleRegion ReferenceIrradiance::Impl::compute(const Vec3& p, int receiverId, 
       if (!betweenApexAndLight) break;
     }
     if (!betweenApexAndLight) continue;  // clipped polygon by polygon below
-    for (int id : solid.polygons) handled[id] = 1;
+    handled.insert(handled.end(), solid.polygons.begin(), solid.polygons.end());
     std::vector<ExactPoint2> projected, hull;
     for (std::size_t i = 0; i < corners.size(); ++i)
       projected.push_back(light.chart.toChart(lerp(apex, corners[i], apexHeight / (apexHeight - heights[i]))));
@@ -521,13 +580,15 @@ VisibleRegion ReferenceIrradiance::Impl::compute(const Vec3& p, int receiverId, 
     shadows.push_back(std::move(shadow));
     occluderIds.insert(occluderIds.end(), solid.polygons.begin(), solid.polygons.end());
   }
+  std::sort(handled.begin(), handled.end());
+  auto done = [&](int id) { return std::binary_search(handled.begin(), handled.end(), id); };
   if (among) {
     for (int o : among->objects)
       for (int id : polygonsOfObject.at(static_cast<std::size_t>(o)))
-        if (!handled[id]) clipPolygon(id);
+        if (!done(id)) clipPolygon(id);
   } else {
-    for (const ScenePolygon& polygon : frame.polygons)
-      if (!handled[polygon.id]) clipPolygon(polygon.id);
+    for (int id : nearShaft)
+      if (!done(id)) clipPolygon(id);
   }
 
   // In an umbra one shadow often covers the whole light: nothing is

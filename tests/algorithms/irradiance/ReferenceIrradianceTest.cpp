@@ -203,6 +203,36 @@ TEST(ReferenceIrradiance, HoleInTheMiddleSubtractsClosedForm) {
   EXPECT_EQ(holes, 1);
 }
 
+// The clipping visits the polygons of the voxels its shaft may meet, not the
+// scene: hundreds of squares and boxes around the shaft (none can hide the
+// light from these points) leave the closed form of a hole in the middle,
+// wherever it falls in the grid.
+TEST(ReferenceIrradiance, OnlyOccludersInTheShaftCount) {
+  SceneBuilder b = lightOverFloor();
+  b.object({test::horizontalRect(-0.05, -0.05, 0.05, 0.05, 0.5, true)});
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) {
+      const double x = -1.95 + 0.2 * i, y = -1.95 + 0.2 * j;
+      if (std::fabs(x) < 0.8 && std::fabs(y) < 0.8) continue;  // projects beyond the light from both points
+      if ((i + j) % 3 == 0)
+        b.object(test::boxFaces({x - 0.05, y - 0.05, 0.45}, {x + 0.05, y + 0.05, 0.55}));
+      else
+        b.object({test::horizontalRect(x - 0.05, y - 0.05, x + 0.05, y + 0.05, 0.5, true)});
+    }
+  const Scene scene = b.build();
+  ASSERT_GT(scene.frame(0).polygons.size(), 800u);
+  const FrameGeometry frame = scene.frame(0);
+  ReferenceIrradiance reference(scene, frame);
+  const auto& light = scene.lights[0].polygon;
+  for (const Vec3& p : {Vec3{0, 0, 0}, Vec3{0.3, 0.2, 0}}) {
+    // The square at z = 0.5, seen from p, hides its double about p on the light.
+    const auto hole = test::horizontalRect(2 * -0.05 - p.x, 2 * -0.05 - p.y, 2 * 0.05 - p.x, 2 * 0.05 - p.y, 1.0, false);
+    const double expected =
+        100.0 * (unoccludedPolygonFactor(p, {0, 0, 1}, light) - unoccludedPolygonFactor(p, {0, 0, 1}, hole));
+    EXPECT_NEAR(reference.irradiance(p, 0), expected, 1e-12 * expected) << p;
+  }
+}
+
 TEST(ReferenceIrradiance, AspectIsStableInsideAFaceAndChangesAcrossAnEvent) {
   SceneBuilder b = lightOverFloor();
   b.object(test::boxFaces({-0.05, -0.05, 0.45}, {0.05, 0.05, 0.55}));
