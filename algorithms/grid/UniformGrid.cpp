@@ -339,6 +339,21 @@ const std::vector<int>& UniformGrid::voxelsOfSurface(int surfaceId) const {
   return it == surfaceVoxels_.end() ? kNoVoxels : it->second;
 }
 
+std::vector<int> UniformGrid::voxelsOfBox(const Box3& box) const {
+  std::array<int, 3> lo{}, hi{};
+  for (int axis = 0; axis < 3; ++axis) {
+    lo[axis] = std::max(0, static_cast<int>(std::floor((box.lo[axis] - bounds_.lo[axis]) / cell_[axis])) - 1);
+    hi[axis] = std::min(resolution_[axis] - 1,
+                        static_cast<int>(std::floor((box.hi[axis] - bounds_.lo[axis]) / cell_[axis])) + 1);
+    if (lo[axis] > hi[axis]) return {};
+  }
+  std::vector<int> voxels;
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int i = lo[0]; i <= hi[0]; ++i) voxels.push_back(voxelIndex(i, j, k));
+  return voxels;
+}
+
 std::vector<int> UniformGrid::polygonsNear(const std::vector<int>& voxels) const {
   return sortedUnion(polygons_, voxels);
 }

@@ -78,6 +78,9 @@ class UniformGrid {
   /// covers its convex hull. Throws std::invalid_argument for a non-finite
   /// vertex.
   std::vector<int> voxelsOfConvexPolygon(const std::vector<Vec3>& polygon) const;
+  /// The voxels (ascending) whose boxes may meet `box`: its cell range with
+  /// one cell of slack each way (a rounded quotient may miss a boundary).
+  std::vector<int> voxelsOfBox(const Box3& box) const;
   /// Sorted, deduplicated union of the polygon lists of `voxels`.
   std::vector<int> polygonsNear(const std::vector<int>& voxels) const;
   /// Sorted, deduplicated union of the surface lists of `voxels`.

@@ -244,27 +244,14 @@ struct ReferenceIrradiance::Impl {
   std::vector<int> polygonsNear(const Box3& box, const Outside& outside) const {
     if (!occluderGrid) return {};
     const UniformGrid& grid = *occluderGrid;
-    const Box3& bounds = grid.bounds();
-    const std::array<int, 3> resolution = grid.resolution();
-    std::array<int, 3> first{}, last{};
-    for (int axis = 0; axis < 3; ++axis) {
-      const double cell = (bounds.hi[axis] - bounds.lo[axis]) / resolution[axis];
-      // One cell of slack each way: the floor of a rounded quotient may miss a boundary.
-      first[axis] = std::max(0, static_cast<int>(std::floor((box.lo[axis] - bounds.lo[axis]) / cell)) - 1);
-      last[axis] = std::min(resolution[axis] - 1, static_cast<int>(std::floor((box.hi[axis] - bounds.lo[axis]) / cell)) + 1);
-      if (first[axis] > last[axis]) return {};
-    }
     std::vector<int> voxels;
-    for (int k = first[2]; k <= last[2]; ++k)
-      for (int j = first[1]; j <= last[1]; ++j)
-        for (int i = first[0]; i <= last[0]; ++i) {
-          const int voxel = grid.voxelIndex(i, j, k);
-          const Box3 b = grid.voxelBounds(voxel);
-          std::vector<Vec3> corners;
-          for (int c = 0; c < 8; ++c)
-            corners.push_back({(c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y, (c & 4) ? b.hi.z : b.lo.z});
-          if (!outside(corners)) voxels.push_back(voxel);
-        }
+    for (int voxel : grid.voxelsOfBox(box)) {
+      const Box3 b = grid.voxelBounds(voxel);
+      std::vector<Vec3> corners;
+      for (int c = 0; c < 8; ++c)
+        corners.push_back({(c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y, (c & 4) ? b.hi.z : b.lo.z});
+      if (!outside(corners)) voxels.push_back(voxel);
+    }
     return grid.polygonsNear(voxels);
   }
 

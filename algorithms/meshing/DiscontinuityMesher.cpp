@@ -571,23 +571,6 @@ void DiscontinuityMesher::Impl::castSegmentEvents(const DiscontinuitySurface& pr
   }
 }
 
-std::vector<int> DiscontinuityMesher::Impl::voxelsOfBox(const Box3& box) const {
-  const Box3& b = grid.bounds();
-  const auto r = grid.resolution();
-  std::array<int, 3> lo{}, hi{};
-  for (int axis = 0; axis < 3; ++axis) {
-    const double cell = (b.hi[axis] - b.lo[axis]) / r[axis];
-    lo[axis] = std::max(0, static_cast<int>(std::floor((box.lo[axis] - b.lo[axis]) / cell)) - 1);
-    hi[axis] = std::min(r[axis] - 1, static_cast<int>(std::floor((box.hi[axis] - b.lo[axis]) / cell)) + 1);
-    if (lo[axis] > hi[axis]) return {};
-  }
-  std::vector<int> voxels;
-  for (int k = lo[2]; k <= hi[2]; ++k)
-    for (int j = lo[1]; j <= hi[1]; ++j)
-      for (int i = lo[0]; i <= hi[0]; ++i) voxels.push_back(grid.voxelIndex(i, j, k));
-  return voxels;
-}
-
 std::vector<int> DiscontinuityMesher::Impl::edgesNear(const std::vector<int>& voxels) const {
   std::vector<int> edges;
   for (int polygonId : grid.polygonsNear(voxels))
@@ -636,18 +619,18 @@ void DiscontinuityMesher::Impl::castNonEmitterSurfaces(int lightId, std::set<Eee
     const TopologyVertex& vertex = topology.vertices()[w];
     if (vertex.polygons.empty() || !scope.wants(vertex.object)) continue;
     if (CGAL::sign(light.chart.plane()(toExact(vertex.position))) != CGAL::POSITIVE) continue;
-    for (int e : edgesNear(voxelsOfBox(shaftBox({vertex.position})))) pairs.insert({w, e});
+    for (int e : edgesNear(grid.voxelsOfBox(shaftBox({vertex.position})))) pairs.insert({w, e});
     if (!scope.everything())
-      for (int e : edgesNear(voxelsOfBox(frustumBox({vertex.position})))) pairs.insert({w, e});
+      for (int e : edgesNear(grid.voxelsOfBox(frustumBox({vertex.position})))) pairs.insert({w, e});
   }
   for (int e = 0; e < topology.edgeCount(); ++e) {
     const TopologyEdge& edge = topology.edges()[e];
     if (!scope.wants(edge.object)) continue;
     const Vec3& a = topology.vertices()[edge.v0].position;
     const Vec3& b = topology.vertices()[edge.v1].position;
-    for (int w : verticesNear(voxelsOfBox(shaftBox({a, b})))) pairs.insert({w, e});
+    for (int w : verticesNear(grid.voxelsOfBox(shaftBox({a, b})))) pairs.insert({w, e});
     if (!scope.everything())
-      for (int w : verticesNear(voxelsOfBox(frustumBox({a, b})))) pairs.insert({w, e});
+      for (int w : verticesNear(grid.voxelsOfBox(frustumBox({a, b})))) pairs.insert({w, e});
   }
   // As in a full build, E must meet W's light cone (the pyramid or beyond):
   // a pair that meets neither has no critical line, and W behind the light
@@ -698,7 +681,7 @@ void DiscontinuityMesher::Impl::castAllNonEmitterPairs(int lightId, std::set<Eee
     if (!cones[w]) continue;
     Box3 box = lightBox;
     box.add(topology.vertices()[w].position);
-    for (int e : edgesNear(voxelsOfBox(box))) {
+    for (int e : edgesNear(grid.voxelsOfBox(box))) {
       const auto [a, b] = ends(e);
       if (!cones[w]->mayMeetPyramid(a, b)) continue;
       if (cones[w]->degenerate()) fromDegenerate[w].push_back(e);  // edgesNear is sorted
@@ -711,7 +694,7 @@ void DiscontinuityMesher::Impl::castAllNonEmitterPairs(int lightId, std::set<Eee
     Box3 box = lightBox;
     box.add(a);
     box.add(b);
-    for (int w : verticesNear(voxelsOfBox(box))) {
+    for (int w : verticesNear(grid.voxelsOfBox(box))) {
       if (!cones[w] || !cones[w]->mayMeetBeyond(a, b)) continue;
       if (cones[w]->degenerate() ? std::binary_search(fromDegenerate[w].begin(), fromDegenerate[w].end(), e)
                                  : cones[w]->mayMeetPyramid(a, b))
@@ -824,7 +807,7 @@ void DiscontinuityMesher::Impl::castCrossingPointSurfaces(int lightId) {
     box.add(topology.vertices()[edge0.v0].position);
     box.add(topology.vertices()[edge0.v1].position);
     const ExactPoint3 a0 = position(edge0.v0), b0 = position(edge0.v1);
-    for (int e1 : edgesNear(voxelsOfBox(box))) {
+    for (int e1 : edgesNear(grid.voxelsOfBox(box))) {
       if (e1 <= e0) continue;
       const TopologyEdge& edge1 = topology.edges()[e1];
       if (edge1.object == edge0.object || edge1.polygons.empty() || inLightPlane(lightId, edge1.polygons))
@@ -1031,7 +1014,7 @@ std::vector<ExactFT> DiscontinuityMesher::Impl::eeePierceBreaks(const ExactPoint
     Box3 box;
     box.add(topology.vertices()[edge.v0].position);
     box.add(topology.vertices()[edge.v1].position);
-    for (int polygonId : grid.polygonsNear(voxelsOfBox(box))) {
+    for (int polygonId : grid.polygonsNear(grid.voxelsOfBox(box))) {
       if (!frame.polygons[polygonId].bounds.overlaps(box)) continue;
       bool adjacent = false;  // a face at the edge's corners meets it there, it does not pierce it
       for (int i = 0; i < topology.polygonSize(polygonId) && !adjacent; ++i) {
@@ -1126,7 +1109,7 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
   Box3 region = linesBeyondBox(lightEnds, ends, reach, !allInFront(lightId, ends));
   for (const Vec3& p : lightEnds) region.add(p);
   EeeCast result;
-  result.voxels = voxelsOfBox(region);
+  result.voxels = grid.voxelsOfBox(region);
   std::vector<const ExactTriangle*> blockers;
   // The generators' own faces only touch the lines (they are outline edges
   // over these intervals); a convex face cannot reach the line elsewhere.
@@ -1454,7 +1437,7 @@ void DiscontinuityMesher::Impl::castFacePlaneCrossings(int lightId, const SceneP
   const ExactPoint2 c0 = chart.toChart(chordFrom), c1 = chart.toChart(chordTo);
   const ExactKernel::Vector_2 along = c1 - c0;
   auto cross2 = [](const ExactKernel::Vector_2& u, const ExactKernel::Vector_2& v) { return u.x() * v.y() - u.y() * v.x(); };
-  for (int e : edgesNear(voxelsOfBox(region))) {
+  for (int e : edgesNear(grid.voxelsOfBox(region))) {
     const TopologyEdge& edge = topology.edges()[e];
     if (!faceMoved && !scope.wants(edge.object)) continue;
     if (edge.polygons.empty() || inLightPlane(lightId, edge.polygons)) continue;
@@ -1581,7 +1564,7 @@ std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int li
   std::vector<ExactSegment2> traces;
   std::vector<int> tracePolygons;  // whose trace each is
   std::set<int> edgesSeen;
-  voxels = voxelsOfBox(*region);
+  voxels = grid.voxelsOfBox(*region);
   // (After `voxels`: an update finds the stored lines there and drops them.)
   if (!wantsHorizon(lightId, receiver.id)) return {};
   // The receiver's corners: a face of its object along one of its edges

@@ -321,8 +321,6 @@ struct DiscontinuityMesher::Impl {
   /// status changes only where the edge crosses a plane of the vertex's faces).
   void castLightEdgeSurfaces(int lightId);
 
-  /// Voxels of an axis-aligned box (conservatively one cell wider).
-  std::vector<int> voxelsOfBox(const Box3& box) const;
 
   /// Topology edges of the polygons listed in the voxels.
   std::vector<int> edgesNear(const std::vector<int>& voxels) const;

@@ -377,7 +377,7 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
   Box3 region = linesBeyondBox(light.vertices, ends, reach, !allInFront(lightId, ends));
   for (const Vec3& v : light.vertices) region.add(v);
   EeeCast result;
-  result.voxels = voxelsOfBox(region);
+  result.voxels = grid.voxelsOfBox(region);
   auto adjacentConvex = [&](int polygonId) {
     if (!polygonConvex[polygonId]) return false;
     for (int e : {key[1], key[2], key[3]})
