@@ -10,6 +10,7 @@
 #include "MeshComparison.h"
 #include "MeshCompleteness.h"
 #include "SceneBuilders.h"
+#include "SolutionChecks.h"
 #include "irradiance/Lambert.h"
 #include "meshing/DiscontinuityMesher.h"
 #include "meshing/ShadowSolution.h"
@@ -317,6 +318,23 @@ TEST(DiscontinuityMesher, DefaultSceneMeshIsComplete) {
   }
   EXPECT_GT(faces, 800);
   EXPECT_EQ(inconsistent, 0) << examples;
+}
+
+// Issue 3's value check on the default scene: every mesh vertex's exact
+// value (from its face's backprojection) equals the reference path to 1e-9
+// of the scene's maximum (1e-6 on EEE chords, whose vertices lie on the conic
+// up to the chord tolerance; a face's limit on contact edges, where the
+// irradiance jumps), and so does every face's backprojection at its point.
+TEST(DiscontinuityMesher, DefaultSceneVertexValuesEqualTheReference) {
+  const Scene scene = loadDataScene("office-145.scene.json");
+  const ShadowSolution solution(scene, scene.frame(0));
+  const test::ReferenceComparison c =
+      test::expectIrradianceMatchesReference(scene, solution, test::ReferenceTolerances{}, "office-145 frame 0");
+  EXPECT_GT(c.corners, 5000);
+  EXPECT_EQ(c.failures, 0);
+  std::printf("office-145 frame 0: %d corners (%d on EEE chords, %d on contact edges, %d singular not compared), "
+              "%d faces, worst |mesh - reference| %.2e of the maximum (%.2e on EEE chords)\n",
+              c.corners, c.eeeCorners, c.contactCorners, c.singularCorners, c.faces, c.worstDeviation, c.worstOnEee);
 }
 
 // Two occluder edges meeting where one of them ends (adjacent edges, or the
