@@ -62,6 +62,7 @@
 // backprojection = Seed clips every face whole.
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -81,6 +82,10 @@ struct SolvedFace {
   int polygonId = -1;
   int faceId = -1;                     ///< the receiver mesh's own face id
   std::vector<VisibleRegion> aspects;  ///< one per light
+  /// Unique to this backprojection in the process (ShadowSolution stamps
+  /// every face it solves): who keeps results derived from it (the
+  /// LightingCache) knows by it whether the face was solved again.
+  std::uint64_t serial = 0;
 };
 
 /// How backprojections were obtained, counted per face and light.

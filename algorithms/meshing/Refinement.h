@@ -6,17 +6,25 @@
 // vertex gets its exact value from the face's backprojection, like the
 // corners of the constrained triangulation.
 //
-// The test of a triangle: the exact irradiance at its centroid and at its
-// edge midpoints against the linear interpolation of its corners. A failing
-// triangle gets its centroid and the midpoints of its failing edges as
-// Steiner points, and the face is re-triangulated (triangulateFace). A
-// midpoint on a face boundary edge goes into both faces sharing that mesh
-// edge, so the triangulations of neighbouring faces stay conforming (no
-// T-junction); points are never put on a boundary edge of one face alone.
+// Local by construction, so that an update relights only the faces it
+// changed. A mesh edge is split on its own: bisected (dyadic points along
+// it) while the exact value at a piece's midpoint, seen from a face beside
+// it, leaves the interpolation of the piece's ends; both faces beside the
+// edge take the union of both sides' points, so neighbouring triangulations
+// stay conforming (no T-junction). A face then refines its interior alone:
+// the exact irradiance at each triangle's centroid and at the midpoints of
+// its interior edges against the linear interpolation of its corners; a
+// failing triangle gets its centroid and the midpoints of its failing
+// interior edges as Steiner points, and the face is re-triangulated
+// (triangulateFace). What a face gets is therefore a function of its own
+// backprojection and boundary and of its neighbours' values on the edges
+// they share.
 
-#include <vector>
+#include <cstdint>
 #include <functional>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "meshing/ShadowSolution.h"
 
@@ -32,11 +40,14 @@ struct RefinementOptions {
   /// its worst edge-midpoint error, so passing at one half leaves a margin
   /// for the points between the samples.
   double sampleMargin = 0.5;
+  /// Rounds of a face's interior refinement, and how deep a mesh edge is
+  /// bisected (at most 2^maxRounds - 1 points on one edge); 0 to 20.
   int maxRounds = 8;
+  /// Interior Steiner points of one face at most.
   int maxExtraPointsPerFace = 2000;
-  /// Split face boundary edges (in both faces sharing them) where their
-  /// midpoint fails. Off: Steiner points strictly inside faces only, and
-  /// boundary edges keep whatever error they have.
+  /// Split mesh edges (in both faces sharing them) where their midpoint
+  /// fails. Off: Steiner points strictly inside faces only, and mesh edges
+  /// keep whatever error they have.
   bool splitFaceEdges = true;
   /// When > 0, the tolerance is relative to this irradiance (W·m⁻²) instead
   /// of the frame's maximum. A LightingCache fixes it at its first frame, so
@@ -51,8 +62,8 @@ struct RefinementStats {
   double maximumIrradiance = 0.0;  ///< over the constrained triangulation's vertices
   double absoluteTolerance = 0.0;  ///< tolerance × maximum, W·m⁻²
   int rounds = 0;                  ///< rounds that added points
-  long long steinerPoints = 0;     ///< added vertices (a split boundary edge counts once per face)
-  long long boundarySplits = 0;    ///< boundary-edge midpoints among them
+  long long steinerPoints = 0;     ///< added vertices (a point on a mesh edge counts once per face)
+  long long boundarySplits = 0;    ///< points on mesh edges among them
   int facesRefined = 0;            ///< faces with at least one added vertex
   int facesAtCap = 0;              ///< faces that reached maxExtraPointsPerFace
   int facesOverTolerance = 0;      ///< faces with a failing sample at the end (cap or rounds)
@@ -76,32 +87,57 @@ struct RefinedLighting {
 /// The lit triangles of `solution`, refined to `options.tolerance`.
 RefinedLighting refineLighting(const ShadowSolution& solution, const RefinementOptions& options = {});
 
-/// Lit, refined triangles kept per polygon across the frames of an updated
-/// ShadowSolution: only the polygons whose faces or backprojections changed
-/// (UpdateReport::relitReceivers) are triangulated, lit and refined again
-/// (all of them when the options change). The tolerance is relative to the
-/// first frame's maximum (options.referenceMaximum, unless given), so the
-/// result equals refineLighting with that reference.
+/// Lit, refined triangles kept per face across the frames of an updated
+/// ShadowSolution. In the polygons an update changed
+/// (UpdateReport::relitReceivers) a face is lit again when its
+/// backprojection was solved again (SolvedFace::serial), its boundary
+/// changed, or a neighbour's points on a shared edge changed; every other
+/// face keeps its triangles (everything is redone when the options change).
+/// The tolerance is relative to the first frame's maximum
+/// (options.referenceMaximum, unless given), so the result equals
+/// refineLighting with that reference.
 class LightingCache {
  public:
-  /// `changed`: PolygonIds to redo; null: every polygon.
+  /// `changed`: PolygonIds whose faces may have changed; null: light every
+  /// face afresh.
   RefinedLighting update(const ShadowSolution& solution, const RefinementOptions& options,
                          const std::vector<int>* changed);
-  /// How many polygons the last update lit again.
+  /// How many polygons the last update looked at (those with a face lit
+  /// again among them), and how many faces it lit again.
   int lastRelit() const { return lastRelit_; }
+  int lastRelitFaces() const { return lastRelitFaces_; }
   /// The irradiance the tolerance is relative to (0 before the first update).
   double referenceMaximum() const { return reference_; }
 
- private:
-  struct PolygonLighting {
-    std::vector<LitTriangle> triangles;  ///< face ids from 0 within the polygon
-    double maximum = 0.0;
-    RefinementStats stats;
+  /// What lighting one face took (internal; public for the worker in Refinement.cpp).
+  struct FaceCounts {
+    long long steinerPoints = 0, boundarySplits = 0, evaluations = 0;
+    long long nonFiniteTriangles = 0, nonFiniteVertices = 0;
+    int rounds = 0;
+    bool refined = false, capped = false, failing = false;
   };
-  std::vector<PolygonLighting> polygons_;
+  /// Points on a face's boundary segments (their index in the face's loops,
+  /// zero-length ones skipped): (segment, dyadic parameter along the segment
+  /// from its lexicographically smaller end), ascending.
+  using EdgePoints = std::vector<std::pair<int, int>>;
+  struct FaceLighting {
+    int faceId = -1;
+    std::uint64_t serial = 0;                        ///< of the backprojection lit
+    std::vector<std::vector<ExactPoint2>> boundary;  ///< the loops lit
+    EdgePoints own;   ///< this face's bisection of its edges
+    EdgePoints used;  ///< the union with the neighbours': its triangulation's boundary points
+    std::vector<LitTriangle> triangles;  ///< frameFaceId unset
+    double maximum = 0.0;                ///< over its boundary vertices
+    bool lit = false;                    ///< solved and lit (else no triangles)
+    FaceCounts counts;
+  };
+
+ private:
+  std::vector<std::vector<FaceLighting>> polygons_;  ///< per polygon, its faces in mesh order
   RefinementOptions options_;
   double reference_ = 0.0;
   int lastRelit_ = 0;
+  int lastRelitFaces_ = 0;
 };
 
 }  // namespace penumbra

@@ -1,6 +1,7 @@
 #include "meshing/ShadowSolution.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <functional>
 #include <limits>
@@ -98,8 +99,15 @@ struct ShadowSolution::Impl {
       }
       meshDone(meshFaces.size());
     }
+    for (SolvedFace& face : faces) stamp(face);
     reindex();
     mesher.clearModifiedFaces();
+  }
+
+  /// A fresh serial for every face solved since the last stamp.
+  static void stamp(SolvedFace& face) {
+    static std::atomic<std::uint64_t> next{1};
+    face.serial = next.fetch_add(1, std::memory_order_relaxed);
   }
 
   void reindex() {
@@ -198,7 +206,10 @@ struct ShadowSolution::Impl {
     kept.reserve(faces.size() + added.size());
     for (std::size_t i = 0; i < faces.size(); ++i)
       if (!drop[i]) kept.push_back(std::move(faces[i]));
-    for (SolvedFace& face : added) kept.push_back(std::move(face));
+    for (SolvedFace& face : added) {
+      stamp(face);
+      kept.push_back(std::move(face));
+    }
     faces = std::move(kept);
     reindex();
     mesher.clearModifiedFaces();
@@ -318,6 +329,11 @@ const FrameGeometry& ShadowSolution::frame() const { return impl_->frame; }
 
 const DiscontinuityMesher& ShadowSolution::mesher() const { return impl_->mesher; }
 const std::vector<SolvedFace>& ShadowSolution::faces() const { return impl_->faces; }
+
+const SolvedFace* ShadowSolution::solvedFace(int polygonId, int faceId) const {
+  const auto it = impl_->faceIndex.find({polygonId, faceId});
+  return it == impl_->faceIndex.end() ? nullptr : &impl_->faces[it->second];
+}
 double ShadowSolution::secondsBackprojection() const { return impl_->secondsBackprojection; }
 const BackprojectionCounts& ShadowSolution::backprojectionCounts() const { return impl_->counts; }
 

@@ -48,6 +48,8 @@ class ShadowSolution {
 
   const DiscontinuityMesher& mesher() const;
   const std::vector<SolvedFace>& faces() const;
+  /// The face `faceId` of polygon `polygonId`'s mesh, or null (no such face).
+  const SolvedFace* solvedFace(int polygonId, int faceId) const;
 
   /// Exact irradiance at p on the front of polygon `polygonId`: the face
   /// containing p, its backprojection rebuilt at p. Points on mesh edges or

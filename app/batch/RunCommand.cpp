@@ -253,6 +253,7 @@ int runRun(const RunOptions& options) {
     f["mesh_and_backprojection_seconds"] = updateSeconds;
     f["lighting_output_seconds"] = seconds - updateSeconds;
     f["polygons_relit"] = state->GetLastLightingRelit(options.tolerance);
+    f["faces_relit"] = state->GetLastLightingFacesRelit(options.tolerance);
     f["polygons"] = frame.polygons.size();
     // Surfaces with a visible piece; hidden ones are kept for later motion.
     std::size_t liveSurfaces = 0, hiddenSurfaces = 0;

@@ -301,6 +301,12 @@ int vtkPenumbraShadowState::GetLastLightingRelit(double tolerance) const
   return it == this->Internal->LightingByTolerance.end() ? 0 : it->second.Cache.lastRelit();
 }
 
+int vtkPenumbraShadowState::GetLastLightingFacesRelit(double tolerance) const
+{
+  const auto it = this->Internal->LightingByTolerance.find(tolerance);
+  return it == this->Internal->LightingByTolerance.end() ? 0 : it->second.Cache.lastRelitFaces();
+}
+
 void vtkPenumbraShadowState::Reset()
 {
   this->Internal->Solution.reset();

@@ -213,9 +213,11 @@ public:
   const penumbra::RefinedLighting& Lighting(const penumbra::RefinementOptions& options);
 
   /**
-   * How many polygons the last Lighting() at this tolerance lit again.
+   * How many polygons the last Lighting() at this tolerance looked at again,
+   * and how many faces it lit again.
    */
   int GetLastLightingRelit(double tolerance) const;
+  int GetLastLightingFacesRelit(double tolerance) const;
 
   /**
    * The mesher's options from the settings above (grid, scene analysis,

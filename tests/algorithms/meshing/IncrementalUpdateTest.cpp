@@ -191,9 +191,10 @@ TEST(IncrementalUpdate, TwoObjectsMovingInOneFrameEqualFullRecompute) {
   }
 }
 
-// Lit triangles kept per polygon and redone only where a frame changed them
-// equal the refinement of the whole frame.
-TEST(LightingCache, RelightingChangedPolygonsOnlyEqualsRefiningEverything) {
+// Lit triangles kept per face and redone only where a frame changed them
+// equal the refinement of the whole frame; in the polygons a move changed,
+// the faces it did not change keep theirs.
+TEST(LightingCache, RelightingChangedFacesOnlyEqualsRefiningEverything) {
   const Scene scene = roomWithMovingBox(
       {translation(1.0, 1.1, -0.75), translation(1.05, 1.12, -0.75), translation(0.3, 0.2, -0.1)});
   ShadowSolution solution(scene, scene.frame(0));
@@ -205,6 +206,10 @@ TEST(LightingCache, RelightingChangedPolygonsOnlyEqualsRefiningEverything) {
     const UpdateReport& report = solution.update(scene.frame(k));
     const RefinedLighting cached = cache.update(solution, options, &report.relitReceivers);
     if (k == 1) EXPECT_LT(cache.lastRelit(), static_cast<int>(scene.frame(k).polygons.size()));
+    int facesOfRelitPolygons = 0;
+    for (int id : report.relitReceivers) facesOfRelitPolygons += static_cast<int>(solution.mesher().mesh(id).faceCount());
+    EXPECT_GT(cache.lastRelitFaces(), 0) << "frame " << k;
+    EXPECT_LT(cache.lastRelitFaces(), facesOfRelitPolygons) << "frame " << k;
     RefinementOptions sameReference = options;
     sameReference.referenceMaximum = cache.referenceMaximum();
     const RefinedLighting fresh = refineLighting(solution, sameReference);
