@@ -88,7 +88,11 @@ BENCHMARK_CAPTURE(BM_FullVersusIncremental, office_145_test2, std::string("offic
     ->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_FullVersusIncremental, office_307_test1, std::string("office-307.scene.json"), true)
     ->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_FullVersusIncremental, office_307_test2, std::string("office-307-test2.scene.json"), true)
+    ->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_FullVersusIncremental, office_475_test1, std::string("office-475.scene.json"), true)
+    ->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_FullVersusIncremental, office_475_test2, std::string("office-475-test2.scene.json"), true)
     ->Unit(benchmark::kSecond)->Iterations(1);
 // The clutter scenes: the incremental update alone (a full build is the
 // BM_FullMesh figure, minutes long); frame 0 is still built once.
