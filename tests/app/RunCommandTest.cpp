@@ -330,6 +330,11 @@ TEST(RunCommand, IncrementalModeEqualsFullMode) {
   EXPECT_EQ(update["pieces_outside_volume"], 0);
   EXPECT_GT(update["faces_reevaluated"].get<int>(), 0);
   EXPECT_GT(update["step_seconds"]["total"].get<double>(), 0.0);
+  // stats.json says how many faces the output lighting lit again: at most
+  // the full frame's (here the move changes every face; the algorithms
+  // tests show faces kept).
+  EXPECT_GT(sa["frames"][1]["faces_relit"].get<int>(), 0);
+  EXPECT_LE(sa["frames"][1]["faces_relit"].get<int>(), sb["frames"][1]["faces_relit"].get<int>());
   for (const char* key : {"mesh_vertices", "mesh_faces", "mesh_edges", "triangles", "discontinuity_surfaces"})
     EXPECT_EQ(sa["frames"][1][key], sb["frames"][1][key]) << key;
   // The written frames agree byte for byte (same triangles, same values).
