@@ -1,5 +1,7 @@
 #include "grid/UniformGrid.h"
 
+#include "grid/SortedUnique.h"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -106,9 +108,11 @@ std::size_t listBytes(const std::unordered_map<int, std::vector<int>>& lists) {
 
 std::vector<int> sortedUnion(const std::vector<std::vector<int>>& lists, const std::vector<int>& voxels) {
   std::vector<int> ids;
+  std::size_t total = 0;
+  for (int v : voxels) total += lists.at(v).size();
+  ids.reserve(total);
   for (int v : voxels) ids.insert(ids.end(), lists.at(v).begin(), lists.at(v).end());
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  sortUnique(ids);
   return ids;
 }
 

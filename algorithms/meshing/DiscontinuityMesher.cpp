@@ -10,6 +10,7 @@
 #include "events/Tangency.h"
 #include "geometry/LightCone.h"
 #include "geometry/PolygonTriangulation.h"
+#include "grid/SortedUnique.h"
 #include "mesh/SegmentClipping.h"
 #include "meshing/DiscontinuityMesherImpl.h"
 #include "scene/PolygonPlane.h"
@@ -575,8 +576,7 @@ std::vector<int> DiscontinuityMesher::Impl::edgesNear(const std::vector<int>& vo
   std::vector<int> edges;
   for (int polygonId : grid.polygonsNear(voxels))
     for (int i = 0; i < topology.polygonSize(polygonId); ++i) edges.push_back(topology.polygonEdge(polygonId, i));
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  sortUnique(edges);
   return edges;
 }
 
@@ -584,8 +584,7 @@ std::vector<int> DiscontinuityMesher::Impl::verticesNear(const std::vector<int>&
   std::vector<int> vertices;
   for (int polygonId : grid.polygonsNear(voxels))
     for (int i = 0; i < topology.polygonSize(polygonId); ++i) vertices.push_back(topology.polygonVertex(polygonId, i));
-  std::sort(vertices.begin(), vertices.end());
-  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  sortUnique(vertices);
   return vertices;
 }
 
@@ -791,6 +790,60 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
   }
 }
 
+std::vector<DiscontinuityMesher::Impl::EdgeCrossing> DiscontinuityMesher::Impl::edgeCrossings() {
+  auto position = [&](int v) { return toExact(topology.vertices()[v].position); };
+  auto occluding = [&](const TopologyEdge& edge) { return !edge.polygons.empty(); };
+  // Each pair once, e0 < e1, with the crossing inside both (an end on the
+  // other edge is a vertex's event).
+  auto crossingOf = [&](int e0, int e1, std::vector<EdgeCrossing>& out) {
+    const TopologyEdge& edge0 = topology.edges()[e0];
+    const TopologyEdge& edge1 = topology.edges()[e1];
+    if (edge1.object == edge0.object || !occluding(edge1)) return;
+    const ExactPoint3 a0 = position(edge0.v0), b0 = position(edge0.v1);
+    const ExactPoint3 a1 = position(edge1.v0), b1 = position(edge1.v1);
+    if (CGAL::orientation(a0, b0, a1, b1) != CGAL::COPLANAR) return;
+    const ExactKernel::Vector_3 d0 = b0 - a0, d1 = b1 - a1, n = CGAL::cross_product(d0, d1);
+    if (n == CGAL::NULL_VECTOR) return;  // parallel
+    const ExactFT nn = n * n;
+    const ExactFT s0 = CGAL::cross_product(a1 - a0, d1) * n / nn;
+    const ExactFT s1 = CGAL::cross_product(a1 - a0, d0) * n / nn;
+    if (CGAL::sign(s0) != CGAL::POSITIVE || !(s0 < 1) || CGAL::sign(s1) != CGAL::POSITIVE || !(s1 < 1)) return;
+    out.push_back({e0, e1, a0 + d0 * s0});
+  };
+  auto nearEdges = [&](const TopologyEdge& edge) {
+    Box3 box;
+    box.add(topology.vertices()[edge.v0].position);
+    box.add(topology.vertices()[edge.v1].position);
+    return edgesNear(grid.voxelsOfBox(box));
+  };
+  if (!staticEdgeCrossings) {
+    std::vector<EdgeCrossing> found;
+    for (int e0 = 0; e0 < topology.edgeCount(); ++e0) {
+      const TopologyEdge& edge0 = topology.edges()[e0];
+      if (!occluding(edge0) || isDynamic(edge0.object)) continue;
+      for (int e1 : nearEdges(edge0))
+        if (e1 > e0 && !isDynamic(topology.edges()[e1].object)) crossingOf(e0, e1, found);
+    }
+    staticEdgeCrossings = std::move(found);
+  }
+  // Pairs with a moving edge, from its side (a crossing pair finds each
+  // other either way: both edges' polygons lie in the voxel of the crossing).
+  std::vector<EdgeCrossing> crossings = *staticEdgeCrossings;
+  for (int e = 0; e < topology.edgeCount(); ++e) {
+    const TopologyEdge& edge = topology.edges()[e];
+    if (!occluding(edge) || !isDynamic(edge.object)) continue;
+    for (int other : nearEdges(edge)) {
+      if (other == e || (isDynamic(topology.edges()[other].object) && other < e)) continue;
+      if (!occluding(topology.edges()[other])) continue;
+      crossingOf(std::min(e, other), std::max(e, other), crossings);
+    }
+  }
+  std::sort(crossings.begin(), crossings.end(), [](const EdgeCrossing& x, const EdgeCrossing& y) {
+    return x.e0 != y.e0 ? x.e0 < y.e0 : x.e1 < y.e1;
+  });
+  return crossings;
+}
+
 void DiscontinuityMesher::Impl::castCrossingPointSurfaces(int lightId) {
   // Where two occluder edges of different objects cross (a box's bottom edge
   // over the top edge of the box it rests on), their projections cross at
@@ -800,75 +853,66 @@ void DiscontinuityMesher::Impl::castCrossingPointSurfaces(int lightId) {
   if (!castsFor(lightId) || options.boundariesOnly) return;
   const LightFrame& light = lights[lightId];
   auto position = [&](int v) { return toExact(topology.vertices()[v].position); };
-  for (int e0 = 0; e0 < topology.edgeCount(); ++e0) {
+  // An update casts only families with a moved edge: for a crossing of two
+  // unmoved edges, the third must be a moved one.
+  std::vector<int> allEdges(static_cast<std::size_t>(topology.edgeCount())), wantedEdges;
+  for (int e = 0; e < topology.edgeCount(); ++e) {
+    allEdges[static_cast<std::size_t>(e)] = e;
+    if (scope.wants(topology.edges()[e].object)) wantedEdges.push_back(e);
+  }
+  for (const EdgeCrossing& crossing : edgeCrossings()) {
+    const int e0 = crossing.e0, e1 = crossing.e1;
+    const ExactPoint3& q = crossing.q;
     const TopologyEdge& edge0 = topology.edges()[e0];
-    if (edge0.polygons.empty() || inLightPlane(lightId, edge0.polygons)) continue;
-    Box3 box;
-    box.add(topology.vertices()[edge0.v0].position);
-    box.add(topology.vertices()[edge0.v1].position);
-    const ExactPoint3 a0 = position(edge0.v0), b0 = position(edge0.v1);
-    for (int e1 : edgesNear(grid.voxelsOfBox(box))) {
-      if (e1 <= e0) continue;
-      const TopologyEdge& edge1 = topology.edges()[e1];
-      if (edge1.object == edge0.object || edge1.polygons.empty() || inLightPlane(lightId, edge1.polygons))
-        continue;
-      const ExactPoint3 a1 = position(edge1.v0), b1 = position(edge1.v1);
-      if (CGAL::orientation(a0, b0, a1, b1) != CGAL::COPLANAR) continue;
-      const ExactKernel::Vector_3 d0 = b0 - a0, d1 = b1 - a1, n = CGAL::cross_product(d0, d1);
-      if (n == CGAL::NULL_VECTOR) continue;  // parallel
-      const ExactFT nn = n * n;
-      const ExactFT s0 = CGAL::cross_product(a1 - a0, d1) * n / nn;
-      const ExactFT s1 = CGAL::cross_product(a1 - a0, d0) * n / nn;
-      // Crossing inside both (an end on the other edge is a vertex's event).
-      if (CGAL::sign(s0) != CGAL::POSITIVE || !(s0 < 1) || CGAL::sign(s1) != CGAL::POSITIVE || !(s1 < 1)) continue;
-      const ExactPoint3 q = a0 + d0 * s0;
-      if (CGAL::sign(light.chart.plane()(q)) != CGAL::POSITIVE) continue;
-      if (silentFeature(lightId, edge0.polygons) || silentFeature(lightId, edge1.polygons)) continue;
-      const Vec3 qd = toVec3(q);
-      for (int e2 = 0; e2 < topology.edgeCount(); ++e2) {
-        if (e2 == e0 || e2 == e1) continue;
-        const TopologyEdge& edge2 = topology.edges()[e2];
-        if (!scope.wantsAny({edge0.object, edge1.object, edge2.object})) continue;
-        if (edge2.polygons.empty() || inLightPlane(lightId, edge2.polygons)) continue;
-        if (silentFeature(lightId, edge2.polygons)) continue;
-        ExactPoint3 a = position(edge2.v0), b = position(edge2.v1);
-        const ExactFT fa = light.chart.plane()(a), fb = light.chart.plane()(b);
-        if (CGAL::sign(fa) != CGAL::POSITIVE && CGAL::sign(fb) != CGAL::POSITIVE) continue;
-        if (CGAL::collinear(q, a, b)) continue;
-        const ExactPlane3 plane(q, a, b);
-        if (!planeCutsLight(plane, light.exactVertices)) continue;
-        if (!planeTangentAtEdge(topology, frame, e2, q)) continue;
-        clipToFront(a, b, fa, fb);
-        // Along E2, Q is an outline corner where both crossing edges are
-        // outline edges seen from the point: that changes only where the
-        // point crosses a plane of their faces.
-        std::vector<ExactFT> ts{ExactFT(0), ExactFT(1)};
-        for (int e : {e0, e1})
-          for (int polygonId : topology.edges()[e].polygons) {
-            const auto& corners = triangles[polygonId];
-            if (corners.empty()) continue;
-            const ExactAffine f = affineOf(ExactPlane3(corners.front().a, corners.front().b, corners.front().c));
-            const ExactFT ga = f(a), gb = f(b);
-            if (CGAL::sign(ga) * CGAL::sign(gb) == CGAL::NEGATIVE) ts.push_back(ga / (ga - gb));
-          }
-        std::sort(ts.begin(), ts.end());
-        ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
-        for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
-          const ExactPoint3 eye = lerp(a, b, (ts[i] + ts[i + 1]) / 2);
-          if (!planeTangentAtEdge(topology, frame, e0, eye) || !planeTangentAtEdge(topology, frame, e1, eye)) continue;
-          DiscontinuitySurface surface;
-          surface.type = EventType::EeeOccluders;
-          surface.lightId = lightId;
-          surface.generators.edges = {e0, e1, e2};
-          Pencil pencil;
-          pencil.apex = q;
-          pencil.from = lerp(a, b, ts[i]);
-          pencil.to = lerp(a, b, ts[i + 1]);
-          pencil.light = Pencil::Light::Crossing;
-          pencil.lightPolygon = light.exactVertices;
-          const Vec3 start = toVec3(pencil.from), end = toVec3(pencil.to);
-          cast(std::move(surface), pencil, {PencilSpan::Kind::Both, qd, start, end});
+    const TopologyEdge& edge1 = topology.edges()[e1];
+    if (inLightPlane(lightId, edge0.polygons) || inLightPlane(lightId, edge1.polygons)) continue;
+    if (CGAL::sign(light.chart.plane()(q)) != CGAL::POSITIVE) continue;
+    if (silentFeature(lightId, edge0.polygons) || silentFeature(lightId, edge1.polygons)) continue;
+    const Vec3 qd = toVec3(q);
+    const bool pairWanted = scope.wantsAny({edge0.object, edge1.object});
+    for (int e2 : pairWanted ? allEdges : wantedEdges) {
+      if (e2 == e0 || e2 == e1) continue;
+      const TopologyEdge& edge2 = topology.edges()[e2];
+      if (!scope.wantsAny({edge0.object, edge1.object, edge2.object})) continue;
+      if (edge2.polygons.empty() || inLightPlane(lightId, edge2.polygons)) continue;
+      if (silentFeature(lightId, edge2.polygons)) continue;
+      ExactPoint3 a = position(edge2.v0), b = position(edge2.v1);
+      const ExactFT fa = light.chart.plane()(a), fb = light.chart.plane()(b);
+      if (CGAL::sign(fa) != CGAL::POSITIVE && CGAL::sign(fb) != CGAL::POSITIVE) continue;
+      if (CGAL::collinear(q, a, b)) continue;
+      const ExactPlane3 plane(q, a, b);
+      if (!planeCutsLight(plane, light.exactVertices)) continue;
+      if (!planeTangentAtEdge(topology, frame, e2, q)) continue;
+      clipToFront(a, b, fa, fb);
+      // Along E2, Q is an outline corner where both crossing edges are
+      // outline edges seen from the point: that changes only where the
+      // point crosses a plane of their faces.
+      std::vector<ExactFT> ts{ExactFT(0), ExactFT(1)};
+      for (int e : {e0, e1})
+        for (int polygonId : topology.edges()[e].polygons) {
+          const auto& corners = triangles[polygonId];
+          if (corners.empty()) continue;
+          const ExactAffine f = affineOf(ExactPlane3(corners.front().a, corners.front().b, corners.front().c));
+          const ExactFT ga = f(a), gb = f(b);
+          if (CGAL::sign(ga) * CGAL::sign(gb) == CGAL::NEGATIVE) ts.push_back(ga / (ga - gb));
         }
+      std::sort(ts.begin(), ts.end());
+      ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+      for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+        const ExactPoint3 eye = lerp(a, b, (ts[i] + ts[i + 1]) / 2);
+        if (!planeTangentAtEdge(topology, frame, e0, eye) || !planeTangentAtEdge(topology, frame, e1, eye)) continue;
+        DiscontinuitySurface surface;
+        surface.type = EventType::EeeOccluders;
+        surface.lightId = lightId;
+        surface.generators.edges = {e0, e1, e2};
+        Pencil pencil;
+        pencil.apex = q;
+        pencil.from = lerp(a, b, ts[i]);
+        pencil.to = lerp(a, b, ts[i + 1]);
+        pencil.light = Pencil::Light::Crossing;
+        pencil.lightPolygon = light.exactVertices;
+        const Vec3 start = toVec3(pencil.from), end = toVec3(pencil.to);
+        cast(std::move(surface), pencil, {PencilSpan::Kind::Both, qd, start, end});
       }
     }
   }
@@ -1437,10 +1481,18 @@ void DiscontinuityMesher::Impl::castFacePlaneCrossings(int lightId, const SceneP
   const ExactPoint2 c0 = chart.toChart(chordFrom), c1 = chart.toChart(chordTo);
   const ExactKernel::Vector_2 along = c1 - c0;
   auto cross2 = [](const ExactKernel::Vector_2& u, const ExactKernel::Vector_2& v) { return u.x() * v.y() - u.y() * v.x(); };
+  // The plane in intervals: most edges nearby lie wholly on one side of it,
+  // which intervals certify without building exact values.
+  const CGAL::Interval_nt<> pa(CGAL::to_interval(plane.a)), pb(CGAL::to_interval(plane.b)),
+      pc(CGAL::to_interval(plane.c)), pd(CGAL::to_interval(plane.d));
+  auto sideInterval = [&](const Vec3& v) { return pa * v.x + pb * v.y + pc * v.z + pd; };
   for (int e : edgesNear(grid.voxelsOfBox(region))) {
     const TopologyEdge& edge = topology.edges()[e];
     if (!faceMoved && !scope.wants(edge.object)) continue;
     if (edge.polygons.empty() || inLightPlane(lightId, edge.polygons)) continue;
+    const CGAL::Interval_nt<> ip = sideInterval(topology.vertices()[edge.v0].position),
+                              iq = sideInterval(topology.vertices()[edge.v1].position);
+    if ((ip.inf() > 0 && iq.inf() > 0) || (ip.sup() < 0 && iq.sup() < 0)) continue;  // no crossing (certain)
     const ExactPoint3 p = toExact(topology.vertices()[edge.v0].position);
     const ExactPoint3 q = toExact(topology.vertices()[edge.v1].position);
     const ExactFT fp = plane(p), fq = plane(q);

@@ -341,6 +341,15 @@ struct DiscontinuityMesher::Impl {
   /// resting across the other), the pencils through Q over a third edge whose
   /// lines cross the light: the degenerate EEE family of the three edges.
   void castCrossingPointSurfaces(int lightId);
+  /// Two occluder edges of different objects crossing inside both at q.
+  struct EdgeCrossing {
+    int e0 = -1, e1 = -1;  ///< e0 < e1
+    ExactPoint3 q;
+  };
+  /// Every such crossing, ordered by (e0, e1): those of two static objects
+  /// found once and kept (they never move), the others found again.
+  std::vector<EdgeCrossing> edgeCrossings();
+  std::optional<std::vector<EdgeCrossing>> staticEdgeCrossings;
 
   static EeeKey eeeKey(int light, int lightEdge, int e1, int e2);
 

@@ -480,8 +480,7 @@ class Relighter {
     for (std::size_t s = 0; s < f.segments.size(); ++s)
       for (int t : f.used[s]) {
         const ExactPoint2 p = pointAt(f.segments[s], t);
-        f.steinerSet.insert(p);
-        f.steiner.push_back(p);
+        if (f.steinerSet.insert(p).second) f.steiner.push_back(p);  // a dangling edge is two segments
       }
     f.boundaryPoints = f.steiner.size();
     f.triangles = triangulateFace(*f.face, f.steiner);
