@@ -36,6 +36,15 @@ endif()
 
 set(PENUMBRA_WARNINGS -Wall -Wextra -Wpedantic)
 
+# CGAL without its thread support, in every target alike (the lazy kernel's
+# layout depends on it). Thread-safe lazy numbers guard each first exact
+# evaluation with std::call_once, and glibc's pthread_once then makes a
+# futex syscall every time: 27 % of office-475's CPU time (frames 0-3, 34.0 s
+# against 24.9 s). Nothing here runs geometry on two threads at once: the
+# batch and the filters are single-threaded, and the app runs one
+# computation at a time (app/gui/MainWindow.cpp says how).
+add_compile_definitions(CGAL_HAS_NO_THREADS)
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(PenumbraDependencies)
 

@@ -51,6 +51,8 @@ struct AccuracyPanel::Impl {
   int frame = 0;
   int points = 300;
   std::atomic<bool> stop{false};
+  bool heldBack = false;
+  bool asked = false;  ///< compute() came while held back
   QFutureWatcher<StudyOutcome> watcher;
   StudyOutcome last;
   QString summary;
@@ -156,15 +158,31 @@ void AccuracyPanel::setScene(const QString& file, int frame) {
   impl_->frame = frame;
 }
 
-bool AccuracyPanel::isBusy() const { return impl_->watcher.isRunning(); }
+bool AccuracyPanel::isBusy() const { return impl_->watcher.isRunning() || impl_->asked; }
+
+void AccuracyPanel::setHeldBack(bool held) {
+  impl_->heldBack = held;
+  if (!held && impl_->asked) {
+    impl_->asked = false;
+    compute();
+  }
+}
 QString AccuracyPanel::summaryText() const { return impl_->summary; }
 void AccuracyPanel::setPoints(int points) { impl_->points = points; }
 
-void AccuracyPanel::cancel() { impl_->stop = true; }
+void AccuracyPanel::cancel() {
+  impl_->stop = true;
+  impl_->asked = false;
+}
 
 void AccuracyPanel::compute() {
   Impl& d = *impl_;
   if (d.watcher.isRunning() || d.file.isEmpty()) return;
+  if (d.heldBack) {
+    d.asked = true;
+    d.text->setText("The study starts when the frame being computed is done.");
+    return;
+  }
   d.stop = false;
   d.computeButton->setEnabled(false);
   d.cancelButton->show();

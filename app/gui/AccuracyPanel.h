@@ -21,14 +21,20 @@ class AccuracyPanel : public QWidget {
 
   /// The scene and frame the next study is run on.
   void setScene(const QString& file, int frame);
+  /// Running, or asked for while held back (setHeldBack).
   bool isBusy() const;
+  /// While held back (the window computes a frame) a study asked for waits
+  /// and starts when released: CGAL is built without thread support, so no
+  /// two threads may run geometry at once.
+  void setHeldBack(bool held);
   /// The trade-off line (empty before a study).
   QString summaryText() const;
   /// Probe points per point set (default 300).
   void setPoints(int points);
 
  public Q_SLOTS:
-  /// Starts the study (nothing when one runs or no scene is set).
+  /// Starts the study (nothing when one runs or no scene is set; later when
+  /// held back).
   void compute();
   void cancel();
 

@@ -126,15 +126,20 @@ struct MainWindow::Impl {
   explicit Impl(MainWindow* w) : window(w) {}
 
   bool busy() const { return computing; }
+  /// A frame or an accuracy study being computed: CGAL is built without
+  /// thread support (CMakeLists.txt), so the window runs one of them at a
+  /// time and touches no geometry itself meanwhile.
+  bool geometryBusy() const { return computing || accuracy->isBusy(); }
 
   void startCompute(const QString& path, int k) {
-    if (computing) {
+    if (geometryBusy()) {
       havePending = true;
       pendingFile = path;
       pendingFrame = k;
       return;
     }
     computing = true;
+    accuracy->setHeldBack(true);
     cancelled = false;
     progress->setValue(0);
     progress->show();
@@ -165,6 +170,11 @@ struct MainWindow::Impl {
   void finished() {
     FrameResult result = watcher.result();
     computing = false;
+    // Released once this frame is shown (and a waiting frame started) below.
+    struct Release {
+      Impl& d;
+      ~Release() { d.accuracy->setHeldBack(d.computing); }
+    } release{*this};
     progress->hide();
     cancelButton->hide();
     bool ok = result.ok;
@@ -474,8 +484,9 @@ struct MainWindow::Impl {
   }
 
   void onInteractorClick(int x, int y) {
-    if (computing) {
-      statusLabel->setText("Busy: the solution is being updated; pick again when it is done");
+    if (geometryBusy()) {
+      statusLabel->setText(computing ? "Busy: the solution is being updated; pick again when it is done"
+                                     : "Busy: the accuracy study is running; pick again when it is done");
       return;
     }
     const ViewHit hit = view->pick(x, y);
@@ -719,6 +730,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), impl_(std::make_u
     impl_->statusLabel->setText(ok ? "Accuracy study: " + impl_->accuracy->summaryText()
                                    : "Accuracy study did not finish");
     Q_EMIT computationFinished(ok);
+    if (impl_->havePending && !impl_->geometryBusy()) {  // a frame asked for during the study
+      impl_->havePending = false;
+      impl_->startCompute(impl_->pendingFile, impl_->pendingFrame);
+    }
   });
 
   // --- Status bar.
@@ -870,14 +885,14 @@ void MainWindow::setSurfaceFilterMode(int mode) {
 }
 
 bool MainWindow::pickPoint(double x, double y, double z, int polygonId) {
-  if (impl_->computing) return false;
+  if (impl_->geometryBusy()) return false;
   const bool ok = impl_->doPick({x, y, z}, polygonId);
   impl_->view->render();
   return ok;
 }
 
 bool MainWindow::pickAtPixel(int x, int y) {
-  if (impl_->computing) return false;
+  if (impl_->geometryBusy()) return false;
   const double ratio = impl_->vtkWidget->devicePixelRatioF();
   const ViewHit hit = impl_->view->pick(static_cast<int>(x * ratio),
                                         static_cast<int>((impl_->vtkWidget->height() - 1 - y) * ratio));
@@ -890,14 +905,14 @@ bool MainWindow::pickAtPixel(int x, int y) {
 }
 
 bool MainWindow::pickVoxel(int voxel) {
-  if (impl_->computing) return false;
+  if (impl_->geometryBusy()) return false;
   const bool ok = impl_->doVoxel(voxel);
   impl_->view->render();
   return ok;
 }
 
 bool MainWindow::computeCalculationGrid(int polygonId, double spacing) {
-  if (impl_->computing) return false;
+  if (impl_->geometryBusy()) return false;
   impl_->gridPolygon->setValue(polygonId);
   impl_->gridSpacing->setValue(spacing);
   const bool ok = impl_->doGrid(polygonId, spacing);
