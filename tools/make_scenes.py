@@ -1195,6 +1195,7 @@ PURPOSE = {
     "clutter-1000": "timing at about 1000 polygons, two lights (the 1k end of the 10k growth goal)",
     "clutter-2000": "timing at about 2000 polygons, one light",
     "clutter-10000": "timing at about 10000 polygons, two lights",
+    "clutter-10000-one-light": "clutter-10000 with one light over the floating box: update time against scene size for an office-475-like motion",
     "clutter-dense-1500": "clutter-10000's density on a 5 x 4 m floor, one light: backprojection cost at equal crowding, fewer polygons",
     "unoccluded-square": "known answer: Lambert's formula, no occlusion",
     "half-occluder": "known answer: exactly half the light hidden on a line, umbra and penumbra bounds",
@@ -1292,6 +1293,11 @@ def main():
         (clutter(10000, [(3.5, 4.0), (6.5, 4.0)], seed=10000, cell_mm=800, sub_n=4, max_stack=4,
                  table_prob=0.3),
          "clutter-10000.scene.json"),
+        # clutter-10000 lit by one light over the floating box, as office-475 and
+        # clutter-dense-1500 are: the same kind of motion, the scene 20 times larger
+        (clutter(10000, [(5.0, 4.0)], seed=10000, cell_mm=800, sub_n=4, max_stack=4,
+                 table_prob=0.3, name="clutter-10000-one-light"),
+         "clutter-10000-one-light.scene.json"),
         # clutter-10000's clutter on a quarter of its floor (the same share of each cell's boxes
         # kept: 49 %), one light over the centre: shafts as crowded as there with 1,500 polygons
         (clutter(1500, [(2.5, 2.0)], seed=10000, cell_mm=800, sub_n=4, max_stack=4, table_prob=0.3,
