@@ -50,6 +50,13 @@ struct FaceData {
   /// interiorPointOf the face, once asked for (a function of the face's
   /// geometry alone); dropped whenever an edge of the face changes.
   mutable std::optional<ExactPoint2> interiorPoint;
+  /// The box of the boundary lifted to world coordinates, once asked for;
+  /// dropped with interiorPoint.
+  mutable std::optional<Box3> liftedBounds;
+  void forgetGeometry() const {
+    interiorPoint.reset();
+    liftedBounds.reset();
+  }
 };
 
 /// The extended DCEL, plus the cleanup CGAL 5.5 misses: when remove_edge

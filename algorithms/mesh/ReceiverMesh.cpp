@@ -241,18 +241,18 @@ struct ReceiverMesh::Impl {
     }
     data.faceId = nextFaceId++;
     data.modified = true;
-    data.interiorPoint.reset();
+    data.forgetGeometry();
     faceById[data.faceId] = f;
   }
   void forgetFace(Face_handle f) {
     if (f->data().faceId >= 0) faceById.erase(f->data().faceId);
     f->data().faceId = -1;
-    f->data().interiorPoint.reset();
+    f->data().forgetGeometry();
   }
   void touchEdge(Halfedge_handle e) {
     for (Face_handle f : {e->face(), e->twin()->face()}) {
       f->data().modified = true;
-      f->data().interiorPoint.reset();
+      f->data().forgetGeometry();
     }
     for (Vertex_handle v : {e->source(), e->target()})
       if (pending.insert(&*v).second) pendingOrder.emplace_back(&*v, v);
@@ -283,8 +283,8 @@ class ReceiverMesh::Impl::Observer : public CGAL::Arr_observer<Arrangement::Base
   // Merging two edges at a vertex leaves the faces as they were (not
   // modified) but changes their edges, which interiorPointOf reads.
   void after_merge_edge(Halfedge_handle e) override {
-    e->face()->data().interiorPoint.reset();
-    e->twin()->face()->data().interiorPoint.reset();
+    e->face()->data().forgetGeometry();
+    e->twin()->face()->data().forgetGeometry();
   }
   void after_split_face(Face_handle f, Face_handle created, bool) override {
     // Both halves are new regions; each starts from the parent's aspect.
@@ -514,6 +514,36 @@ std::vector<MeshFace> ReceiverMesh::faces(FaceDetail detail) const {
   return out;
 }
 
+std::vector<MeshFace> ReceiverMesh::faces(const std::set<int>& faceIds, FaceDetail detail) const {
+  std::vector<MeshFace> out;
+  for (int id : faceIds) {  // ascending
+    const auto it = impl_->faceById.find(id);
+    if (it == impl_->faceById.end()) continue;
+    const Face_const_handle f = it->second;
+    MeshFace face;
+    face.faceId = id;
+    face.aspectId = f->data().aspectId;
+    face.modified = f->data().modified;
+    face.boundary.push_back(loop(f->outer_ccb()));
+    for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h) face.boundary.push_back(loop(*h));
+    if (detail == FaceDetail::WithInteriorPoint) face.interiorPoint = cachedInteriorPoint(f, impl_->chart);
+    out.push_back(std::move(face));
+  }
+  return out;
+}
+
+void ReceiverMesh::forEachFaceBounds(const std::function<void(const FaceBounds&)>& visit) const {
+  for (auto f = impl_->arr.faces_begin(); f != impl_->arr.faces_end(); ++f) {
+    if (f->is_unbounded()) continue;
+    std::optional<Box3>& bounds = f->data().liftedBounds;
+    if (!bounds) {
+      bounds.emplace();
+      forEachCcbHalfedge(f, [&](Halfedge_const_handle h) { bounds->add(impl_->chart.liftApprox(h->target()->point())); });
+    }
+    visit({f->data().faceId, f->data().modified, *bounds});
+  }
+}
+
 void ReceiverMesh::addInteriorPoints(std::vector<MeshFace>& faces, const std::set<int>& faceIds) const {
   for (MeshFace& face : faces)
     if (faceIds.count(face.faceId))
@@ -539,6 +569,19 @@ std::vector<MeshEdge> ReceiverMesh::edges() const {
   out.reserve(arr.number_of_edges());
   for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
     Halfedge_const_handle h = e;
+    if (h->direction() != CGAL::ARR_LEFT_TO_RIGHT) h = h->twin();
+    out.push_back({h->source()->point(), h->target()->point(), h->curve().data(),
+                   h->face()->data().faceId, h->twin()->face()->data().faceId});
+  }
+  return out;
+}
+
+std::vector<MeshEdge> ReceiverMesh::edgesOfFaces(const std::set<int>& faceIds) const {
+  std::vector<MeshEdge> out;
+  const Arrangement& arr = impl_->arr;
+  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
+    Halfedge_const_handle h = e;
+    if (!faceIds.count(h->face()->data().faceId) && !faceIds.count(h->twin()->face()->data().faceId)) continue;
     if (h->direction() != CGAL::ARR_LEFT_TO_RIGHT) h = h->twin();
     out.push_back({h->source()->point(), h->target()->point(), h->curve().data(),
                    h->face()->data().faceId, h->twin()->face()->data().faceId});

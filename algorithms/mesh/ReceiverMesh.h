@@ -21,6 +21,7 @@
 // part of the mesh.
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <set>
 #include <vector>
@@ -148,9 +149,24 @@ class ReceiverMesh {
   /// faces() gives them) whose ids are in `faceIds`: what an update needs
   /// for a few faces of a receiver with thousands.
   void addInteriorPoints(std::vector<MeshFace>& faces, const std::set<int>& faceIds) const;
+  /// Those of faces() whose ids are in `faceIds`, in ascending id.
+  std::vector<MeshFace> faces(const std::set<int>& faceIds, FaceDetail detail) const;
+  /// Every interior face's id, whether it is modified, and the box of its
+  /// boundary lifted to world coordinates (liftApprox), in no set order. The
+  /// boxes are kept with the faces until an edge of theirs changes: an
+  /// update tests every face of a receiver with thousands against the
+  /// motion volumes, and builds no boundary for that.
+  struct FaceBounds {
+    int faceId;
+    bool modified;
+    const Box3& bounds;
+  };
+  void forEachFaceBounds(const std::function<void(const FaceBounds&)>& visit) const;
   /// The faces sharing an edge with one of `faceIds`, those themselves left out.
   std::set<int> adjacentFaces(const std::set<int>& faceIds) const;
   std::vector<MeshEdge> edges() const;
+  /// Those of edges(), in the same order, with a face of `faceIds` on one side.
+  std::vector<MeshEdge> edgesOfFaces(const std::set<int>& faceIds) const;
   std::vector<ExactPoint2> vertices() const;
 
   /// The id of the face containing q, kOutside outside the closed polygon,

@@ -184,14 +184,15 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
     BackprojectionCounts& counts) const {
   std::map<int, const MeshFace*> faceById;
   for (const MeshFace& face : faces) faceById[face.faceId] = &face;
-  const std::vector<MeshEdge> edges = mesh.edges();
+  const std::set<int> wantedSet(wanted.begin(), wanted.end());
+  // The edges of the wanted faces are all the adjacency read below.
+  const std::vector<MeshEdge> edges = mesh.edgesOfFaces(wantedSet);
   std::map<int, std::vector<std::pair<int, const MeshEdge*>>> adjacent;  // face → (neighbour, edge)
   for (const MeshEdge& edge : edges) {
     if (edge.leftFaceId < 0 || edge.rightFaceId < 0 || edge.leftFaceId == edge.rightFaceId) continue;
     adjacent[edge.leftFaceId].emplace_back(edge.rightFaceId, &edge);
     adjacent[edge.rightFaceId].emplace_back(edge.leftFaceId, &edge);
   }
-  const std::set<int> wantedSet(wanted.begin(), wanted.end());
   std::map<int, SolvedFace> solved;
   auto solvedFace = [&](int faceId) -> const SolvedFace* {
     if (const auto it = solved.find(faceId); it != solved.end()) return &it->second;

@@ -119,7 +119,8 @@ class BackprojectionPropagation {
                   BackprojectionCounts& counts) const;
 
   /// Backprojections of the faces of `mesh` whose ids are in `wanted`, in
-  /// that order. `faces` are the mesh's faces with interior points; `known`
+  /// that order. `faces`: at least those and their neighbours, with interior
+  /// points (ReceiverMesh::faces with an id set); `known`
   /// gives the valid backprojection of another face of the mesh (null when
   /// there is none), where an update starts from. `solveLight`: as for seed().
   std::vector<SolvedFace> propagate(const ReceiverMesh& mesh, const std::vector<MeshFace>& faces,

@@ -150,36 +150,34 @@ struct ShadowSolution::Impl {
       const ReceiverMesh& mesh = mesher.mesh(r);
       const std::vector<int> modifiedList = mesh.modifiedFaces();
       const std::set<int> modified(modifiedList.begin(), modifiedList.end());
-      // Interior points (about as costly as a triangulation) only where
-      // propagation reads them: the fresh faces and their neighbours.
-      std::vector<MeshFace> meshFaces = mesh.faces(FaceDetail::BoundaryOnly);
       std::set<int> alive;
       std::vector<int> fresh;
-      for (const MeshFace& face : meshFaces) {
+      mesh.forEachFaceBounds([&](const ReceiverMesh::FaceBounds& face) {
         alive.insert(face.faceId);
         const auto it = rebuilt.count(r) ? faceIndex.end() : faceIndex.find({r, face.faceId});
         bool isFresh = it == faceIndex.end() || modified.count(face.faceId);
         if (!isFresh) {
           // The whole face, not one point of it: a face partly inside a
           // volume may have changed there (its seed point may lie there).
-          Box3 box;
-          for (const auto& loop : face.boundary)
-            for (const ExactPoint2& q : loop) box.add(mesh.chart().liftApprox(q));
           for (const MotionVolume& volume : report.motionVolumes)
-            isFresh = isFresh || mayIntersect(volume, box, margin);
+            isFresh = isFresh || mayIntersect(volume, face.bounds, margin);
           // Inside a volume: changed only if a moved object (old or new
           // pose) enters the shaft between the face and a light.
-          if (isFresh) isFresh = shaftMeetsMovedObject(box, report);
+          if (isFresh) isFresh = shaftMeetsMovedObject(face.bounds, report);
         }
-        if (!isFresh) continue;
+        if (!isFresh) return;
         if (it != faceIndex.end()) drop[it->second] = 1;
         fresh.push_back(face.faceId);
-      }
+      });
+      std::sort(fresh.begin(), fresh.end());
       if (!fresh.empty()) {
+        // Boundaries and interior points (about as costly as a
+        // triangulation) only where propagation reads them: the fresh faces
+        // and their neighbours, not the thousands of a floor.
         std::set<int> pointed(fresh.begin(), fresh.end());
         const std::set<int> around = mesh.adjacentFaces(pointed);
         pointed.insert(around.begin(), around.end());
-        mesh.addInteriorPoints(meshFaces, pointed);
+        const std::vector<MeshFace> meshFaces = mesh.faces(pointed, FaceDetail::WithInteriorPoint);
         const std::vector<bool> lights = lightsToSolve(r);
         if (seedEveryFace()) {
           const std::set<int> freshSet(fresh.begin(), fresh.end());

@@ -162,6 +162,9 @@ void writePolyDataVTP(const std::string& path, vtkPolyData* polyData) {
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();  // raw binary: half the size of base64
   writer->SetHeaderTypeToUInt64();  // blocks over 4 GiB stay readable
+  // zlib's fastest level: a 2.4-million-triangle frame of clutter-10000-one-light
+  // writes in 1.60 s instead of 3.78 s (VTK's default, 5), 3.7 % larger.
+  writer->SetCompressionLevel(1);
   const int ok = writer->Write();
   if (!ok || capture.hasError() || writer->GetErrorCode() != vtkErrorCode::NoError) {
     std::string reason = capture.reason();
