@@ -154,14 +154,15 @@ bool ScriptRunner::execute(const QStringList& w, QString& error) {
     }
     return afterCompute();
   }
-  if (command == "key") {
-    // The window's action with that shortcut, as if the key were pressed.
+  if (command == "key" || command == "press") {
+    // The window's action with that shortcut, as if the key were pressed;
+    // `press` goes on without waiting for what it starts.
     if (!need(1)) return false;
     const QKeySequence sequence(w[1]);
     for (QAction* action : window_.findChildren<QAction*>())
       if (action->isEnabled() && action->shortcuts().contains(sequence)) {
         action->trigger();
-        return afterCompute();
+        return command == "press" || afterCompute();
       }
     error = "no action on the key '" + w[1] + "'";
     return false;
@@ -340,7 +341,8 @@ int ScriptRunner::run() {
     if (!execute(words, error)) {
       ++failures;
       std::fprintf(stderr, "script:%d: %s: %s\n", number, qPrintable(line), qPrintable(error));
-      if (words[0] == "open" || words[0] == "frame" || words[0] == "step" || words[0] == "nudge" || words[0] == "key")
+      if (words[0] == "open" || words[0] == "frame" || words[0] == "step" || words[0] == "nudge" || words[0] == "key" ||
+          words[0] == "press")
         break;  // the rest depends on it
     }
   }

@@ -10,7 +10,9 @@
 //   select OBJECT              (a dynamic object by name or index, or none)
 //   nudge OBJECT DX DY DZ [DEGREES [SCALE]]  (move it off its pose, metres)
 //   key SEQUENCE               (trigger the window's action on that key, e.g.
-//                               Shift+Right, PgUp, ], +) | reset-pose
+//                               Shift+Right, PgUp, ], +; waits for what it
+//                               starts) | press SEQUENCE (the same, not
+//                               waiting) | reset-pose
 //   layer NAME on|off          (edges, surfaces, voxels, motion-volume,
 //                               modified-regions, classification, isolux, grid)
 //   surfaces all|light N|voxel | grey on|off | isolux-levels N | reset-camera
