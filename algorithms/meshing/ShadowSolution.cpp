@@ -234,16 +234,10 @@ struct ShadowSolution::Impl {
   /// At a mesh vertex (or a point of a face's boundary): the face's value.
   /// Else, on a contact edge, the value a hair inside the face towards
   /// `inside` (the limit from its side: irradiance jumps there). Else the
-  /// value of the other faces around the point that rebuild there, where
-  /// they agree (irradiance is continuous off contacts, so every face whose
-  /// closure holds the point has its value; agreedNeighbourValue says when
-  /// one face is enough). That is the common case on an
-  /// EEE edge: the mesh follows the conic by chords, a point of a chord lies
-  /// a hair outside its face's true region, and that face's backprojection
-  /// folds there by 1e-5 of the light's size while the face across the chord
-  /// holds (office-475 frame 0: 5,778 of 5,808 such corners, within 2e-15 of
-  /// the maximum of the reference at every one). Else the exact reference
-  /// at the point (counted). Off contacts no step inside is
+  /// value of the other faces around the point where at least two of them
+  /// rebuild there and agree (irradiance is continuous off contacts, so
+  /// every face whose closure holds the point has its value). Else the exact
+  /// reference at the point (counted). Off contacts no step inside is
   /// taken: under a hair-thin gap the light sees the point's neighbourhood
   /// magnified a millionfold, and a step of 1e-9 of the way inside changed
   /// a value by 1e-4.
@@ -266,48 +260,24 @@ struct ShadowSolution::Impl {
     return referenceIrradiance(p, face.polygonId);
   }
 
-  /// Light by light: the face's own value where its backprojection rebuilds
-  /// at p, else the value of the other faces `around` it that rebuild there,
-  /// where they agree to 1e-12 of the light's unoccluded value and are either
-  /// two or more or one with an occluder among its generators. An umbra or a
-  /// wholly visible light rebuilds validly anywhere and proves nothing alone:
-  /// next to a grazing wall a lone umbra face gave 0 where the light is
-  /// 1.6e-6 of the maximum (hard case wall-in-light-edge-plane-nudged).
+  /// The value at p of the faces `around` it other than `face`, where at
+  /// least two rebuild there and all that do agree to 1e-12 of the
+  /// unoccluded value.
   std::optional<double> agreedNeighbourValue(const SolvedFace& face, const std::vector<int>& around,
                                              const Vec3& p) const {
-    const Vec3& normal = frame.polygons[face.polygonId].normal;
-    double total = 0.0;
-    for (std::size_t l = 0; l < face.aspects.size(); ++l) {
-      const Light& light = scene.lights[l];
-      if (const auto own = evaluateAspectChecked(face.aspects[l], light, p, normal, AspectPoint::Closure)) {
-        total += *own;
-        continue;
-      }
-      std::vector<double> values;
-      bool occluded = false;
-      for (const int other : around) {
-        const auto it = faceIndex.find({face.polygonId, other});
-        if (other == face.faceId || it == faceIndex.end()) continue;
-        const VisibleRegion& aspect = faces[it->second].aspects[l];
-        if (const auto value = evaluateAspectChecked(aspect, light, p, normal, AspectPoint::Closure)) {
-          values.push_back(*value);
-          occluded = occluded || hasOccluderGenerator(aspect);
-        }
-      }
-      if (values.empty() || (values.size() == 1 && !occluded)) return std::nullopt;
-      const auto [low, high] = std::minmax_element(values.begin(), values.end());
-      if (*high - *low > 1e-12 * light.radiance * unoccludedPolygonFactor(p, normal, light.polygon))
-        return std::nullopt;
-      total += values.front();
+    std::vector<double> values;
+    for (const int other : around) {
+      const auto it = faceIndex.find({face.polygonId, other});
+      if (other == face.faceId || it == faceIndex.end()) continue;
+      if (const auto value = evaluateChecked(faces[it->second], p, AspectPoint::Closure)) values.push_back(*value);
     }
-    return total;
-  }
-
-  static bool hasOccluderGenerator(const VisibleRegion& aspect) {
-    for (const RegionLoop& loop : aspect.loops)
-      for (const RegionVertexLabel& label : loop.labels)
-        if (!label.features.empty()) return true;
-    return false;
+    if (values.size() < 2) return std::nullopt;
+    const auto [low, high] = std::minmax_element(values.begin(), values.end());
+    double unoccluded = 0.0;
+    const Vec3& normal = frame.polygons[face.polygonId].normal;
+    for (const Light& light : scene.lights) unoccluded += light.radiance * unoccludedPolygonFactor(p, normal, light.polygon);
+    if (*high - *low > 1e-12 * unoccluded) return std::nullopt;
+    return values.front();
   }
 
   double evaluate(const SolvedFace& face, const Vec3& p) const {

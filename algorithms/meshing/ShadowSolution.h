@@ -80,7 +80,7 @@ class ShadowSolution {
   /// aspect did not rebuild there validly in doubles, or the mesh is
   /// incomplete there).
   int nudgedCorners() const;
-  /// Corners valued by the other faces around them (one or more, agreeing)
+  /// Corners valued by the other faces around them (at least two, agreeing)
   /// because their own face's backprojection did not rebuild there.
   int neighbourCorners() const;
   int referenceFallbacks() const;
