@@ -417,6 +417,79 @@ TEST(ReceiverMesh, RandomInsertRemoveEqualsBuildingTheFinalSetFromScratch) {
   }
 }
 
+// What an update reads instead of the whole mesh (faces by id, their edges,
+// the cached boxes) equals the whole mesh's answers filtered, after every
+// edit of a random sequence: the boxes must follow every edge change.
+TEST(ReceiverMesh, PartialQueriesEqualTheWholeMeshFilteredAcrossEdits) {
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE(seed);
+    std::mt19937 rng(seed);
+    const auto segments = testing::randomSegments(rng, 12);
+    std::map<int, std::vector<SourcedSegment>> bySurface;
+    for (const auto& s : segments) bySurface[s.source.surfaceId].push_back(s);
+    ReceiverMesh mesh(squareReceiver(4));
+    std::set<int> present;
+    for (int step = 0; step < 24; ++step) {
+      std::vector<int> absent;
+      for (const auto& [id, list] : bySurface)
+        if (!present.count(id)) absent.push_back(id);
+      if (!absent.empty() && (present.size() < 2 || rng() % 3 != 0)) {
+        const int id = absent[rng() % absent.size()];
+        mesh.insertSegments(bySurface[id]);
+        present.insert(id);
+      } else {
+        auto it = present.begin();
+        std::advance(it, rng() % present.size());
+        mesh.removeSource(*it);
+        present.erase(it);
+      }
+      ASSERT_TRUE(mesh.isValid());
+      const std::vector<MeshFace> all = mesh.faces();
+      std::set<int> some;
+      for (const MeshFace& f : all)
+        if (rng() % 2) some.insert(f.faceId);
+
+      std::vector<MeshFace> expected;
+      for (const MeshFace& f : all)
+        if (some.count(f.faceId)) expected.push_back(f);
+      const std::vector<MeshFace> partial = mesh.faces(some, FaceDetail::WithInteriorPoint);
+      ASSERT_EQ(partial.size(), expected.size()) << "step " << step;
+      for (std::size_t i = 0; i < partial.size(); ++i) {
+        EXPECT_EQ(partial[i].faceId, expected[i].faceId);
+        EXPECT_TRUE(partial[i].boundary == expected[i].boundary);
+        EXPECT_TRUE(partial[i].interiorPoint == expected[i].interiorPoint);
+      }
+
+      std::vector<MeshEdge> edges;
+      for (const MeshEdge& e : mesh.edges())
+        if (some.count(e.leftFaceId) || some.count(e.rightFaceId)) edges.push_back(e);
+      const std::vector<MeshEdge> partialEdges = mesh.edgesOfFaces(some);
+      ASSERT_EQ(partialEdges.size(), edges.size()) << "step " << step;
+      for (std::size_t i = 0; i < edges.size(); ++i) {
+        EXPECT_TRUE(partialEdges[i].a == edges[i].a && partialEdges[i].b == edges[i].b);
+        EXPECT_EQ(partialEdges[i].sources, edges[i].sources);
+        EXPECT_EQ(partialEdges[i].leftFaceId, edges[i].leftFaceId);
+        EXPECT_EQ(partialEdges[i].rightFaceId, edges[i].rightFaceId);
+      }
+
+      std::map<int, Box3> boxes;
+      for (const MeshFace& f : all)
+        for (const auto& loop : f.boundary)
+          for (const ExactPoint2& q : loop) boxes[f.faceId].add(mesh.chart().liftApprox(q));
+      std::size_t visited = 0;
+      mesh.forEachFaceBounds([&](const ReceiverMesh::FaceBounds& f) {
+        ++visited;
+        ASSERT_TRUE(boxes.count(f.faceId));
+        const Box3& box = boxes[f.faceId];
+        EXPECT_TRUE(f.bounds.lo.x == box.lo.x && f.bounds.lo.y == box.lo.y && f.bounds.lo.z == box.lo.z &&
+                    f.bounds.hi.x == box.hi.x && f.bounds.hi.y == box.hi.y && f.bounds.hi.z == box.hi.z)
+            << "step " << step << " face " << f.faceId;
+      });
+      EXPECT_EQ(visited, all.size());
+    }
+  }
+}
+
 TEST(ReceiverMesh, SameEditsGiveTheSameEdgeOrder) {
   // Output files should not depend on where the allocator put things.
   const auto build = [] {
