@@ -494,21 +494,33 @@ std::size_t ReceiverMesh::edgeCount() const { return impl_->arr.number_of_edges(
 // Segments are clipped to the polygon, so only the unbounded face is outside.
 std::size_t ReceiverMesh::faceCount() const { return impl_->arr.number_of_faces() - 1; }
 
+namespace {
+
+MeshFace meshFaceOf(Face_const_handle f, FaceDetail detail, const PlaneChart& chart) {
+  MeshFace face;
+  face.faceId = f->data().faceId;
+  face.aspectId = f->data().aspectId;
+  face.modified = f->data().modified;
+  face.boundary.push_back(loop(f->outer_ccb()));
+  for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h) face.boundary.push_back(loop(*h));
+  if (detail == FaceDetail::WithInteriorPoint) face.interiorPoint = cachedInteriorPoint(f, chart);
+  return face;
+}
+
+/// An edge as edges() reports it: left to right, the faces on either side.
+MeshEdge meshEdgeOf(Halfedge_const_handle h) {
+  if (h->direction() != CGAL::ARR_LEFT_TO_RIGHT) h = h->twin();
+  return {h->source()->point(), h->target()->point(), h->curve().data(), h->face()->data().faceId,
+          h->twin()->face()->data().faceId};
+}
+
+}  // namespace
+
 std::vector<MeshFace> ReceiverMesh::faces(FaceDetail detail) const {
   std::vector<MeshFace> out;
   const Arrangement& arr = impl_->arr;
-  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
-    if (f->is_unbounded()) continue;
-    MeshFace face;
-    face.faceId = f->data().faceId;
-    face.aspectId = f->data().aspectId;
-    face.modified = f->data().modified;
-    face.boundary.push_back(loop(f->outer_ccb()));
-    for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h)
-      face.boundary.push_back(loop(*h));
-    if (detail == FaceDetail::WithInteriorPoint) face.interiorPoint = cachedInteriorPoint(f, impl_->chart);
-    out.push_back(std::move(face));
-  }
+  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f)
+    if (!f->is_unbounded()) out.push_back(meshFaceOf(f, detail, impl_->chart));
   std::sort(out.begin(), out.end(),
             [](const MeshFace& x, const MeshFace& y) { return x.faceId < y.faceId; });
   return out;
@@ -518,16 +530,7 @@ std::vector<MeshFace> ReceiverMesh::faces(const std::set<int>& faceIds, FaceDeta
   std::vector<MeshFace> out;
   for (int id : faceIds) {  // ascending
     const auto it = impl_->faceById.find(id);
-    if (it == impl_->faceById.end()) continue;
-    const Face_const_handle f = it->second;
-    MeshFace face;
-    face.faceId = id;
-    face.aspectId = f->data().aspectId;
-    face.modified = f->data().modified;
-    face.boundary.push_back(loop(f->outer_ccb()));
-    for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h) face.boundary.push_back(loop(*h));
-    if (detail == FaceDetail::WithInteriorPoint) face.interiorPoint = cachedInteriorPoint(f, impl_->chart);
-    out.push_back(std::move(face));
+    if (it != impl_->faceById.end()) out.push_back(meshFaceOf(it->second, detail, impl_->chart));
   }
   return out;
 }
@@ -540,7 +543,7 @@ void ReceiverMesh::forEachFaceBounds(const std::function<void(const FaceBounds&)
       bounds.emplace();
       forEachCcbHalfedge(f, [&](Halfedge_const_handle h) { bounds->add(impl_->chart.liftApprox(h->target()->point())); });
     }
-    visit({f->data().faceId, f->data().modified, *bounds});
+    visit({f->data().faceId, *bounds});
   }
 }
 
@@ -567,25 +570,16 @@ std::vector<MeshEdge> ReceiverMesh::edges() const {
   std::vector<MeshEdge> out;
   const Arrangement& arr = impl_->arr;
   out.reserve(arr.number_of_edges());
-  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
-    Halfedge_const_handle h = e;
-    if (h->direction() != CGAL::ARR_LEFT_TO_RIGHT) h = h->twin();
-    out.push_back({h->source()->point(), h->target()->point(), h->curve().data(),
-                   h->face()->data().faceId, h->twin()->face()->data().faceId});
-  }
+  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) out.push_back(meshEdgeOf(e));
   return out;
 }
 
 std::vector<MeshEdge> ReceiverMesh::edgesOfFaces(const std::set<int>& faceIds) const {
   std::vector<MeshEdge> out;
   const Arrangement& arr = impl_->arr;
-  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
-    Halfedge_const_handle h = e;
-    if (!faceIds.count(h->face()->data().faceId) && !faceIds.count(h->twin()->face()->data().faceId)) continue;
-    if (h->direction() != CGAL::ARR_LEFT_TO_RIGHT) h = h->twin();
-    out.push_back({h->source()->point(), h->target()->point(), h->curve().data(),
-                   h->face()->data().faceId, h->twin()->face()->data().faceId});
-  }
+  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e)
+    if (faceIds.count(e->face()->data().faceId) || faceIds.count(e->twin()->face()->data().faceId))
+      out.push_back(meshEdgeOf(e));
   return out;
 }
 

@@ -151,14 +151,13 @@ class ReceiverMesh {
   void addInteriorPoints(std::vector<MeshFace>& faces, const std::set<int>& faceIds) const;
   /// Those of faces() whose ids are in `faceIds`, in ascending id.
   std::vector<MeshFace> faces(const std::set<int>& faceIds, FaceDetail detail) const;
-  /// Every interior face's id, whether it is modified, and the box of its
+  /// Every interior face's id and the box of its
   /// boundary lifted to world coordinates (liftApprox), in no set order. The
   /// boxes are kept with the faces until an edge of theirs changes: an
   /// update tests every face of a receiver with thousands against the
   /// motion volumes, and builds no boundary for that.
   struct FaceBounds {
     int faceId;
-    bool modified;
     const Box3& bounds;
   };
   void forEachFaceBounds(const std::function<void(const FaceBounds&)>& visit) const;

@@ -26,6 +26,13 @@ using testing::squareReceiver;
 
 const std::vector<EdgeSource> kBoundary{boundarySource()};
 
+/// testing::randomSegments grouped by their surface.
+std::map<int, std::vector<SourcedSegment>> randomSegmentsBySurface(std::mt19937& rng, int count) {
+  std::map<int, std::vector<SourcedSegment>> bySurface;
+  for (const auto& s : testing::randomSegments(rng, count)) bySurface[s.source.surfaceId].push_back(s);
+  return bySurface;
+}
+
 /// Every face's interior point is inside it, as point location sees it.
 void expectFacesLocate(const ReceiverMesh& mesh) {
   for (const MeshFace& f : mesh.faces()) EXPECT_EQ(mesh.locateFace(f.interiorPoint), f.faceId);
@@ -367,9 +374,7 @@ TEST(ReceiverMesh, RandomInsertRemoveEqualsBuildingTheFinalSetFromScratch) {
   for (unsigned seed = 1; seed <= 12; ++seed) {
     SCOPED_TRACE(seed);
     std::mt19937 rng(seed);
-    const auto segments = testing::randomSegments(rng, 14);
-    std::map<int, std::vector<SourcedSegment>> bySurface;
-    for (const auto& s : segments) bySurface[s.source.surfaceId].push_back(s);
+    std::map<int, std::vector<SourcedSegment>> bySurface = randomSegmentsBySurface(rng, 14);
 
     ReceiverMesh mesh(squareReceiver(4));
     std::set<int> present;
@@ -424,9 +429,7 @@ TEST(ReceiverMesh, PartialQueriesEqualTheWholeMeshFilteredAcrossEdits) {
   for (unsigned seed = 1; seed <= 6; ++seed) {
     SCOPED_TRACE(seed);
     std::mt19937 rng(seed);
-    const auto segments = testing::randomSegments(rng, 12);
-    std::map<int, std::vector<SourcedSegment>> bySurface;
-    for (const auto& s : segments) bySurface[s.source.surfaceId].push_back(s);
+    std::map<int, std::vector<SourcedSegment>> bySurface = randomSegmentsBySurface(rng, 12);
     ReceiverMesh mesh(squareReceiver(4));
     std::set<int> present;
     for (int step = 0; step < 24; ++step) {
