@@ -60,6 +60,11 @@ bool eeeLineValid(const EeeLine& line);
 /// the three are pairwise skew and rule a quadric: a curved trace.
 bool eeeFamilyIsPlanar(const EeeFamily& family);
 
+/// The chord error of EEE polylines, as a fraction of the scene's size
+/// (what DiscontinuityMesher casts with): below it, mesh features are
+/// within the curves' approximation.
+constexpr double kEeeChordTolerance = 1e-6;
+
 struct EeeCastOptions {
   double chordTolerance = 1e-6;  ///< metres: chord error of the polyline and bisection stop
   int initialSamples = 16;       ///< per interval, before adaptive refinement

@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 
+#include "events/EeeCasting.h"
 #include "irradiance/AspectEvaluation.h"
 #include "meshing/AspectEdit.h"
 
@@ -178,6 +179,17 @@ std::optional<std::vector<int>> BackprojectionPropagation::objectsToReclip(
   return objects;
 }
 
+namespace {
+
+/// The summed length of the edges between two faces (doubles: a measure, not a decision).
+double borderLength(const std::vector<const MeshEdge*>& edges) {
+  double length = 0.0;
+  for (const MeshEdge* edge : edges) length += std::sqrt(CGAL::to_double(CGAL::squared_distance(edge->a, edge->b)));
+  return length;
+}
+
+}  // namespace
+
 std::vector<SolvedFace> BackprojectionPropagation::propagate(
     const ReceiverMesh& mesh, const std::vector<MeshFace>& faces, const std::vector<int>& wanted,
     const std::function<const SolvedFace*(int faceId)>& known, const std::vector<bool>& solveLight,
@@ -205,6 +217,13 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
   // neighbour's face id: the order decides which neighbour an aspect comes
   // from, so it must not be the addresses'. `skip`: neighbours already tried.
   using Between = std::map<int, std::pair<const SolvedFace*, std::vector<const MeshEdge*>>>;
+  // A neighbour met only along a border shorter than the EEE polylines'
+  // chord tolerance says nothing about the face: where curves end at one
+  // EEEE line, their polylines end a hair apart, and the sliver faces there
+  // touch faces the border's events do not separate from them (session 25:
+  // on stepped-tower, edits from such a sliver gave 1,573 floor vertices
+  // values off by up to 17 % of the maximum).
+  const double shortestBorder = kEeeChordTolerance * scene_.size;
   auto solvedNeighbours = [&](int faceId, const std::set<int>* skip) {
     Between between;
     for (const auto& [neighbour, edge] : adjacent[faceId])
@@ -212,6 +231,8 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
         between[neighbour].first = other;
         between[neighbour].second.push_back(edge);
       }
+    for (auto it = between.begin(); it != between.end();)
+      it = borderLength(it->second.second) < shortestBorder ? between.erase(it) : std::next(it);
     return between;
   };
 
@@ -271,11 +292,8 @@ std::vector<SolvedFace> BackprojectionPropagation::propagate(
     for (const auto& [neighbourId, neighbour] : between) {
       if (!reclipAcrossEvents_) break;
       bool local = true;
-      double length = 0.0;
-      for (const MeshEdge* edge : neighbour.second) {
-        local = local && changesLocally(edge->sources);
-        length += std::sqrt(CGAL::to_double(CGAL::squared_distance(edge->a, edge->b)));
-      }
+      for (const MeshEdge* edge : neighbour.second) local = local && changesLocally(edge->sources);
+      const double length = borderLength(neighbour.second);
       if (local && length > longest) {
         other = neighbour.first;
         sharedEdges = &neighbour.second;

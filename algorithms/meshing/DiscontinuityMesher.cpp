@@ -1124,7 +1124,7 @@ std::pair<EeeFamily, std::vector<std::pair<ExactFT, ExactFT>>> DiscontinuityMesh
 
 EeeCastOptions DiscontinuityMesher::Impl::eeeCastOptions(int lightId) const {
   EeeCastOptions eeeOptions;
-  eeeOptions.chordTolerance = 1e-6 * scene.size;
+  eeeOptions.chordTolerance = kEeeChordTolerance * scene.size;
   eeeOptions.bounds = grid.bounds();
   eeeOptions.roundCurvedVertices = options.roundCurvedEeeVertices;
   if (lightId >= 0) eeeOptions.nearLight = &lights[lightId].polygonNearLight;

@@ -7,6 +7,7 @@ here in doubles and written with 17 significant digits, so the files are the
 exact inputs the tests see. Run from anywhere: python3 data/hard/make_scenes.py
 """
 
+import importlib.util
 import json
 import math
 import os
@@ -294,6 +295,34 @@ SCENES["box-stack"] = scene(
     "Three boxes stacked on the floor, each resting on the one below, each smaller and turned "
     "0.25 rad further about z: contacts between boxes and deep EEE interplay of their edges.",
     [("floor", [FLOOR])] + stack())
+
+
+def stepped_tower():
+    """Four boxes of clutter-dense-1500 (seed 10000) stacked on its floor, each smaller than the
+    one below, where they stand in that scene (moved, they no longer show the case)."""
+    sizes = [(1.119725, 1.243983, 2.619839, 2.733631, 0.0, 0.06),
+             (1.152633, 1.227364, 2.64077, 2.720291, 0.06, 0.16),
+             (1.158911, 1.221215, 2.655485, 2.713983, 0.16, 0.3),
+             (1.162634, 1.213995, 2.668746, 2.708702, 0.3, 0.42)]
+    # That scene's own face order and vertex order (tools/make_scenes.py): with
+    # box()'s, the polylines end differently and the case is gone.
+    spec = importlib.util.spec_from_file_location("clutter", os.path.join(HERE, "..", "..", "tools", "make_scenes.py"))
+    clutter = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(clutter)
+    # One object, as there (an object's own edges are never paired as crossing).
+    return [("tower", [[list(v) for v in f] for x0, x1, y0, y1, z0, z1 in sizes
+                       for f in clutter.box_faces((x0, y0, z0), (x1, y1, z1))])]
+
+
+SCENES["stepped-tower"] = scene(
+    "stepped-tower",
+    "Four boxes of clutter-dense-1500 stacked on the floor, each smaller than the one below, under "
+    "its 1 x 1 m ceiling light at z = 2.99: where the shadows of the bottom box's top edge, the "
+    "third box's top edge and the top box's vertical edge cross, EEE curves of a light edge and of "
+    "three occluder edges end at one EEEE line, their polylines a hair apart (session 25). Its own "
+    "floor (5 x 4 m) and light, those of clutter-dense-1500.",
+    [("floor", [rect(0.0, 0.0, 5.0, 4.0, 0.0, True)])] + stepped_tower(),
+    light=[[2.0, 2.5, 2.99], [3.0, 2.5, 2.99], [3.0, 1.5, 2.99], [2.0, 1.5, 2.99]])
 
 
 def main():

@@ -203,6 +203,14 @@ const HardCaseSpec kPassing[] = {
     // that stretch of their outline is a contact edge (addOutlineContactEdges),
     // and where it ends irradiance has no limit.
     {"box-stack", hasContactEdgesAndEee},
+    // Four stacked boxes of clutter-dense-1500, each smaller than the one
+    // below: EEE curves of a light edge and of three occluder edges end at
+    // one EEEE line, their polylines a hair apart, and the sliver faces there
+    // border faces their edges' events do not separate them from. Edits from
+    // such a sliver gave 1,573 floor vertices values off by up to 17 % of the
+    // maximum (session 25); borders shorter than the chord tolerance are not
+    // crossed now.
+    {"stepped-tower", hasContactEdgesAndEee},
     // Frame 1: the dynamic box's face x = -0.45 + 0.3 lies 2.8e-17 from the
     // static box's face x = -0.15: no contact in exact terms, so no contact
     // edge, but irradiance jumps within rounding of the touching rectangle's
