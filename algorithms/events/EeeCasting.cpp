@@ -85,7 +85,18 @@ struct Sample {
   /// Past the generators the line lands on no lit front: where it ends
   /// (EeeLineEnds::darkEnds).
   std::optional<Vec3> darkEnd;
+  /// Why an invisible line is not an event (the kFails bits), every reason
+  /// once EeeSampler::failures has tested them all (at() stops at the first).
+  mutable unsigned char fails = 0;
+  mutable bool allFailsKnown = false;
 };
+
+/// Reasons a sampled line is no visible event.
+constexpr unsigned char kFailsInvalid = 1;      ///< misses a segment or the light, or points back
+constexpr unsigned char kFailsNotEvent = 2;     ///< the filter (type 5: an edge not an outline edge)
+constexpr unsigned char kFailsBlocked = 4;      ///< a polygon between the light and the generators
+constexpr unsigned char kFailsNoReceiver = 8;   ///< past them, no lit front (at this layer)
+constexpr unsigned char kFailsUndefined = 0xff; ///< no line at all: shares every reason
 
 class EeeSampler {
  public:
@@ -168,22 +179,88 @@ class EeeSampler {
     sample.td = CGAL::to_double(t);
     sample.inside = inside;
     const auto line = eeeLineAt(family_, lightPlane_, t);
-    if (!line || !eeeLineValid(*line)) return sample;
-    if (isEvent_ && !isEvent_(*line)) return sample;
-    ExactFT last = line->s1 > line->s2 ? line->s1 : line->s2;
-    if (line->throughE0 && line->s0 > last) last = line->s0;
-    const Ray3 ray(line->origin, line->direction);
-    const ExactFT dd = line->direction * line->direction;
-    struct Hit {
-      ExactFT s;
-      const ExactTriangle* triangle;
-      ExactPoint3 point;
-    };
+    if (!line) {
+      sample.fails = kFailsUndefined;
+      sample.allFailsKnown = true;
+      return sample;
+    }
+    if (!eeeLineValid(*line)) {
+      sample.fails = kFailsInvalid;
+      return sample;
+    }
+    if (isEvent_ && !isEvent_(*line)) {
+      sample.fails = kFailsNotEvent;
+      return sample;
+    }
     std::vector<Hit> hits;
+    if (!trace(*line, hits, true)) {
+      sample.fails = kFailsBlocked;
+      return sample;
+    }
+    sample.allFailsKnown = true;
+    std::vector<const Hit*> receivers = frontReceivers(hits, line->origin);
+    mostReceivers_ = std::max(mostReceivers_, receivers.size());
+    if (receivers.empty()) {
+      noteLineEnd(reachedHits(alongOf(hits), exempt_), hits, *line, sample);
+      sample.fails = kFailsNoReceiver;
+      return sample;
+    }
+    if (layer_ >= receivers.size()) {
+      sample.fails = kFailsNoReceiver;
+      return sample;
+    }
+    const Hit& hit = *receivers[layer_];
+    sample.visible = true;
+    sample.polygonId = hit.triangle->polygonId;
+    sample.triangle = hit.triangle->index;
+    sample.hit = hit.point;
+    sample.hitApprox = nearDoubles(sample.hit);
+    sample.receiver = hit.triangle;
+    if (inside && round_)
+      if (std::optional<ExactPoint3> rounded = roundedOn(sample.td, *hit.triangle, sample.hitApprox)) {
+        sample.hit = std::move(*rounded);
+        sample.hitApprox = nearDoubles(sample.hit);
+        sample.rounded = true;
+      }
+    return sample;
+  }
+
+  /// Every reason an invisible sample's line is no visible event (the first
+  /// one found is all at() tests).
+  unsigned char failures(const Sample& sample) const {
+    if (sample.visible || sample.allFailsKnown) return sample.fails;
+    const auto line = eeeLineAt(family_, lightPlane_, sample.t);
+    unsigned char fails = 0;
+    if (!eeeLineValid(*line)) fails |= kFailsInvalid;
+    if (isEvent_ && !isEvent_(*line)) fails |= kFailsNotEvent;
+    std::vector<Hit> hits;
+    if (!trace(*line, hits, false)) fails |= kFailsBlocked;
+    if (layer_ >= frontReceivers(hits, line->origin).size()) fails |= kFailsNoReceiver;
+    sample.fails = fails;
+    sample.allFailsKnown = true;
+    return fails;
+  }
+
+ private:
+  struct Hit {
+    ExactFT s;
+    const ExactTriangle* triangle;
+    ExactPoint3 point;
+  };
+
+  /// The line's hits past its generators, nearest first (ties by polygon and
+  /// triangle), in `hits`; false when a polygon lies between the light and
+  /// the generators (then, with `stopWhenBlocked`, `hits` is incomplete).
+  bool trace(const EeeLine& line, std::vector<Hit>& hits, bool stopWhenBlocked) const {
+    bool unblocked = true;
+    ExactFT last = line.s1 > line.s2 ? line.s1 : line.s2;
+    if (line.throughE0 && line.s0 > last) last = line.s0;
+    const Ray3 ray(line.origin, line.direction);
+    const ExactFT dd = line.direction * line.direction;
     // Doubles for the index and the Möller–Trumbore filter: from the
     // intervals, without the exact evaluation to_double would ask for.
-    const Vec3 origin = nearDoubles(line->origin);
-    const Vec3 direction = nearDoubles(line->direction);
+    const Vec3 origin = nearDoubles(line.origin);
+    const Vec3 direction = nearDoubles(line.direction);
     index_.candidates(origin, direction, candidates_);
     // Nearest first (by the doubles' guess), so that the first receiver is
     // known early and triangles wholly beyond it (with a margin of 1e-5 of
@@ -192,7 +269,7 @@ class EeeSampler {
     ordered_.clear();
     for (const int b : candidates_) {
       const ExactTriangle* triangle = blockers_[static_cast<std::size_t>(b)];
-      if ((generatorPlanes_[b] & kHoldsE12) || ((generatorPlanes_[b] & kHoldsE0) && line->throughE0)) continue;
+      if ((generatorPlanes_[b] & kHoldsE12) || ((generatorPlanes_[b] & kHoldsE0) && line.throughE0)) continue;
       double guess;
       if (mayHit(origin, direction, *triangle, guess)) ordered_.emplace_back(guess, b);
     }
@@ -211,11 +288,15 @@ class EeeSampler {
       const auto meeting = CGAL::intersection(ray, tri);
       const ExactPoint3* point = meeting ? boost::get<ExactPoint3>(&*meeting) : nullptr;
       if (!point) continue;  // the ray runs inside the triangle's plane: it only grazes it
-      const ExactFT s = (*point - line->origin) * line->direction / dd;
-      if (s == line->s1 || s == line->s2 || (line->throughE0 && s == line->s0))
+      const ExactFT s = (*point - line.origin) * line.direction / dd;
+      if (s == line.s1 || s == line.s2 || (line.throughE0 && s == line.s0))
         continue;  // the generators' faces touch the line there
       if (CGAL::sign(s) != CGAL::POSITIVE) continue;
-      if (s < last) return sample;  // blocked between the light and the generators
+      if (s < last) {  // blocked between the light and the generators
+        unblocked = false;
+        if (stopWhenBlocked) return false;
+        continue;
+      }
       hits.push_back({s, triangle, *point});
       if (stopEarly_) {
         const double bound = CGAL::to_interval(s).second + 1e-5 * longestLine_ / std::fmax(directionLength, 1e-300);
@@ -227,41 +308,32 @@ class EeeSampler {
       if (a.triangle->polygonId != b.triangle->polygonId) return a.triangle->polygonId < b.triangle->polygonId;
       return a.triangle->index < b.triangle->index;
     });
+    return unblocked;
+  }
+
+  static std::vector<LineHit> alongOf(const std::vector<Hit>& hits) {
     std::vector<LineHit> along;
     for (const Hit& hit : hits) along.push_back({hit.s, hit.triangle->polygonId});
-    // The receivers: reached, one triangle per polygon, front facing the line
-    // (only a receiver's front side gathers light).
+    return along;
+  }
+
+  /// The receivers among a line's hits: reached, one triangle per polygon,
+  /// front facing the line from `origin` (only a receiver's front side
+  /// gathers light).
+  std::vector<const Hit*> frontReceivers(const std::vector<Hit>& hits, const ExactPoint3& origin) const {
     std::vector<const Hit*> receivers;
     std::vector<int> polygons;
-    const std::vector<std::size_t> reached = reachedHits(along, exempt_);
-    for (const std::size_t r : reached) {
+    for (const std::size_t r : reachedHits(alongOf(hits), exempt_)) {
       const Hit& hit = hits[r];
       if (std::find(polygons.begin(), polygons.end(), hit.triangle->polygonId) != polygons.end()) continue;
       polygons.push_back(hit.triangle->polygonId);
       const ExactTriangle& tri = *hit.triangle;
-      if (CGAL::orientation(tri.a, tri.b, tri.c, line->origin) == CGAL::POSITIVE) receivers.push_back(&hit);
+      if (CGAL::orientation(tri.a, tri.b, tri.c, origin) == CGAL::POSITIVE) receivers.push_back(&hit);
     }
-    mostReceivers_ = std::max(mostReceivers_, receivers.size());
-    if (receivers.empty()) {
-      noteLineEnd(reached, hits, *line, sample);
-      return sample;
-    }
-    if (layer_ >= receivers.size()) return sample;
-    const Hit& hit = *receivers[layer_];
-    sample.visible = true;
-    sample.polygonId = hit.triangle->polygonId;
-    sample.triangle = hit.triangle->index;
-    sample.hit = hit.point;
-    sample.hitApprox = nearDoubles(sample.hit);
-    sample.receiver = hit.triangle;
-    if (inside && round_)
-      if (std::optional<ExactPoint3> rounded = roundedOn(sample.td, *hit.triangle, sample.hitApprox)) {
-        sample.hit = std::move(*rounded);
-        sample.hitApprox = nearDoubles(sample.hit);
-        sample.rounded = true;
-      }
-    return sample;
+    return receivers;
   }
+
+ public:
 
   /// The parameter edge's first point plus roundedHit, where the trace is
   /// curved (curvedOn) and that lies within 1e-9 (relative) of `exact`, the
@@ -431,7 +503,21 @@ class EeeRefiner {
       refine(m, b, depth + 1);
       return;
     }
-    if (!a.visible && !b.visible) return;  // the initial samples are dense enough to find islands
+    if (!a.visible && !b.visible) {
+      // Visible lines between two invisible ones: where each fails for a
+      // reason that holds at the other (a line leaving the light on one
+      // side, blocked on the other), they may hold in between (a stretch
+      // narrower than the initial samples' step, between an EEEE line and a
+      // blocker's edge: stepped-tower). Where a reason is shared, an island
+      // needs it to change twice, which the initial samples' density finds.
+      const double mid = 0.5 * (a.td + b.td);
+      if (depth >= options_.maxDepth || !(mid > a.td && mid < b.td)) return;
+      if (sampler_.failures(a) & sampler_.failures(b)) return;
+      const Sample m = sampler_.at(mid);
+      refine(a, m, depth + 1);
+      refine(m, b, depth + 1);
+      return;
+    }
     // A change of receiver or of visibility: bisect until the two samples are
     // within the tolerance on the receiver, then run each visible side on to
     // the other sample's line (a hair past the true end, so the curve meets

@@ -152,6 +152,9 @@ struct ReferenceTolerances {
   /// point (unresolvedAt): only for scenes whose objects touch to within
   /// rounding without touching exactly.
   bool skipUnresolved = false;
+  /// Only these receivers' corners and faces (PolygonIds; empty: all), for a
+  /// scene where one receiver's fix is tested while another's flaw is open.
+  std::vector<int> onlyPolygons;
 };
 
 struct ReferenceComparison {
@@ -258,8 +261,13 @@ inline ReferenceComparison expectIrradianceMatchesReference(const Scene& scene, 
     bool onEee, onContact;
   };
   std::vector<Compared> compared;
+  auto compares = [&](int polygonId) {
+    const auto& only = tolerances.onlyPolygons;
+    return only.empty() || std::find(only.begin(), only.end(), polygonId) != only.end();
+  };
   for (const auto& [key, values] : corners) {
     const auto& [polygonId, x, y, z] = key;
+    if (!compares(polygonId)) continue;
     const Vec3 p{x, y, z};
     const auto& segments = byType[static_cast<std::size_t>(polygonId)];
     const bool onContact = onSegment(segments[static_cast<int>(EventType::Contact)], p, slack);
@@ -312,6 +320,7 @@ inline ReferenceComparison expectIrradianceMatchesReference(const Scene& scene, 
   for (const SolvedFace& f : solution.faces()) solved[{f.polygonId, f.faceId}] = &f;
   for (std::size_t r = 0; r < meshes.size(); ++r)
     for (const MeshFace& face : meshes[r].faces()) {
+      if (!compares(static_cast<int>(r))) continue;
       const auto it = solved.find({static_cast<int>(r), face.faceId});
       EXPECT_NE(it, solved.end()) << what << ": receiver " << r << " face " << face.faceId << " not solved";
       if (it == solved.end()) continue;

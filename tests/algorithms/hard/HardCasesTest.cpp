@@ -55,6 +55,13 @@ void hasContactEdgesAndEee(const Scene& scene, const ShadowSolution& solution) {
   hasEeeSurfaces(scene, solution);
 }
 
+void hasVisibleEeeOfThreeOccluderEdges(const Scene&, const ShadowSolution& solution) {
+  int visible = 0;
+  for (const DiscontinuitySurface& surface : solution.mesher().surfaces())
+    visible += !surface.removed && !surface.pieces.empty() && surface.type == EventType::EeeOccluders;
+  EXPECT_GT(visible, 0);
+}
+
 void hasLightCutSurfaces(const Scene&, const ShadowSolution& solution) {
   int cut = 0;
   for (const DiscontinuitySurface& surface : solution.mesher().surfaces())
@@ -341,6 +348,29 @@ const HardCaseSpec kPassing[] = {
 };
 
 INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase, ::testing::ValuesIn(kPassing), caseName);
+
+TEST(HardEeeIsland, FloorIsExactWhereAnEeeStretchIsNarrowerThanTheSamples) {
+  // Two stacks of boxes of clutter-dense-1500: an EEE surface of three
+  // occluder edges reaches the floor unblocked only between an EEEE line at
+  // the light's edge and a blocker's edge, 5e-4 of its parameter apart, less
+  // than the initial samples' step. With both samples around it invisible
+  // (one off the light, one blocked) the stretch was not looked for: 13
+  // floor corners up to 6.7e-5 of the maximum off (session 25). Samples
+  // invisible for different reasons are bisected now. Only the floor is
+  // compared: on the low box's side facing the light (polygon 13) 4 corners
+  // are off by up to 1.1e-6 of the maximum with or without that, seeded
+  // backprojections too (open; data/hard/README.md).
+  const Scene scene = loadHardScene("eee-island");
+  ShadowSolution solution(scene, scene.frame(0));
+  hasVisibleEeeOfThreeOccluderEdges(scene, solution);
+  test::expectValidMeshes(solution, "eee-island");
+  test::ReferenceTolerances tolerances = kTolerances;
+  tolerances.onlyPolygons = {0};
+  const test::ReferenceComparison c = test::expectIrradianceMatchesReference(scene, solution, tolerances, "eee-island");
+  EXPECT_GT(c.corners, 1000);
+  std::printf("eee-island floor: %d corners, worst |mesh - reference| %.2e of the maximum (%.2e on EEE chords)\n",
+              c.corners, c.worstDeviation, c.worstOnEee);
+}
 
 // --- Interior points --------------------------------------------------------
 
