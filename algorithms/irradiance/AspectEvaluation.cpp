@@ -183,6 +183,47 @@ FoldSlack foldSlack(AspectPoint where, const Light& light) {
   return {1e-10 * diameter, 1e-10 * diameter * diameter};
 }
 
+/// The light's outline in its plane: every vertex of a visible region lies
+/// on or inside it. An aspect taken past one of its events can keep a valid
+/// loop shape with vertices beyond a light edge (an occluder edge's image
+/// that left the light, still bounding a loop): its value then counts area
+/// outside the light (session 26: a strip edit on clutter-1000 gave 5 % too
+/// much). The slack, 1e-9 of the light's diameter, covers the rounding of
+/// vertices built on a light edge; a region reaching past it by less changes
+/// the value by less than that relative. Checked where an aspect is taken to
+/// another face's point (moveAspect: carried or edited), not at the corners
+/// of its own face, where x may lie on a generator's line (a contact's
+/// corner) and the fallbacks there are another matter.
+class LightOutline {
+ public:
+  LightOutline(const Light& light, const Vec3& axis) : corners_(light.polygon) {
+    const std::size_t n = corners_.size();
+    Vec3 centroid{0, 0, 0};
+    for (const Vec3& c : corners_) centroid = centroid + c * (1.0 / static_cast<double>(n));
+    double diameter = 0.0;
+    for (const Vec3& a : corners_)
+      for (const Vec3& b : corners_) diameter = std::max(diameter, norm(b - a));
+    slack_ = 1e-9 * diameter;
+    for (std::size_t k = 0; k < n; ++k) {
+      Vec3 inward = cross(axis, corners_[(k + 1) % n] - corners_[k]);
+      const double size = norm(inward);
+      inward = size > 0 ? inward / size : inward;
+      if (dot(inward, centroid - corners_[k]) < 0) inward = inward * -1.0;
+      inward_.push_back(inward);
+    }
+  }
+  bool holds(const Vec3& v) const {
+    for (std::size_t k = 0; k < corners_.size(); ++k)
+      if (dot(inward_[k], v - corners_[k]) < -slack_) return false;
+    return true;
+  }
+
+ private:
+  const std::vector<Vec3>& corners_;
+  std::vector<Vec3> inward_;
+  double slack_ = 0.0;
+};
+
 }  // namespace
 
 std::optional<double> evaluateAspectChecked(const VisibleRegion& aspect, const Light& light, const Vec3& x,
@@ -232,6 +273,10 @@ std::optional<VisibleRegion> moveAspect(const VisibleRegion& aspect, const Light
   if (!value) return std::nullopt;
   VisibleRegion moved = aspect;
   const auto loops = rebuildAspect(aspect, light, x, normal);
+  const LightOutline outline(light, polygonPlane(light.polygon).normal);
+  for (const auto& loop : loops)
+    for (const Vec3& v : loop)
+      if (!outline.holds(v)) return std::nullopt;
   for (std::size_t l = 0; l < loops.size(); ++l) moved.loops[l].vertices = loops[l];
   moved.irradiance = *value;
   return moved;

@@ -40,8 +40,8 @@ std::optional<double> evaluateAspectChecked(const VisibleRegion& aspect, const L
 
 /// The aspect taken to another point x of its face: loops rebuilt at x,
 /// irradiance at x, the same labels and occluders; or nothing where it does
-/// not rebuild validly there (as evaluateAspectChecked) or x is behind the
-/// light. What a face gets from a neighbour across edges that carry no event
+/// not rebuild validly there (as evaluateAspectChecked, and every vertex on
+/// or inside the light's outline) or x is behind the light. What a face gets from a neighbour across edges that carry no event
 /// of this light.
 std::optional<VisibleRegion> moveAspect(const VisibleRegion& aspect, const Light& light, const Vec3& x,
                                         const Vec3& normal);

@@ -1173,14 +1173,18 @@ class ChangedRegion {
     };
     const SceneTopology& topology = context_.topology;
     if (visibleAfter) {
-      // Nothing the neighbour's labels do not name may hide any of it.
-      // (Nor can what lies on or behind the receiver's plane: the reference's rule.)
+      // Nothing may hide any of it (what lies on or behind the receiver's
+      // plane cannot: the reference's rule). The objects the neighbour's
+      // labels name are no exception: one named for another loop can still
+      // cut the new stretch (session 26: on clutter-1000's floor a loop born
+      // across an EEE event was cut by a box edge named in the other loop,
+      // and the uncut triangle put values up to 11 % off). Their polygons,
+      // like the generators', may touch it to within rounding.
       for (const ScenePolygon& polygon : context_.frame.polygons) {
-        if (namedObjects_.count(polygon.objectIndex) || !polygon.bounds.overlaps(box) ||
-            hidesNothingOf(polygon, receiver_, context_.sceneSize))
-          continue;
-        const bool generator = generatorObjects_.count(polygon.objectIndex) > 0;
-        if (!outside(polygon.vertices.data(), polygon.vertices.size(), generator)) return false;
+        if (!polygon.bounds.overlaps(box) || hidesNothingOf(polygon, receiver_, context_.sceneSize)) continue;
+        const bool touching =
+            generatorObjects_.count(polygon.objectIndex) > 0 || namedObjects_.count(polygon.objectIndex) > 0;
+        if (!outside(polygon.vertices.data(), polygon.vertices.size(), touching)) return false;
       }
       if (!outlineToo) return true;
     }
@@ -1544,6 +1548,28 @@ AspectEditResult editAcrossStrip(const VisibleRegion& from, const Vec3& fromPoin
   for (const RegionLoop& loop : from.loops)
     for (const Label& label : loop.labels)
       if (label.features.size() != featuresOf(label.kind)) return refuse(Refusal::Degenerate);
+  // A strip closed by an edge f crossing it changes only the stretch up to
+  // f, and the strip may go on beyond f's object and be seen again there:
+  // that stretch changes too, and the crossing that closes it may be on
+  // another edge between the faces (its EEE piece ended a hair earlier:
+  // session 26, a chair leg of clutter-1000). So with a crossing end the
+  // neighbour's region may run along the strip's two lines in one stretch
+  // only, the one the picture edits.
+  if (after->ends[0] == StripEnd::Crossing || after->ends[1] == StripEnd::Crossing) {
+    const int n = static_cast<int>(light.polygon.size());
+    int stretches = 0;
+    for (const RegionLoop& loop : from.loops) {
+      const std::size_t m = loop.labels.size();
+      auto onStrip = [&](std::size_t i) {
+        const std::optional<Carrier> line = lineBetween(loop.labels[i], loop.labels[(i + 1) % m], n);
+        return line && (*line == after->carriers[0] || *line == after->carriers[1]);
+      };
+      int starts = 0;
+      for (std::size_t i = 0; i < m; ++i) starts += onStrip(i) && !onStrip((i + m - 1) % m);
+      stretches += starts > 0 ? starts : (m > 0 && onStrip(0));  // (0 starts: all of it or none)
+    }
+    if (stretches > 1) return refuse(Refusal::Occupied);
+  }
 
   // What changes is the quadrilateral between the two lines along the
   // strip: checked against the scene at x for what the after-picture says

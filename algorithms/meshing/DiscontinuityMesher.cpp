@@ -710,7 +710,16 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
   const TopologyVertex& vertex = topology.vertices()[w];
   if (vertex.polygons.empty() || edge.polygons.empty()) return;
   if (inLightPlane(lightId, vertex.polygons) || inLightPlane(lightId, edge.polygons)) return;
-  if (silentFeature(lightId, vertex.polygons) || silentFeature(lightId, edge.polygons)) {
+  // A silent W casts nothing itself, but the pair's EEV lines still bound
+  // the EEE families of E with an edge at W, and such an edge can shadow an
+  // asked-for receiver where W cannot (a chair leg's top corner, hidden
+  // under its seat, above a leg edge that shadows the floor: session 26,
+  // clutter-1000 with --receivers 0 lacked those families).
+  const bool vertexSilent = silentFeature(lightId, vertex.polygons);
+  const bool edgeAtVertexCasts = std::any_of(vertex.edges.begin(), vertex.edges.end(), [&](int e1) {
+    return !silentFeature(lightId, topology.edges()[e1].polygons);
+  });
+  if (silentFeature(lightId, edge.polygons) || (vertexSilent && !edgeAtVertexCasts)) {
     ++stats.skips.featuresOfSilentPolygons;
     return;
   }
@@ -770,6 +779,10 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
     collectEevTriples(lightId, w, e, a, b, plane, chord,
                       edgesNear(voxelsOfRegion(bothNappesRegion(vertex.position, toVec3(a), toVec3(b), reach))), false);
     eevPairs[lightId].push_back(std::move(pair));
+  }
+  if (vertexSilent) {
+    ++stats.skips.featuresOfSilentPolygons;
+    return;
   }
   if (!planeTangentAtEdge(topology, frame, e, vertex.position)) return;
   // W must be an outline corner seen along the line: split E where that can change.

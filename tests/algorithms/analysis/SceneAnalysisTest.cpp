@@ -243,6 +243,25 @@ TEST(MesherOptions, ReceiverSubsetMeshesThoseReceiversAsTheFullBuildDoes) {
   EXPECT_GT(part.mesher().stats().skips.piecesOnReceiversNotAsked + part.mesher().stats().skips.featuresOfSilentPolygons, 0);
 }
 
+// A polygon that shadows no asked-for receiver casts nothing, but the lines
+// through a corner of it can bound an EEE family of edges that do: on
+// clutter-1000's floor (session 26) a chair leg's top corner, hidden under
+// its seat, is where the family of a light edge with the chair leg's and a
+// table leg's vertical edges was found, and asked for the floor alone the
+// mesh lacked it.
+TEST(MesherOptions, FloorAloneHasTheEeeFamiliesFoundAtSilentCorners) {
+  const Scene scene = loadInline(std::string(PENUMBRA_SOURCE_DATA_DIR) + "/hard/clutter-1000-legs.scene.json");
+  const FrameGeometry frame = scene.frame(0);
+  MesherOptions floorOnly;
+  floorOnly.receivers = {0};
+  DiscontinuityMesher part(scene, frame, floorOnly);
+  part.build();
+  DiscontinuityMesher whole(scene, frame);
+  whole.build();
+  test::expectSameEdges(part.meshes()[0], whole.meshes()[0], "clutter-1000-legs floor");
+  EXPECT_GT(part.stats().skips.featuresOfSilentPolygons, 0);
+}
+
 TEST(MesherOptions, LightSubsetGivesThatLightsShadowsOnly) {
   SceneBuilder b;
   b.light(test::horizontalRect(-0.4, -0.3, 0.4, 0.3, 2.0, false), 50.0);

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -36,11 +37,20 @@ struct EditTally {
   std::string examples;
 };
 
+std::string describePoint(const Vec3& p) {
+  char text[96];
+  std::snprintf(text, sizeof text, "(%.9g, %.9g, %.9g)", p.x, p.y, p.z);
+  return text;
+}
+
+/// Which edges to cross: by receiver and the edge's first end.
+using EdgeFilter = std::function<bool(int polygonId, const Vec3& end)>;
+
 /// Every crossing of an edge with events of a light, both ways, on frame k
-/// of `scene` (on receiver `only` alone where that is not -1).
-EditTally editEveryEventEdge(const Scene& scene, int k = 0, int only = -1) {
+/// of `scene`, where `wanted` says so.
+EditTally editEveryEventEdgeWhere(const Scene& scene, int k, const EdgeFilter& wanted) {
   MesherOptions options;
-  options.backprojection = BackprojectionMethod::Seed;  // the solution only provides the mesh
+  options.backprojection = BackprojectionMethod::Propagate;  // the solution only provides the mesh (propagation is the quicker)
   const ShadowSolution solution(scene, scene.frame(k), options);
   const ReferenceIrradiance reference(scene, solution.frame());
   const auto& surfaces = solution.mesher().surfaces();
@@ -50,11 +60,11 @@ EditTally editEveryEventEdge(const Scene& scene, int k = 0, int only = -1) {
   const AspectEditContext context(solution.frame(), solution.mesher().topology(), scene.size);
   EditTally tally;
   for (const ReceiverMesh& mesh : solution.mesher().meshes()) {
-    if (only >= 0 && mesh.polygonId() != only) continue;
     std::map<int, Vec3> points;
     for (const MeshFace& face : mesh.faces()) points[face.faceId] = mesh.solvePoint(face);
     for (const MeshEdge& edge : mesh.edges()) {
       if (edge.leftFaceId < 0 || edge.rightFaceId < 0 || edge.leftFaceId == edge.rightFaceId) continue;
+      if (!wanted(mesh.polygonId(), toVec3(mesh.chart().lift(edge.a)))) continue;
       for (int l = 0; l < static_cast<int>(scene.lights.size()); ++l) {
         std::vector<const DiscontinuitySurface*> events;
         bool contact = false;
@@ -99,8 +109,8 @@ EditTally editEveryEventEdge(const Scene& scene, int k = 0, int only = -1) {
             if (tally.examples.size() < 3000)
               tally.examples += std::string(eventTypeName(event.type)) + " surface " + std::to_string(surfaceId) +
                                 " polygon " +
-                                std::to_string(mesh.polygonId()) + " face " + std::to_string(fromFace) + " -> " +
-                                std::to_string(toFace) + ": from\n" + before.aspectKey() + "edited\n" +
+                                std::to_string(mesh.polygonId()) + " face " + std::to_string(fromFace) + " " + describePoint(from) +
+                                " -> " + std::to_string(toFace) + " " + describePoint(to) + ": from\n" + before.aspectKey() + "edited\n" +
                                 edit.aspect->aspectKey() + "clipping\n" + after.aspectKey();
           }
         }
@@ -108,6 +118,11 @@ EditTally editEveryEventEdge(const Scene& scene, int k = 0, int only = -1) {
     }
   }
   return tally;
+}
+
+/// The same on receiver `only` alone where that is not -1.
+EditTally editEveryEventEdge(const Scene& scene, int k = 0, int only = -1) {
+  return editEveryEventEdgeWhere(scene, k, [only](int polygonId, const Vec3&) { return only < 0 || polygonId == only; });
 }
 
 std::string describe(const EditTally& tally) {
@@ -180,6 +195,32 @@ TEST(AspectEdit, EqualsTheClippingAcrossStripsSeenOutsideTheLightFromOneSide) {
 
 // Three bars crossing at three heights: EEE of three occluder edges and
 // non-emitter EV events on the floor.
+// A corner of clutter-1000 (two lights), near two faults found there in
+// session 26. On the floor a loop born across an EEE event is cut by an
+// occluder edge the neighbour's aspect names in its other loop only.
+TEST(AspectEdit, EqualsTheClippingAcrossEveryEventOfACrowdedFloor) {
+  const MeshFileReader noMeshes = [](const std::string& mesh, std::vector<std::string>&) -> std::vector<std::vector<Vec3>> {
+    throw SceneError(mesh + ": the hard cases have inline polygons only");
+  };
+  const Scene scene =
+      loadScene(std::string(PENUMBRA_SOURCE_DATA_DIR) + "/hard/clutter-1000-corner.scene.json", noMeshes).scene;
+  // On a chair leg's side (polygon 8, x = 2.515) a strip event of a seat edge
+  // parallel to a light edge changes two stretches of the strip at once, on
+  // both sides of another leg's image; one of the two edges between a pair
+  // of faces there lacks the EEE surface that closes the second stretch.
+  // Edited as one stretch, the second kept its vertices outside the light
+  // in a loop that is still simple (one way) or stayed lit (the other way).
+  auto near = [](int polygonId, const Vec3& end) {
+    return (polygonId == 0 && norm(end - Vec3{4.42, 0.16, 0.0}) <= 0.06) ||
+           (polygonId == 8 && norm(end - Vec3{2.515, 0.52, 0.09}) <= 0.05);
+  };
+  const EditTally tally = editEveryEventEdgeWhere(scene, 0, near);
+  EXPECT_EQ(tally.wrong, 0) << tally.examples;
+  EXPECT_GT(total(tally.edited), 200) << describe(tally);
+  EXPECT_GT(tally.severalEdited, 0) << describe(tally);
+  std::printf("%s\n", describe(tally).c_str());
+}
+
 TEST(AspectEdit, EqualsTheClippingAcrossEventsAmongOccluders) {
   SceneBuilder b;
   b.light(test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 2.0, false), 100.0);
