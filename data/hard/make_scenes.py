@@ -368,9 +368,10 @@ SCENES["eee-island"] = scene(
     light=[[2.0, 2.5, 2.99], [3.0, 2.5, 2.99], [3.0, 1.5, 2.99], [2.0, 1.5, 2.99]])
 
 
-def cut_out(path, x0, x1, y0, y1):
-    """The floor of a generated scene (its first polygon), its lights, and every static box of it
-    (a set of polygons joined by shared vertices) that reaches over the window, as it stands there."""
+def cut_out(name, description, path, x0, x1, y0, y1):
+    """A scene of the floor of a generated scene (its first polygon), its lights, and every static
+    box of it (a set of polygons joined by shared vertices) that reaches over the window, as it
+    stands there."""
     with open(os.path.join(HERE, "..", path)) as f:
         whole = json.load(f)
     objects = [("floor", [whole["objects"][0]["polygons"][0]])]
@@ -396,30 +397,28 @@ def cut_out(path, x0, x1, y0, y1):
         kept = [p for i, p in enumerate(polygons) if root(i) in near]
         if kept:
             objects.append((o["name"], kept))
-    return whole["lights"], objects
+    cut = scene(name, description, objects)
+    cut["lights"] = whole["lights"]
+    return cut
 
 
-CORNER_LIGHTS, CORNER_OBJECTS = cut_out("clutter-1000.scene.json", 2.3, 5.0, 0.0, 1.2)
-SCENES["clutter-1000-corner"] = scene(
+SCENES["clutter-1000-corner"] = cut_out(
     "clutter-1000-corner",
     "The floor, both lights and the boxes of clutter-1000 near x 2.3-5, y 0-1.2, as they stand "
     "there (109 polygons, session 26): on the floor a loop of light born across an EEE event is "
     "cut by an occluder edge that the neighbour's aspect names in its other loop only, and on a "
     "leg's side (polygon 8) a strip event (a seat edge parallel to a light edge) changes two "
     "stretches of the strip at once, on both sides of another leg's image.",
-    CORNER_OBJECTS)
-SCENES["clutter-1000-corner"]["lights"] = CORNER_LIGHTS
+    "clutter-1000.scene.json", 2.3, 5.0, 0.0, 1.2)
 
-LEGS_LIGHTS, LEGS_OBJECTS = cut_out("clutter-1000.scene.json", 8.85, 9.2, 3.6, 3.8)
-SCENES["clutter-1000-legs"] = scene(
+SCENES["clutter-1000-legs"] = cut_out(
     "clutter-1000-legs",
     "The floor, both lights and the boxes of clutter-1000 near a chair leg and a table leg at "
     "x 8.85-9.2, y 3.6-3.8, as they stand there (25 polygons, session 26): the chair leg's top "
     "corner, under its seat, shadows no floor point, but the lines through it bound an EEE family "
     "of light 0's edge 1 with the chair leg's and the table leg's vertical edges, which shadows "
     "the floor. Asked for the floor alone (--receivers 0), the mesh lacked that family.",
-    LEGS_OBJECTS)
-SCENES["clutter-1000-legs"]["lights"] = LEGS_LIGHTS
+    "clutter-1000.scene.json", 8.85, 9.2, 3.6, 3.8)
 
 
 def main():
