@@ -522,9 +522,15 @@ class EeeRefiner {
     // within the tolerance on the receiver, then run each visible side on to
     // the other sample's line (a hair past the true end, so the curve meets
     // the edge that ends it instead of leaving a gap between two faces).
+    // Two receivers: each within the tolerance on the other's plane too, or
+    // the overshoot can fall short (lines steep to a box side standing on
+    // the floor reach its plane four times as far below the floor as they
+    // land in front: session 26, a trace on clutter-dense-1500 ended 4.5e-7 m
+    // above a box side's bottom edge, and the faces on its two sides merged).
     const double mid = 0.5 * (a.td + b.td);
     const bool close = depth >= options_.maxDepth || !(mid > a.td && mid < b.td) ||
-                       (a.visible && b.visible && norm(a.hitApprox - b.hitApprox) <= options_.chordTolerance) ||
+                       (a.visible && b.visible && norm(a.hitApprox - b.hitApprox) <= options_.chordTolerance &&
+                        closeOnPlane(a, b) && closeOnPlane(b, a)) ||
                        (a.visible != b.visible && closeOnPlane(a.visible ? a : b, a.visible ? b : a));
     if (close) {
       overshoot(a, b);

@@ -420,6 +420,17 @@ SCENES["clutter-1000-legs"] = cut_out(
     "the floor. Asked for the floor alone (--receivers 0), the mesh lacked that family.",
     "clutter-1000.scene.json", 8.85, 9.2, 3.6, 3.8)
 
+SCENES["clutter-dense-1500-stack"] = cut_out(
+    "clutter-dense-1500-stack",
+    "The floor, the light and the three boxes of clutter-dense-1500 near x 4.30-4.45, "
+    "y 3.17-3.25, as they stand there (19 polygons, session 26): on the side of the bottom box "
+    "towards the light (polygon 15) the trace of the EEE surface of the light's edge 1 with the "
+    "box's top edge and the vertical edge of the box stacked on it runs down to where the side "
+    "stands on the floor. The lines there are steep to the side: bisected until the two "
+    "receivers' hits were close, the trace stopped 4.5e-7 m above the bottom edge, its overshoot "
+    "past the floor's line refused as too long, and the faces on its two sides were one.",
+    "clutter-dense-1500.scene.json", 4.30, 4.45, 3.17, 3.25)
+
 
 def main():
     for name, s in SCENES.items():

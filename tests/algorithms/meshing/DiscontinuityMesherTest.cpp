@@ -295,6 +295,22 @@ Scene loadDataScene(const std::string& name) {
   return loadScene(std::string(PENUMBRA_SOURCE_DATA_DIR) + "/" + name, noMeshes).scene;
 }
 
+// A trace running down a box side to where the side stands on the floor
+// (hard case clutter-dense-1500-stack, polygon 15): the EEE lines there are
+// steep to the side, and the trace must reach the side's bottom edge, or the
+// faces on its two sides are one face holding two aspects (session 26: it
+// stopped 4.5e-7 m short).
+TEST(DiscontinuityMesher, TracesSteepToABoxSideReachWhereItStandsOnTheFloor) {
+  const Scene scene = loadDataScene("hard/clutter-dense-1500-stack.scene.json");
+  const FrameGeometry frame = scene.frame(0);
+  DiscontinuityMesher mesher(scene, frame);
+  mesher.build();
+  const ReferenceIrradiance reference(scene, frame);
+  const auto report = test::checkCompleteness(mesher.mesh(15), reference, 1, 24, 5);
+  EXPECT_GT(report.faces, 10);
+  EXPECT_EQ(report.inconsistentFaces, 0) << (report.examples.empty() ? "" : report.examples.front());
+}
+
 // The definition of a complete mesh on the default scene: at three random
 // points of every face (sliver triangles aside) the labelled aspect of the
 // reference path is the same. Needs every family, EEE of three occluder
