@@ -29,6 +29,22 @@ Scene squareOverFloor() {
   return b.build();
 }
 
+/// Frame 0's mesh of `scene` valid and complete on `receiver`
+/// (tests/support/MeshCompleteness.h: at `samples` random points of every
+/// face the reference's labelled aspects agree), with more than
+/// `minimumFaces` faces.
+void expectComplete(const Scene& scene, int receiver, int samples, unsigned seed, int minimumFaces) {
+  const FrameGeometry frame = scene.frame(0);
+  DiscontinuityMesher mesher(scene, frame);
+  mesher.build();
+  EXPECT_TRUE(mesher.mesh(receiver).isValid());
+  const ReferenceIrradiance reference(scene, frame);
+  const auto report = test::checkCompleteness(mesher.mesh(receiver), reference, static_cast<int>(scene.lights.size()),
+                                              samples, seed);
+  EXPECT_GT(report.faces, minimumFaces);
+  EXPECT_EQ(report.inconsistentFaces, 0) << (report.examples.empty() ? "" : report.examples.front());
+}
+
 bool hasEdgeOnLine(const ReceiverMesh& mesh, int axis, double value, EventType type) {
   for (const MeshEdge& edge : mesh.edges()) {
     const Vec3 a = toVec3(mesh.chart().lift(edge.a)), b = toVec3(mesh.chart().lift(edge.b));
@@ -241,15 +257,8 @@ Scene receiverCuttingTheLight() {
 
 TEST(DiscontinuityMesher, HorizonEventsMakeTheMeshComplete) {
   const Scene scene = receiverCuttingTheLight();
-  const FrameGeometry frame = scene.frame(0);
-  ASSERT_GT(frame.polygons[0].normal.x, 0.99);
-  DiscontinuityMesher mesher(scene, frame);
-  mesher.build();
-  const ReferenceIrradiance reference(scene, frame);
-  const auto report = test::checkCompleteness(mesher.mesh(0), reference, 1, 12, 3);
-  EXPECT_GT(report.faces, 5);
-  EXPECT_EQ(report.inconsistentFaces, 0) << (report.examples.empty() ? "" : report.examples.front());
-  EXPECT_TRUE(mesher.mesh(0).isValid());
+  ASSERT_GT(scene.frame(0).polygons[0].normal.x, 0.99);
+  expectComplete(scene, 0, 12, 3, 5);
 }
 
 }  // namespace
@@ -267,15 +276,7 @@ TEST(DiscontinuityMesher, BoxRestingOnTheFloorMeshIsComplete) {
   b.light(test::horizontalRect(1.7, 1.9, 2.3, 2.5, 2.79, false), 100.0);
   b.object({test::horizontalRect(1.2, 2.0, 2.8, 2.8, 0.75, true)});
   b.object(test::boxFaces({2.25, 2.45, 0.75}, {2.55, 2.65, 0.77}));
-  const Scene scene = b.build();
-  const FrameGeometry frame = scene.frame(0);
-  DiscontinuityMesher mesher(scene, frame);
-  mesher.build();
-  EXPECT_TRUE(mesher.mesh(0).isValid());
-  const ReferenceIrradiance reference(scene, frame);
-  const auto report = test::checkCompleteness(mesher.mesh(0), reference, 1, 6, 3);
-  EXPECT_GT(report.faces, 20);
-  EXPECT_EQ(report.inconsistentFaces, 0) << (report.examples.empty() ? "" : report.examples.front());
+  expectComplete(b.build(), 0, 6, 3, 20);
 }
 
 }  // namespace
@@ -301,14 +302,7 @@ Scene loadDataScene(const std::string& name) {
 // faces on its two sides are one face holding two aspects (session 26: it
 // stopped 4.5e-7 m short).
 TEST(DiscontinuityMesher, TracesSteepToABoxSideReachWhereItStandsOnTheFloor) {
-  const Scene scene = loadDataScene("hard/clutter-dense-1500-stack.scene.json");
-  const FrameGeometry frame = scene.frame(0);
-  DiscontinuityMesher mesher(scene, frame);
-  mesher.build();
-  const ReferenceIrradiance reference(scene, frame);
-  const auto report = test::checkCompleteness(mesher.mesh(15), reference, 1, 24, 5);
-  EXPECT_GT(report.faces, 10);
-  EXPECT_EQ(report.inconsistentFaces, 0) << (report.examples.empty() ? "" : report.examples.front());
+  expectComplete(loadDataScene("hard/clutter-dense-1500-stack.scene.json"), 15, 24, 5, 10);
 }
 
 // The definition of a complete mesh on the default scene: at three random
