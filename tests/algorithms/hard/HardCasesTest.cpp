@@ -345,6 +345,14 @@ const HardCaseSpec kPassing[] = {
     // lines a hair apart: faces between them whose interior point rounds
     // across the jump and corners within rounding of it are not compared.
     {"turned-slab-over-leaning-quad", nullptr, true},
+    // Cut out of crowded scenes (session 26): the floor asked for alone
+    // lacked EEE families found at silent corners (MesherOptions tests);
+    // here every receiver, two lights. A trace steep to a box side stopped
+    // short of its bottom edge.
+    {"clutter-1000-legs"},
+    {"clutter-dense-1500-stack"},
+    // (clutter-1000-corner passes these too, in 95 s: its edits near the
+    // two faults are tested in AspectEditTest instead.)
 };
 
 INSTANTIATE_TEST_SUITE_P(HardScenes, HardCase, ::testing::ValuesIn(kPassing), caseName);
