@@ -716,10 +716,11 @@ void DiscontinuityMesher::Impl::castNonEmitter(int lightId, int w, int e, std::s
   // under its seat, above a leg edge that shadows the floor: session 26,
   // clutter-1000 with --receivers 0 lacked those families).
   const bool vertexSilent = silentFeature(lightId, vertex.polygons);
-  const bool edgeAtVertexCasts = std::any_of(vertex.edges.begin(), vertex.edges.end(), [&](int e1) {
-    return !silentFeature(lightId, topology.edges()[e1].polygons);
-  });
-  if (silentFeature(lightId, edge.polygons) || (vertexSilent && !edgeAtVertexCasts)) {
+  auto edgeAtVertexCasts = [&] {
+    return std::any_of(vertex.edges.begin(), vertex.edges.end(),
+                       [&](int e1) { return !silentFeature(lightId, topology.edges()[e1].polygons); });
+  };
+  if (silentFeature(lightId, edge.polygons) || (vertexSilent && !edgeAtVertexCasts())) {
     ++stats.skips.featuresOfSilentPolygons;
     return;
   }
