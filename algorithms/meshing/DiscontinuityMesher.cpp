@@ -1036,6 +1036,16 @@ bool DiscontinuityMesher::Impl::sharesVertex(int e1, int e2) const {
   return a.v0 == b.v0 || a.v0 == b.v1 || a.v1 == b.v0 || a.v1 == b.v1;
 }
 
+bool DiscontinuityMesher::Impl::parallelPencilEdges(int e1, int e2) const {
+  const TopologyEdge &a = topology.edges()[e1], &b = topology.edges()[e2];
+  auto position = [&](int v) { return toExact(topology.vertices()[v].position); };
+  const ExactPoint3 a1 = position(a.v0), b1 = position(a.v1), a2 = position(b.v0), b2 = position(b.v1);
+  if (CGAL::cross_product(b1 - a1, b2 - a2) != CGAL::NULL_VECTOR || CGAL::collinear(a1, b1, a2)) return false;
+  for (int polygonId : a.polygons)
+    if (std::count(b.polygons.begin(), b.polygons.end(), polygonId)) return false;
+  return true;
+}
+
 std::vector<ExactFT> DiscontinuityMesher::Impl::eeeBreaks(const ExactPoint3& l0, const ExactPoint3& l1, int e1, int e2) const {
   std::vector<ExactFT> ts;
   auto crossing = [&](const ExactPlane3& plane) {

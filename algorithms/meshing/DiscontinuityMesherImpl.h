@@ -373,6 +373,10 @@ struct DiscontinuityMesher::Impl {
   /// for edges of touching objects, a vertex lying exactly on the other).
   bool meetAtAnEnd(int e1, int e2) const;
   bool sharesVertex(int e1, int e2) const;
+  /// Two edges on parallel, distinct lines and of no common polygon (whose
+  /// plane's events are the face-plane events): every line meeting both lies
+  /// in their plane.
+  bool parallelPencilEdges(int e1, int e2) const;
 
   /// Where along the light edge the family can change: the line passes an
   /// end of E1 or E2, or the light point crosses a plane of their faces.

@@ -328,8 +328,14 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
   const int lightId = key[0];
   const LightFrame& light = lights[lightId];
   auto at = [&](int v) { return toExact(topology.vertices()[v].position); };
-  const TopologyEdge &edge0 = topology.edges()[key[1]], &edge1 = topology.edges()[key[2]],
-                     &edge2 = topology.edges()[key[3]];
+  // The edge the lines are parametrised along (E0), then E1 and E2. From a
+  // point off the plane of two parallel edges no line meets both, so their
+  // family (the pencil in that plane through where the third edge pierces
+  // it) is parametrised along one of them.
+  const std::array<int, 3> order = parallelPencilEdges(key[2], key[3]) ? std::array<int, 3>{key[2], key[1], key[3]}
+                                                                  : std::array<int, 3>{key[1], key[2], key[3]};
+  const TopologyEdge &edge0 = topology.edges()[order[0]], &edge1 = topology.edges()[order[1]],
+                     &edge2 = topology.edges()[order[2]];
   EeeFamily family{at(edge0.v0), at(edge0.v1), at(edge1.v0), at(edge1.v1), at(edge2.v0), at(edge2.v1),
                    light.exactVertices};
   // Along E0 the lines pass an end of E1 or E2, or turn E1 or E2 from an
@@ -342,7 +348,7 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
   };
   for (const ExactPoint3& v : {family.a1, family.b1}) crossing(ExactPlane3(v, family.a2, family.b2));
   for (const ExactPoint3& v : {family.a2, family.b2}) crossing(ExactPlane3(v, family.a1, family.b1));
-  for (int e : {key[2], key[3]})
+  for (int e : {order[1], order[2]})
     for (int polygonId : topology.edges()[e].polygons) {
       const auto& q = frame.polygons[polygonId].vertices;
       for (std::size_t i = 0; i < q.size(); ++i) {
@@ -367,9 +373,8 @@ std::optional<DiscontinuityMesher::Impl::EeeCast> DiscontinuityMesher::Impl::cas
   }
   std::vector<Vec3> e0FaceNormals;
   for (int polygonId : edge0.polygons) e0FaceNormals.push_back(polygonPlane(frame.polygons[polygonId].vertices).normal);
-  const std::array<int, 3> generators{key[1], key[2], key[3]};
   intervals = eventRuns(family, light, intervals, e0FaceNormals, [&](const Vec3& eye, int which) {
-    return planeTangentAtEdge(topology, frame, generators[which], eye);
+    return planeTangentAtEdge(topology, frame, order[which], eye);
   });
   if (intervals.empty()) return std::nullopt;
   std::vector<Vec3> ends{toVec3(family.lightFrom), toVec3(family.lightTo), toVec3(family.a1),

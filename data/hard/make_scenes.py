@@ -432,6 +432,18 @@ SCENES["clutter-dense-1500-stack"] = cut_out(
     "clutter-dense-1500.scene.json", 4.30, 4.45, 3.17, 3.25)
 
 
+SCENES["clutter-dense-1500-parallel"] = cut_out(
+    "clutter-dense-1500-parallel",
+    "The floor, the light and the boxes of clutter-dense-1500 near x 0.54-1.05, y 0.45-0.60, as "
+    "they stand there (37 polygons, session 27): a low box's vertical edge A, the top edge C of a "
+    "stacked box nearer the light and the top edge E of a taller stack behind it, C and E both "
+    "along y. Every line meeting two parallel edges lies in their plane, so the lines meeting A, C "
+    "and E are the pencil in that plane through the point where A pierces it; parametrised along "
+    "A (the key's first edge) the family had no line at all, and on the floor near (0.566, 0.398) "
+    "the curve where E's image takes over from C's was missing (one face held two aspects).",
+    "clutter-dense-1500.scene.json", 0.54, 1.05, 0.45, 0.60)
+
+
 def main():
     for name, s in SCENES.items():
         path = os.path.join(HERE, name + ".scene.json")

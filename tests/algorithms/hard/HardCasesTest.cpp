@@ -351,6 +351,9 @@ const HardCaseSpec kPassing[] = {
     // short of its bottom edge.
     {"clutter-1000-legs"},
     {"clutter-dense-1500-stack"},
+    // Session 27: a type 5 family of two parallel top edges and a box's
+    // vertical edge (the pencil in the parallel edges' plane) was not cast.
+    {"clutter-dense-1500-parallel"},
     // (clutter-1000-corner passes these too, in 95 s: its edits near the
     // two faults are tested in AspectEditTest instead.)
 };

@@ -305,6 +305,16 @@ TEST(DiscontinuityMesher, TracesSteepToABoxSideReachWhereItStandsOnTheFloor) {
   expectComplete(loadDataScene("hard/clutter-dense-1500-stack.scene.json"), 15, 24, 5, 10);
 }
 
+// Lines meeting two parallel edges lie in their plane: with a third edge
+// their family is the pencil in that plane through the point where the third
+// edge pierces it (hard case clutter-dense-1500-parallel: a box's vertical
+// edge, two top edges along y). Parametrised along the third edge, the
+// family has no line at all; on the floor the curve where the far top edge's
+// image takes over from the near one's was missing (session 27).
+TEST(DiscontinuityMesher, CastsThePencilOfTwoParallelEdgesWithAThird) {
+  expectComplete(loadDataScene("hard/clutter-dense-1500-parallel.scene.json"), 0, 8, 3, 100);
+}
+
 // The definition of a complete mesh on the default scene: at three random
 // points of every face (sliver triangles aside) the labelled aspect of the
 // reference path is the same. Needs every family, EEE of three occluder
