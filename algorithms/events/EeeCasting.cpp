@@ -89,6 +89,9 @@ struct Sample {
   /// once EeeSampler::failures has tested them all (at() stops at the first).
   mutable unsigned char fails = 0;
   mutable bool allFailsKnown = false;
+  /// Blocked (once failures has tested it): the polygons between the light
+  /// and the generators, ascending.
+  mutable std::vector<int> blockers;
 };
 
 /// Reasons a sampled line is no visible event.
@@ -234,7 +237,7 @@ class EeeSampler {
     if (!eeeLineValid(*line)) fails |= kFailsInvalid;
     if (isEvent_ && !isEvent_(*line)) fails |= kFailsNotEvent;
     std::vector<Hit> hits;
-    if (!trace(*line, hits, false)) fails |= kFailsBlocked;
+    if (!trace(*line, hits, false, &sample.blockers)) fails |= kFailsBlocked;
     if (layer_ >= frontReceivers(hits, line->origin).size()) fails |= kFailsNoReceiver;
     sample.fails = fails;
     sample.allFailsKnown = true;
@@ -250,8 +253,10 @@ class EeeSampler {
 
   /// The line's hits past its generators, nearest first (ties by polygon and
   /// triangle), in `hits`; false when a polygon lies between the light and
-  /// the generators (then, with `stopWhenBlocked`, `hits` is incomplete).
-  bool trace(const EeeLine& line, std::vector<Hit>& hits, bool stopWhenBlocked) const {
+  /// the generators (then, with `stopWhenBlocked`, `hits` is incomplete;
+  /// without, those polygons are in `blockers`, ascending).
+  bool trace(const EeeLine& line, std::vector<Hit>& hits, bool stopWhenBlocked,
+             std::vector<int>* blockers = nullptr) const {
     bool unblocked = true;
     ExactFT last = line.s1 > line.s2 ? line.s1 : line.s2;
     if (line.throughE0 && line.s0 > last) last = line.s0;
@@ -295,6 +300,7 @@ class EeeSampler {
       if (s < last) {  // blocked between the light and the generators
         unblocked = false;
         if (stopWhenBlocked) return false;
+        if (blockers) blockers->push_back(triangle->polygonId);
         continue;
       }
       hits.push_back({s, triangle, *point});
@@ -302,6 +308,10 @@ class EeeSampler {
         const double bound = CGAL::to_interval(s).second + 1e-5 * longestLine_ / std::fmax(directionLength, 1e-300);
         if (!stopAt || bound < *stopAt) stopAt = bound;
       }
+    }
+    if (blockers) {
+      std::sort(blockers->begin(), blockers->end());
+      blockers->erase(std::unique(blockers->begin(), blockers->end()), blockers->end());
     }
     std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) {
       if (a.s != b.s) return a.s < b.s;
@@ -509,10 +519,15 @@ class EeeRefiner {
       // side, blocked on the other), they may hold in between (a stretch
       // narrower than the initial samples' step, between an EEEE line and a
       // blocker's edge: stepped-tower). Where a reason is shared, an island
-      // needs it to change twice, which the initial samples' density finds.
+      // needs it to change twice, which the initial samples' density finds;
+      // but two lines blocked by different polygons may pass a gap between
+      // them (session 27, clutter-dense-1500: a stretch of 0.04 of a run
+      // between a box stacked on the first edge's box and the face plane
+      // that ends the run).
       const double mid = 0.5 * (a.td + b.td);
       if (depth >= options_.maxDepth || !(mid > a.td && mid < b.td)) return;
-      if (sampler_.failures(a) & sampler_.failures(b)) return;
+      const unsigned char shared = sampler_.failures(a) & sampler_.failures(b);
+      if (shared && !(shared == kFailsBlocked && disjoint(a.blockers, b.blockers))) return;
       const Sample m = sampler_.at(mid);
       refine(a, m, depth + 1);
       refine(m, b, depth + 1);
@@ -543,6 +558,14 @@ class EeeRefiner {
   }
 
  private:
+  static bool disjoint(const std::vector<int>& a, const std::vector<int>& b) {
+    for (std::size_t i = 0, j = 0; i < a.size() && j < b.size();) {
+      if (a[i] == b[j]) return false;
+      (a[i] < b[j] ? i : j)++;
+    }
+    return true;
+  }
+
   bool closeOnPlane(const Sample& visible, const Sample& other) const {
     const auto p = sampler_.planeHit(other.t, *visible.receiver);
     return p && norm(nearDoubles(*p) - visible.hitApprox) <= options_.chordTolerance;

@@ -368,10 +368,10 @@ SCENES["eee-island"] = scene(
     light=[[2.0, 2.5, 2.99], [3.0, 2.5, 2.99], [3.0, 1.5, 2.99], [2.0, 1.5, 2.99]])
 
 
-def cut_out(name, description, path, x0, x1, y0, y1):
+def cut_out(name, description, path, x0, x1, y0, y1, leave_out=()):
     """A scene of the floor of a generated scene (its first polygon), its lights, and every static
     box of it (a set of polygons joined by shared vertices) that reaches over the window, as it
-    stands there."""
+    stands there, but the boxes whose bounds hold any of the points `leave_out`."""
     with open(os.path.join(HERE, "..", path)) as f:
         whole = json.load(f)
     objects = [("floor", [whole["objects"][0]["polygons"][0]])]
@@ -394,6 +394,11 @@ def cut_out(name, description, path, x0, x1, y0, y1):
         near = {root(i) for i, p in enumerate(polygons)
                 if max(v[0] for v in p) >= x0 and min(v[0] for v in p) <= x1 and
                 max(v[1] for v in p) >= y0 and min(v[1] for v in p) <= y1}
+        for point in leave_out:
+            for r in list(near):
+                box = [v for i, p in enumerate(polygons) if root(i) == r for v in p]
+                if all(min(v[k] for v in box) <= point[k] <= max(v[k] for v in box) for k in range(3)):
+                    near.discard(r)
         kept = [p for i, p in enumerate(polygons) if root(i) in near]
         if kept:
             objects.append((o["name"], kept))
@@ -442,6 +447,19 @@ SCENES["clutter-dense-1500-parallel"] = cut_out(
     "A (the key's first edge) the family had no line at all, and on the floor near (0.566, 0.398) "
     "the curve where E's image takes over from C's was missing (one face held two aspects).",
     "clutter-dense-1500.scene.json", 0.54, 1.05, 0.45, 0.60)
+
+
+SCENES["clutter-dense-1500-gap"] = cut_out(
+    "clutter-dense-1500-gap",
+    "The floor, the light and six boxes of clutter-dense-1500 near x 3.55-3.85, y 0.47-0.78, as "
+    "they stand there (a table leg and one more box left out; 37 polygons, session 27): an EEE "
+    "family of three occluder edges (a box's top edge F on the table, a hexagonal box's vertical "
+    "edge G, the top edge H of the box it stands on) is visible only over 0.04 of its run, "
+    "between where F crosses the plane of one of G's faces and where a box stacked on F's box "
+    "starts to block it, narrower than the samples' step. The two samples around it are both "
+    "blocked (one by the hexagonal box, edge-on, one by the stacked box), and a shared reason "
+    "stopped the search: on the floor near (3.98, 0.30) the curve was missing.",
+    "clutter-dense-1500.scene.json", 3.55, 3.85, 0.47, 0.78, leave_out=[(3.575, 0.49, 0.3), (3.81, 0.70, 0.1)])
 
 
 def main():

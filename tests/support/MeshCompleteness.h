@@ -32,9 +32,10 @@ inline std::string aspectAt(const ReferenceIrradiance& reference, int lights, co
 }
 
 /// Samples `samples` points per face (random points of random triangles of
-/// the face's triangulation, away from their edges) and compares aspects.
+/// the face's triangulation, away from their edges) and compares aspects;
+/// with `within`, only in faces with a triangle whose centroid lies in it.
 inline CompletenessReport checkCompleteness(const ReceiverMesh& mesh, const ReferenceIrradiance& reference,
-                                            int lights, int samples, unsigned seed) {
+                                            int lights, int samples, unsigned seed, const Box3* within = nullptr) {
   CompletenessReport report;
   // A point sampled in a sliver triangle lies on the face's boundary to the
   // precision of the probe, where the neighbour's aspect is as right as the
@@ -57,10 +58,19 @@ inline CompletenessReport checkCompleteness(const ReceiverMesh& mesh, const Refe
   };
   std::map<int, std::vector<MeshTriangle>> byFace;
   std::map<int, bool> seen;
+  std::map<int, bool> inside;
   for (const MeshTriangle& t : triangles) {
     seen[t.faceId] = true;
     if (width(t) > minimumWidth) byFace[t.faceId].push_back(t);
+    if (within) {
+      const ExactPoint2 centroid((t.a.x() + t.b.x() + t.c.x()) / 3, (t.a.y() + t.b.y() + t.c.y()) / 3);
+      Box3 point;
+      point.add(toVec3(mesh.chart().lift(centroid)));
+      inside[t.faceId] = inside[t.faceId] || within->overlaps(point);
+    }
   }
+  if (within)
+    for (auto it = byFace.begin(); it != byFace.end();) it = inside[it->first] ? std::next(it) : byFace.erase(it);
   report.narrowFaces = static_cast<int>(seen.size() - byFace.size());
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> unit(0.05, 0.95);

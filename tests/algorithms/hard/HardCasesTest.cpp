@@ -354,6 +354,8 @@ const HardCaseSpec kPassing[] = {
     // Session 27: a type 5 family of two parallel top edges and a box's
     // vertical edge (the pencil in the parallel edges' plane) was not cast.
     {"clutter-dense-1500-parallel"},
+    // (clutter-dense-1500-gap, session 27, passes these too, in 27 s: its
+    // fault is tested in DiscontinuityMesherTest instead.)
     // (clutter-1000-corner passes these too, in 95 s: its edits near the
     // two faults are tested in AspectEditTest instead.)
 };

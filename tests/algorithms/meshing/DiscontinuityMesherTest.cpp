@@ -32,15 +32,16 @@ Scene squareOverFloor() {
 /// Frame 0's mesh of `scene` valid and complete on `receiver`
 /// (tests/support/MeshCompleteness.h: at `samples` random points of every
 /// face the reference's labelled aspects agree), with more than
-/// `minimumFaces` faces.
-void expectComplete(const Scene& scene, int receiver, int samples, unsigned seed, int minimumFaces) {
+/// `minimumFaces` faces (those with a triangle centred `within`, if given).
+void expectComplete(const Scene& scene, int receiver, int samples, unsigned seed, int minimumFaces,
+                    const Box3* within = nullptr) {
   const FrameGeometry frame = scene.frame(0);
   DiscontinuityMesher mesher(scene, frame);
   mesher.build();
   EXPECT_TRUE(mesher.mesh(receiver).isValid());
   const ReferenceIrradiance reference(scene, frame);
   const auto report = test::checkCompleteness(mesher.mesh(receiver), reference, static_cast<int>(scene.lights.size()),
-                                              samples, seed);
+                                              samples, seed, within);
   EXPECT_GT(report.faces, minimumFaces);
   EXPECT_EQ(report.inconsistentFaces, 0) << (report.examples.empty() ? "" : report.examples.front());
 }
@@ -313,6 +314,20 @@ TEST(DiscontinuityMesher, TracesSteepToABoxSideReachWhereItStandsOnTheFloor) {
 // image takes over from the near one's was missing (session 27).
 TEST(DiscontinuityMesher, CastsThePencilOfTwoParallelEdgesWithAThird) {
   expectComplete(loadDataScene("hard/clutter-dense-1500-parallel.scene.json"), 0, 8, 3, 100);
+}
+
+// An EEE family of three occluder edges visible over a stretch narrower than
+// the initial samples' step, between two lines blocked by different boxes
+// (hard case clutter-dense-1500-gap: a box stacked on the first edge's box
+// blocks one, the second edge's box, seen edge-on where the run ends at the
+// plane of one of its faces, the other). A shared reason, blocked, stopped
+// the search; the curve on the floor near (3.97, 0.31) was missing
+// (session 27). Probed where the curve runs.
+TEST(DiscontinuityMesher, LooksBetweenLinesBlockedByDifferentPolygons) {
+  Box3 window;
+  window.add({3.95, 0.28, -0.01});
+  window.add({4.00, 0.33, 0.01});
+  expectComplete(loadDataScene("hard/clutter-dense-1500-gap.scene.json"), 0, 8, 3, 10, &window);
 }
 
 // The definition of a complete mesh on the default scene: at three random
