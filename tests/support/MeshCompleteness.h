@@ -4,6 +4,7 @@
 // random interior points.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -21,6 +22,7 @@ struct CompletenessReport {
   int faces = 0;
   int inconsistentFaces = 0;
   int narrowFaces = 0;  ///< not probed: no triangle wider than 1e-6 of the mesh's extent
+  int bandSamples = 0;  ///< samples left out: within the chord band of an EEE edge
   std::vector<std::string> examples;  ///< a few descriptions of inconsistent faces
 };
 
@@ -34,8 +36,12 @@ inline std::string aspectAt(const ReferenceIrradiance& reference, int lights, co
 /// Samples `samples` points per face (random points of random triangles of
 /// the face's triangulation, away from their edges) and compares aspects;
 /// with `within`, only in faces with a triangle whose centroid lies in it.
+/// A curved EEE trace is a polyline whose chords stray from the curve by up
+/// to the chord tolerance: samples closer than `chordBand` to an EEE edge
+/// of the face are left out (their aspect may be the neighbour's).
 inline CompletenessReport checkCompleteness(const ReceiverMesh& mesh, const ReferenceIrradiance& reference,
-                                            int lights, int samples, unsigned seed, const Box3* within = nullptr) {
+                                            int lights, int samples, unsigned seed, const Box3* within = nullptr,
+                                            double chordBand = 0.0) {
   CompletenessReport report;
   // A point sampled in a sliver triangle lies on the face's boundary to the
   // precision of the probe, where the neighbour's aspect is as right as the
@@ -72,22 +78,48 @@ inline CompletenessReport checkCompleteness(const ReceiverMesh& mesh, const Refe
   if (within)
     for (auto it = byFace.begin(); it != byFace.end();) it = inside[it->first] ? std::next(it) : byFace.erase(it);
   report.narrowFaces = static_cast<int>(seen.size() - byFace.size());
+  std::map<int, std::vector<std::array<double, 4>>> eeeEdges;  // face → its EEE edges (chart doubles)
+  if (chordBand > 0)
+    for (const MeshEdge& edge : mesh.edges()) {
+      bool eee = false;
+      for (const EdgeSource& source : edge.sources)
+        eee = eee || source.type == EventType::EeeLightEdge || source.type == EventType::EeeOccluders;
+      if (!eee) continue;
+      const std::array<double, 4> chord{CGAL::to_double(edge.a.x()), CGAL::to_double(edge.a.y()),
+                                        CGAL::to_double(edge.b.x()), CGAL::to_double(edge.b.y())};
+      for (int face : {edge.leftFaceId, edge.rightFaceId}) eeeEdges[face].push_back(chord);
+    }
+  auto inBand = [&](int faceId, const ExactPoint2& q) {
+    const double x = CGAL::to_double(q.x()), y = CGAL::to_double(q.y());
+    for (const auto& [ax, ay, bx, by] : eeeEdges[faceId]) {
+      const double dx = bx - ax, dy = by - ay, length2 = dx * dx + dy * dy;
+      const double t = length2 > 0 ? std::clamp(((x - ax) * dx + (y - ay) * dy) / length2, 0.0, 1.0) : 0.0;
+      if (std::hypot(x - ax - t * dx, y - ay - t * dy) < chordBand) return true;
+    }
+    return false;
+  };
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> unit(0.05, 0.95);
   for (const auto& [faceId, faceTriangles] : byFace) {
     ++report.faces;
     std::string first;
-    bool consistent = true;
+    bool haveFirst = false, consistent = true;
     for (int s = 0; s < samples && consistent; ++s) {
       const MeshTriangle& t = faceTriangles[random() % faceTriangles.size()];
       double u = unit(random), v = unit(random);
       if (u + v > 0.95) { u = 0.95 - u * 0.5; v = 0.0 + v * 0.02 + 0.02; }
       const double w = 1.0 - u - v;
       const ExactPoint2 q(t.a.x() * w + t.b.x() * u + t.c.x() * v, t.a.y() * w + t.b.y() * u + t.c.y() * v);
+      if (chordBand > 0 && inBand(faceId, q)) {
+        ++report.bandSamples;
+        continue;
+      }
       const Vec3 p = toVec3(mesh.chart().lift(q));
       const std::string aspect = aspectAt(reference, lights, p, mesh.polygonId());
-      if (s == 0) first = aspect;
-      else if (aspect != first) {
+      if (!haveFirst) {
+        first = aspect;
+        haveFirst = true;
+      } else if (aspect != first) {
         consistent = false;
         if (report.examples.size() < 5) {
           std::ostringstream out;
