@@ -354,6 +354,9 @@ const HardCaseSpec kPassing[] = {
     // Session 27: a type 5 family of two parallel top edges and a box's
     // vertical edge (the pencil in the parallel edges' plane) was not cast.
     {"clutter-dense-1500-parallel"},
+    // Two stacks of boxes (HardEeeIsland below): every receiver passes, its
+    // low box's side (polygon 13) too, since session 25 or 26 (found in 27).
+    {"eee-island"},
     // (clutter-dense-1500-gap, session 27, passes these too, in 27 s: its
     // fault is tested in DiscontinuityMesherTest instead.)
     // (clutter-1000-corner passes these too, in 95 s: its edits near the
@@ -369,10 +372,8 @@ TEST(HardEeeIsland, FloorIsExactWhereAnEeeStretchIsNarrowerThanTheSamples) {
   // than the initial samples' step. With both samples around it invisible
   // (one off the light, one blocked) the stretch was not looked for: 13
   // floor corners up to 6.7e-5 of the maximum off (session 25). Samples
-  // invisible for different reasons are bisected now. Only the floor is
-  // compared: on the low box's side facing the light (polygon 13) 4 corners
-  // are off by up to 1.1e-6 of the maximum with or without that, seeded
-  // backprojections too (open; data/hard/README.md).
+  // invisible for different reasons are bisected now. (Every receiver is
+  // checked in HardCase as well.)
   const Scene scene = loadHardScene("eee-island");
   ShadowSolution solution(scene, scene.frame(0));
   hasVisibleEeeOfThreeOccluderEdges(scene, solution);
