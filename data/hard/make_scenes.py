@@ -407,6 +407,36 @@ def cut_out(name, description, path, x0, x1, y0, y1, leave_out=()):
     return cut
 
 
+def with_moving_box(cut, name, description, point, poses):
+    """A copy of a cut-out in which the box whose bounds hold `point` is an object of its own, dynamic,
+    with `poses`."""
+    moved = json.loads(json.dumps(cut))
+    moved["name"] = name
+    moved["description"] = description
+    for o in moved["objects"]:
+        polygons = o["polygons"]
+        parent = list(range(len(polygons)))
+
+        def root(i):
+            while parent[i] != i:
+                parent[i] = parent[parent[i]]
+                i = parent[i]
+            return i
+
+        first = {}
+        for i, p in enumerate(polygons):
+            for v in p:
+                parent[root(i)] = root(first.setdefault(tuple(v), i))
+        for r in {root(i) for i in range(len(polygons))}:
+            box = [v for i, p in enumerate(polygons) if root(i) == r for v in p]
+            if all(min(v[k] for v in box) <= point[k] <= max(v[k] for v in box) for k in range(3)):
+                o["polygons"] = [p for i, p in enumerate(polygons) if root(i) != r]
+                moved["objects"].append({"name": "moving-box", "dynamic": True, "poses": poses,
+                                         "polygons": [p for i, p in enumerate(polygons) if root(i) == r]})
+                return moved
+    raise ValueError(name + ": no box holds " + str(point))
+
+
 SCENES["clutter-1000-corner"] = cut_out(
     "clutter-1000-corner",
     "The floor, both lights and the boxes of clutter-1000 near x 2.3-5, y 0-1.2, as they stand "
@@ -447,6 +477,15 @@ SCENES["clutter-dense-1500-parallel"] = cut_out(
     "A (the key's first edge) the family had no line at all, and on the floor near (0.566, 0.398) "
     "the curve where E's image takes over from C's was missing (one face held two aspects).",
     "clutter-dense-1500.scene.json", 0.54, 1.05, 0.45, 0.60)
+
+
+SCENES["clutter-dense-1500-parallel-moving"] = with_moving_box(
+    SCENES["clutter-dense-1500-parallel"], "clutter-dense-1500-parallel-moving",
+    "clutter-dense-1500-parallel with the low box whose vertical edge A pierces the plane of the two "
+    "parallel top edges moving along x and y over three frames (session 27): the pencil of A and "
+    "the two parallel edges moves with it, and the incremental update must cast it as a full "
+    "build does.",
+    (0.62, 0.52, 0.1), [translation(0, 0, 0), translation(0.01, 0, 0), translation(0.01, 0.02, 0)])
 
 
 SCENES["clutter-dense-1500-gap"] = cut_out(

@@ -354,6 +354,7 @@ const HardCaseSpec kPassing[] = {
     // Session 27: a type 5 family of two parallel top edges and a box's
     // vertical edge (the pencil in the parallel edges' plane) was not cast.
     {"clutter-dense-1500-parallel"},
+    {"clutter-dense-1500-parallel-moving"},
     // Two stacks of boxes (HardEeeIsland below): every receiver passes, its
     // low box's side (polygon 13) too, since session 25 or 26 (found in 27).
     {"eee-island"},
