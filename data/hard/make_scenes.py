@@ -368,6 +368,33 @@ SCENES["eee-island"] = scene(
     light=[[2.0, 2.5, 2.99], [3.0, 2.5, 2.99], [3.0, 1.5, 2.99], [2.0, 1.5, 2.99]])
 
 
+def boxes_of(polygons):
+    """The boxes of an object: its polygons joined by shared vertices, each a list of polygon
+    indices, in the order of their first polygon."""
+    parent = list(range(len(polygons)))
+
+    def root(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    first = {}
+    for i, p in enumerate(polygons):
+        for v in p:
+            parent[root(i)] = root(first.setdefault(tuple(v), i))
+    boxes = {}
+    for i in range(len(polygons)):
+        boxes.setdefault(root(i), []).append(i)
+    return list(boxes.values())
+
+
+def holds(polygons, box, point):
+    """Whether the bounds of the polygons `box` (indices) hold the 3D point."""
+    corners = [v for i in box for v in polygons[i]]
+    return all(min(v[k] for v in corners) <= point[k] <= max(v[k] for v in corners) for k in range(3))
+
+
 def cut_out(name, description, path, x0, x1, y0, y1, leave_out=()):
     """A scene of the floor of a generated scene (its first polygon), its lights, and every static
     box of it (a set of polygons joined by shared vertices) that reaches over the window, as it
@@ -379,27 +406,12 @@ def cut_out(name, description, path, x0, x1, y0, y1, leave_out=()):
         if "poses" in o:
             continue
         polygons = o["polygons"]
-        parent = list(range(len(polygons)))
-
-        def root(i):
-            while parent[i] != i:
-                parent[i] = parent[parent[i]]
-                i = parent[i]
-            return i
-
-        first = {}
-        for i, p in enumerate(polygons):
-            for v in p:
-                parent[root(i)] = root(first.setdefault(tuple(v), i))
-        near = {root(i) for i, p in enumerate(polygons)
-                if max(v[0] for v in p) >= x0 and min(v[0] for v in p) <= x1 and
-                max(v[1] for v in p) >= y0 and min(v[1] for v in p) <= y1}
-        for point in leave_out:
-            for r in list(near):
-                box = [v for i, p in enumerate(polygons) if root(i) == r for v in p]
-                if all(min(v[k] for v in box) <= point[k] <= max(v[k] for v in box) for k in range(3)):
-                    near.discard(r)
-        kept = [p for i, p in enumerate(polygons) if root(i) in near]
+        near = [box for box in boxes_of(polygons)
+                if any(max(v[0] for v in polygons[i]) >= x0 and min(v[0] for v in polygons[i]) <= x1 and
+                       max(v[1] for v in polygons[i]) >= y0 and min(v[1] for v in polygons[i]) <= y1
+                       for i in box)
+                and not any(holds(polygons, box, point) for point in leave_out)]
+        kept = [polygons[i] for i in sorted(i for box in near for i in box)]
         if kept:
             objects.append((o["name"], kept))
     cut = scene(name, description, objects)
@@ -415,24 +427,11 @@ def with_moving_box(cut, name, description, point, poses):
     moved["description"] = description
     for o in moved["objects"]:
         polygons = o["polygons"]
-        parent = list(range(len(polygons)))
-
-        def root(i):
-            while parent[i] != i:
-                parent[i] = parent[parent[i]]
-                i = parent[i]
-            return i
-
-        first = {}
-        for i, p in enumerate(polygons):
-            for v in p:
-                parent[root(i)] = root(first.setdefault(tuple(v), i))
-        for r in {root(i) for i in range(len(polygons))}:
-            box = [v for i, p in enumerate(polygons) if root(i) == r for v in p]
-            if all(min(v[k] for v in box) <= point[k] <= max(v[k] for v in box) for k in range(3)):
-                o["polygons"] = [p for i, p in enumerate(polygons) if root(i) != r]
+        for box in boxes_of(polygons):
+            if holds(polygons, box, point):
+                o["polygons"] = [p for i, p in enumerate(polygons) if i not in box]
                 moved["objects"].append({"name": "moving-box", "dynamic": True, "poses": poses,
-                                         "polygons": [p for i, p in enumerate(polygons) if root(i) == r]})
+                                         "polygons": [polygons[i] for i in box]})
                 return moved
     raise ValueError(name + ": no box holds " + str(point))
 
