@@ -59,7 +59,18 @@ struct StudyOptions {
   bool plots = true;
 };
 
+struct CheckOptions {
+  std::string scene;
+  std::string out;
+  int frame = 0;
+  int samples = 8;             ///< random points compared per face
+  unsigned long long seed = 1;
+  std::vector<int> receivers;  ///< PolygonIds; empty: all
+  bool progress = false;
+};
+
 int runProbe(const ProbeOptions& options);
+int runCheck(const CheckOptions& options);
 int runRun(const RunOptions& options);
 int runSensorGrid(const SensorGridOptions& options);
 int runStudy(const StudyOptions& options);

@@ -4,6 +4,7 @@ add_executable(penumbra-batch
   AtomicOutput.cpp
   BatchCommon.cpp
   BatchPipeline.cpp
+  CheckCommand.cpp
   ProbeCommand.cpp
   RunCommand.cpp
   SensorGridCommand.cpp

@@ -151,6 +151,22 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   studyCommand->add_flag("!--no-plots", study.plots, "Do not draw the error-vs-time plots (they need X)");
 
+  CheckOptions check;
+  CLI::App* checkCommand = app.add_subcommand(
+      "check", "The frame's solution against the exact reference: mesh faces holding two aspects at "
+               "random points (an event missing between them) and backprojections other than the whole "
+               "clipping; writes faces_with_two_aspects.csv, backprojection_differences.csv, summary.json");
+  checkCommand->add_option("scene", check.scene, "Scene file (*.scene.json)")->required();
+  checkCommand->add_option("--out", check.out, "Output folder")->required();
+  checkCommand->add_option("--frame", check.frame, "Frame K, from 0")->capture_default_str();
+  checkCommand->add_option("--samples", check.samples, "Random points compared per face")
+      ->check(CLI::Range(2, 1000000))
+      ->capture_default_str();
+  checkCommand->add_option("--seed", check.seed, "Seed of the points")->capture_default_str();
+  checkCommand->add_option("--receivers", check.receivers, "Only these receivers (PolygonIds, comma-separated)")
+      ->delimiter(',');
+  checkCommand->add_flag("--progress", check.progress, "Progress lines on standard error");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -164,6 +180,7 @@ int main(int argc, char** argv) {
     if (*runCommand) return runRun(run);
     if (*gridCommand) return runSensorGrid(grid);
     if (*studyCommand) return runStudy(study);
+    if (*checkCommand) return runCheck(check);
     std::cerr << "error: no subcommand (see 'penumbra-batch --help')\n";
     return kExitUsage;
   } catch (const penumbra::InputError& e) {

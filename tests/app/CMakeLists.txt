@@ -41,7 +41,7 @@ endfunction()
 
 # --help on the program and on every subcommand.
 penumbra_batch_test(NAME help STDOUT_REGEX "probe.*run.*sensor-grid" ARGS --help)
-foreach(sub probe run sensor-grid)
+foreach(sub probe run sensor-grid check)
   penumbra_batch_test(NAME help.${sub} STDOUT_REGEX "Usage: penumbra-batch ${sub}" ARGS ${sub} --help)
 endforeach()
 
@@ -55,6 +55,15 @@ penumbra_batch_test(NAME usage.run-bad-mode EXPECT_EXIT 2 ONE_ERROR_LINE ONLY_FI
 
 # run: the tiny scene's two frames; the refusals create nothing.
 set(PENUMBRA_TINY_SCENE ${PENUMBRA_TEST_DATA_DIR}/scenes/tiny-box.scene.json)
+
+# check: the tiny scene's frame 1 is complete and its backprojections are the clipping.
+penumbra_batch_test(NAME check.tiny
+  STDOUT_REGEX "check: 0 of [1-9][0-9]* faces hold two aspects; 0 of [1-9][0-9]* backprojections differ from the whole clipping in aspect, 0 in value"
+  ONLY_FILES out out/faces_with_two_aspects.csv out/backprojection_differences.csv out/summary.json
+  ARGS check ${PENUMBRA_TINY_SCENE} --out out --frame 1)
+penumbra_batch_test(NAME check.bad-receiver EXPECT_EXIT 1 ONE_ERROR_LINE ONLY_FILES
+  STDERR_REGEX "--receivers: no polygon 99"
+  ARGS check ${PENUMBRA_TINY_SCENE} --out out --receivers 99)
 penumbra_batch_test(NAME run.full
   STDERR_REGEX "run: frame 0 \\(full\\): .*run: frame 1 \\(full\\): "
   ONLY_FILES out out/frame_0000.vtp out/frame_0000_edges.vtp out/frame_0001.vtp out/frame_0001_edges.vtp

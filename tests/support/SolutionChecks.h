@@ -16,11 +16,13 @@
 
 #include "MeshEdgeKeys.h"
 #include "irradiance/ReferenceIrradiance.h"
+#include "meshing/MeshChecks.h"
 #include "meshing/ShadowSolution.h"
 
 namespace penumbra::test {
 
-/// Every face's backprojections against the whole clipping at the point it was solved at.
+/// Every face's backprojections against the whole clipping at the point it
+/// was solved at (meshing/MeshChecks.h), with the first few differences described.
 struct Comparison {
   int aspects = 0;
   int keyDifferences = 0;
@@ -29,30 +31,14 @@ struct Comparison {
 };
 
 inline Comparison compareWithWholeClipping(const Scene& scene, const ShadowSolution& solution) {
-  const ReferenceIrradiance reference(scene, solution.frame());
-  std::map<std::pair<int, int>, Vec3> points;
-  for (const ReceiverMesh& mesh : solution.mesher().meshes())
-    for (const MeshFace& face : mesh.faces())
-      points[{mesh.polygonId(), face.faceId}] = mesh.solvePoint(face);  // where the solution solved it
-  double maximum = 0.0;
-  for (const SolvedFace& face : solution.faces())
-    for (const VisibleRegion& aspect : face.aspects) maximum = std::max(maximum, aspect.irradiance);
-  Comparison c;
-  for (const SolvedFace& face : solution.faces()) {
-    const Vec3 p = points.at({face.polygonId, face.faceId});
-    for (const VisibleRegion& aspect : face.aspects) {
-      const VisibleRegion whole = reference.visibleRegion(p, face.polygonId, aspect.lightIndex);
-      ++c.aspects;
-      const bool sameKey = whole.aspectKey() == aspect.aspectKey();
-      const bool sameValue = std::fabs(whole.irradiance - aspect.irradiance) <= 1e-9 * maximum;
-      c.keyDifferences += !sameKey;
-      c.valueDifferences += !sameValue;
-      if ((!sameKey || !sameValue) && c.examples.size() < 2000)
-        c.examples += "polygon " + std::to_string(face.polygonId) + " face " + std::to_string(face.faceId) +
-                      " light " + std::to_string(aspect.lightIndex) + ": propagated " +
-                      std::to_string(aspect.irradiance) + ", whole clipping " + std::to_string(whole.irradiance) + "\n" +
-                      (sameKey ? std::string() : "propagated\n" + aspect.aspectKey() + "whole clipping\n" + whole.aspectKey());
-    }
+  const PropagationCheck check = checkAgainstWholeClipping(scene, solution);
+  Comparison c{check.aspects, check.keyDifferences, check.valueDifferences, {}};
+  for (const AspectDifference& d : check.differences) {
+    if (c.examples.size() >= 2000) break;
+    c.examples += "polygon " + std::to_string(d.polygonId) + " face " + std::to_string(d.faceId) + " light " +
+                  std::to_string(d.light) + ": propagated " + std::to_string(d.propagated) + ", whole clipping " +
+                  std::to_string(d.clipped) + "\n" +
+                  (d.keyDiffers ? "propagated\n" + d.propagatedKey + "whole clipping\n" + d.clippedKey : std::string());
   }
   return c;
 }

@@ -205,7 +205,7 @@ TEST(DiscontinuityMesher, AspectChangesAcrossMostEdges) {
     if (norm(along) < 1e-4) continue;  // too short to step across reliably
     const Vec3 across = normalized(cross({0, 0, 1}, along)) * std::min(1e-6, 1e-3 * norm(along));
     ++interior;
-    changing += test::aspectAt(reference, 1, mid + across, 0) != test::aspectAt(reference, 1, mid - across, 0);
+    changing += aspectsAt(reference, 1, mid + across, 0) != aspectsAt(reference, 1, mid - across, 0);
   }
   EXPECT_GT(interior, 50);
   EXPECT_GE(changing, interior * 9 / 10) << changing << " of " << interior;
