@@ -122,4 +122,19 @@ inline Scene twoLightsTwoBoxes() {
   return b.build();
 }
 
+/// A 1×1 light at z = 1, a 0.8×0.8 occluder at z = 0.5 (turned about z by
+/// `degrees`), a floor at z = 0.
+inline Scene squareOverFloor(double degrees = 0.0) {
+  SceneBuilder b;
+  b.light(horizontalRect(-0.5, -0.5, 0.5, 0.5, 1.0, false), 100.0);
+  b.object({horizontalRect(-2, -2, 2, 2, 0.0, true)});
+  b.object({horizontalRect(-0.4, -0.4, 0.4, 0.4, 0.5, true)});
+  Scene scene = b.build();
+  if (degrees != 0.0) {
+    scene.objects[1].transform.rotationDegrees = degrees;
+    scene.size = scene.computeSize();
+  }
+  return scene;
+}
+
 }  // namespace penumbra::test

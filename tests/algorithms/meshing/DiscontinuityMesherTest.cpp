@@ -20,14 +20,7 @@ namespace {
 
 using test::SceneBuilder;
 
-// A 1×1 light at z = 1, a 0.8×0.8 occluder at z = 0.5, a floor at z = 0.
-Scene squareOverFloor() {
-  SceneBuilder b;
-  b.light(test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 1.0, false), 100.0);
-  b.object({test::horizontalRect(-2, -2, 2, 2, 0.0, true)});
-  b.object({test::horizontalRect(-0.4, -0.4, 0.4, 0.4, 0.5, true)});
-  return b.build();
-}
+using test::squareOverFloor;
 
 /// Frame 0's mesh of `scene` valid and complete on `receiver`
 /// (tests/support/MeshCompleteness.h: at `samples` random points of every

@@ -12,21 +12,8 @@
 namespace penumbra {
 namespace {
 
-using test::SceneBuilder;
-
-// A 1×1 light at z = 1, a 0.8×0.8 occluder turned 30° at z = 0.5, a floor at z = 0.
-Scene turnedSquareOverFloor() {
-  SceneBuilder b;
-  b.light(test::horizontalRect(-0.5, -0.5, 0.5, 0.5, 1.0, false), 100.0);
-  b.object({test::horizontalRect(-2, -2, 2, 2, 0.0, true)});
-  b.object({test::horizontalRect(-0.4, -0.4, 0.4, 0.4, 0.5, true)});
-  Scene scene = b.build();
-  RigidScaleTransform turned;
-  turned.rotationDegrees = 30;
-  scene.objects[1].transform = turned;
-  scene.size = scene.computeSize();
-  return scene;
-}
+// The square occluder turned 30° about z (SceneBuilders.h).
+Scene turnedSquareOverFloor() { return test::squareOverFloor(30.0); }
 
 TEST(MeshChecks, AFloorWithoutItsEventsHoldsSeveralAspectsInOneFace) {
   const Scene scene = turnedSquareOverFloor();
