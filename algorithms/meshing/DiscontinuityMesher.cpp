@@ -1313,10 +1313,7 @@ bool DiscontinuityMesher::Impl::exactlyPlanarConvex(const std::vector<ExactPoint
 void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
   if (!castsFor(lightId) || options.boundariesOnly) return;
   const LightFrame& light = lights[lightId];
-  const int n = static_cast<int>(light.vertices.size());
   for (const ScenePolygon& polygon : frame.polygons) {
-    // An update casts a static face's events only where a moved edge crosses its plane.
-    const bool faceMoved = scope.wants(polygon.objectIndex);
     if (light.polygonInPlane[polygon.id]) continue;
     if (!analysis.casts(lightId, polygon.id)) {
       ++stats.skips.featuresOfSilentPolygons;
@@ -1343,138 +1340,211 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
         candidates.push_back({{whole[h], whole[i], whole[j]}, {wholeVertex[h], wholeVertex[i], wholeVertex[j]}});
       }
     }
-    for (const auto& [candidateFace, candidateVertex] : candidates) {
-      std::vector<ExactPoint3> face = candidateFace;
-      const ExactPlane3 plane(face[0], face[1], face[2]);
-      const ExactAffine f = affineOf(plane);
-      std::vector<ExactFT> side;
-      for (const ExactPoint3& v : light.exactVertices) side.push_back(f(v));
-      bool anyPositive = false, anyNegative = false;
-      for (const ExactFT& value : side) {
-        anyPositive = anyPositive || CGAL::sign(value) == CGAL::POSITIVE;
-        anyNegative = anyNegative || CGAL::sign(value) == CGAL::NEGATIVE;
+    PlaneFace owner{polygon.objectIndex, polygon.id, {}};
+    for (int i = 0; i < topology.polygonSize(polygon.id); ++i) owner.edges.push_back(topology.polygonEdge(polygon.id, i));
+    for (const auto& [candidateFace, candidateVertex] : candidates) castFacePlane(lightId, owner, candidateFace, candidateVertex);
+  }
+  for (const OpenRim& rim : openRims(lightId)) castFacePlane(lightId, rim.owner, rim.corners, rim.vertices);
+}
+
+std::vector<DiscontinuityMesher::Impl::OpenRim> DiscontinuityMesher::Impl::openRims(int lightId) const {
+  // Boundary edges (of one polygon) joined end to end into closed loops; a
+  // vertex with more than two boundary edges makes its loops ambiguous.
+  std::vector<int> boundaryAt(static_cast<std::size_t>(topology.vertexCount()), 0);
+  for (int e = 0; e < topology.edgeCount(); ++e) {
+    const TopologyEdge& edge = topology.edges()[e];
+    if (edge.polygons.size() != 1) continue;
+    ++boundaryAt[static_cast<std::size_t>(edge.v0)];
+    ++boundaryAt[static_cast<std::size_t>(edge.v1)];
+  }
+  std::vector<char> walked(static_cast<std::size_t>(topology.edgeCount()), 0);
+  std::vector<OpenRim> rims;
+  for (int first = 0; first < topology.edgeCount(); ++first) {
+    const TopologyEdge& start = topology.edges()[first];
+    if (walked[first] || start.polygons.size() != 1) continue;
+    OpenRim rim;
+    rim.owner.object = start.object;
+    bool closed = false, simple = true;
+    int edge = first, at = start.v1;
+    rim.vertices.push_back(start.v0);
+    while (true) {
+      walked[edge] = 1;
+      rim.owner.edges.push_back(edge);
+      simple = simple && boundaryAt[static_cast<std::size_t>(at)] == 2;
+      if (at == start.v0) {
+        closed = true;
+        break;
       }
-      bool anyZero = false;
-      for (const ExactFT& value : side) anyZero = anyZero || CGAL::sign(value) == CGAL::ZERO;
-      if (!anyZero && (!anyPositive || !anyNegative)) continue;  // the plane misses the light
-      // Only the face's part in front of the light sees it edge-on: the face
-      // clipped to the light's closed front side (it may touch the light's
-      // plane along an edge or at a vertex, even a light vertex, or cross it,
-      // holding part of the light's chord). `faceVertex`: the topology vertex
-      // of each corner, -1 for a corner made by the clipping.
-      std::vector<int> faceVertex = candidateVertex;
-      {
-        const ExactAffine& g = light.chart.plane();
-        std::vector<ExactPoint3> clipped;
-        std::vector<int> clippedVertex;
-        bool front = false;
-        for (std::size_t i = 0; i < face.size(); ++i) {
-          const std::size_t j = (i + 1) % face.size();
-          const ExactFT gi = g(face[i]), gj = g(face[j]);
-          const CGAL::Sign si = CGAL::sign(gi), sj = CGAL::sign(gj);
-          front = front || si == CGAL::POSITIVE;
-          if (si != CGAL::NEGATIVE) {
-            clipped.push_back(face[i]);
-            clippedVertex.push_back(faceVertex[i]);
-          }
-          if (si * sj == CGAL::NEGATIVE) {
-            clipped.push_back(lerp(face[i], face[j], gi / (gi - gj)));
-            clippedVertex.push_back(-1);
-          }
-        }
-        if (!front) continue;
-        face = std::move(clipped);
-        faceVertex = std::move(clippedVertex);
+      rim.vertices.push_back(at);
+      int next = -1;
+      for (int e : topology.vertices()[at].edges)
+        if (e != edge && !walked[e] && topology.edges()[e].polygons.size() == 1) next = e;
+      if (next < 0 || !simple) break;
+      const TopologyEdge& n = topology.edges()[next];
+      at = n.v0 == at ? n.v1 : n.v0;
+      edge = next;
+    }
+    if (!closed || !simple || rim.vertices.size() < 3) continue;
+    // One polygon's own outline (a lone polygon): its face-plane events.
+    std::set<int> polygons;
+    for (int e : rim.owner.edges) polygons.insert(topology.edges()[e].polygons.front());
+    if (polygons.size() < 2) continue;
+    for (int v : rim.vertices) rim.corners.push_back(toExact(topology.vertices()[v].position));
+    if (!exactlyPlanarConvex(rim.corners)) continue;
+    // A rim in the plane of a polygon along it bounds a flat patch whose
+    // polygons' planes are cast already.
+    const ExactPlane3 plane(rim.corners[0], rim.corners[1], rim.corners[2]);
+    bool flat = false;
+    for (int polygonId : polygons) {
+      const auto& q = frame.polygons[polygonId].vertices;
+      bool inPlane = true;
+      for (const Vec3& v : q) inPlane = inPlane && plane.has_on(toExact(v));
+      flat = flat || inPlane;
+    }
+    if (flat) continue;
+    // The rim's events cast for the light when some polygon along it casts.
+    bool casts = false;
+    for (int polygonId : polygons) casts = casts || (analysis.casts(lightId, polygonId) && !lights[lightId].polygonInPlane[polygonId]);
+    if (!casts) continue;
+    rims.push_back(std::move(rim));
+  }
+  return rims;
+}
+
+void DiscontinuityMesher::Impl::castFacePlane(int lightId, const PlaneFace& owner,
+                                             const std::vector<ExactPoint3>& candidateFace,
+                                             const std::vector<int>& candidateVertex) {
+  const LightFrame& light = lights[lightId];
+  const int n = static_cast<int>(light.vertices.size());
+  // An update casts a static face's events only where a moved edge crosses its plane.
+  const bool faceMoved = scope.wants(owner.object);
+  std::vector<ExactPoint3> face = candidateFace;
+  const ExactPlane3 plane(face[0], face[1], face[2]);
+  const ExactAffine f = affineOf(plane);
+  std::vector<ExactFT> side;
+  for (const ExactPoint3& v : light.exactVertices) side.push_back(f(v));
+  bool anyPositive = false, anyNegative = false;
+  for (const ExactFT& value : side) {
+    anyPositive = anyPositive || CGAL::sign(value) == CGAL::POSITIVE;
+    anyNegative = anyNegative || CGAL::sign(value) == CGAL::NEGATIVE;
+  }
+  bool anyZero = false;
+  for (const ExactFT& value : side) anyZero = anyZero || CGAL::sign(value) == CGAL::ZERO;
+  if (!anyZero && (!anyPositive || !anyNegative)) return;  // the plane misses the light
+  // Only the face's part in front of the light sees it edge-on: the face
+  // clipped to the light's closed front side (it may touch the light's
+  // plane along an edge or at a vertex, even a light vertex, or cross it,
+  // holding part of the light's chord). `faceVertex`: the topology vertex
+  // of each corner, -1 for a corner made by the clipping.
+  std::vector<int> faceVertex = candidateVertex;
+  {
+    const ExactAffine& g = light.chart.plane();
+    std::vector<ExactPoint3> clipped;
+    std::vector<int> clippedVertex;
+    bool front = false;
+    for (std::size_t i = 0; i < face.size(); ++i) {
+      const std::size_t j = (i + 1) % face.size();
+      const ExactFT gi = g(face[i]), gj = g(face[j]);
+      const CGAL::Sign si = CGAL::sign(gi), sj = CGAL::sign(gj);
+      front = front || si == CGAL::POSITIVE;
+      if (si != CGAL::NEGATIVE) {
+        clipped.push_back(face[i]);
+        clippedVertex.push_back(faceVertex[i]);
       }
-      std::vector<ExactPoint3> chordEnds;  // where the face's plane meets the light's boundary
-      for (int k = 0; k < n; ++k) {
-        const int k1 = (k + 1) % n;
-        const CGAL::Sign s0 = CGAL::sign(side[k]), s1 = CGAL::sign(side[k1]);
-        ExactPoint3 apex;
-        DiscontinuitySurface surface;
-        surface.lightId = lightId;
-        if (s0 == CGAL::ZERO) {  // a light vertex in the face's plane
-          apex = light.exactVertices[k];
-          surface.type = EventType::EvLightVertex;
-          surface.generators.lightVertex = k;
-        } else if (s0 * s1 == CGAL::NEGATIVE) {
-          apex = lerp(light.exactVertices[k], light.exactVertices[k1], side[k] / (side[k] - side[k1]));
-          surface.type = EventType::EeeLightEdge;
-          surface.generators.lightEdge = k;
-        } else {
-          continue;
-        }
-        for (int i = 0; i < topology.polygonSize(polygon.id); ++i)
-          surface.generators.edges.push_back(topology.polygonEdge(polygon.id, i));
-        // The face's extreme vertices as seen from the apex bound the pencil.
-        // The apex may lie on the face (a face touching the light's plane): at
-        // a vertex (a light vertex on it), or inside an edge, where the face
-        // spans half the plane around it: two pencils, split at a vertex off
-        // that edge.
-        const PlaneChart chart(f);
-        const ExactPoint2 o = chart.toChart(apex);
-        chordEnds.push_back(apex);
-        std::vector<std::pair<std::size_t, std::size_t>> fans;
-        for (std::size_t i = 0; i < face.size() && fans.empty(); ++i) {
-          const std::size_t j = (i + 1) % face.size();
-          if (face[i] == apex || face[j] == apex || !CGAL::collinear(face[i], face[j], apex) ||
-              !CGAL::collinear_are_strictly_ordered_along_line(face[i], apex, face[j]))
-            continue;
-          std::size_t w = (j + 1) % face.size();
-          while (CGAL::collinear(face[i], face[j], face[w])) w = (w + 1) % face.size();
-          fans = {{i, w}, {w, j}};
-        }
-        if (fans.empty()) {
-          std::size_t right = face[0] == apex ? 1 : 0, left = right;
-          for (std::size_t i = right + 1; i < face.size(); ++i) {
-            if (face[i] == apex) continue;
-            if (CGAL::orientation(o, chart.toChart(face[right]), chart.toChart(face[i])) == CGAL::RIGHT_TURN) right = i;
-            if (CGAL::orientation(o, chart.toChart(face[left]), chart.toChart(face[i])) == CGAL::LEFT_TURN) left = i;
-          }
-          if (right == left) continue;
-          fans = {{right, left}};
-        }
-        for (const auto& [right, left] : fans) {
-          if (!faceMoved) break;
-          Pencil pencil;
-          pencil.apex = apex;
-          pencil.from = face[right];
-          pencil.to = face[left];
-          pencil.light = Pencil::Light::AtApex;
-          pencil.inPlaneFace = face;
-          const Vec3 a = toVec3(apex), from = toVec3(face[right]), to = toVec3(face[left]);
-          cast(surface, pencil, {PencilSpan::Kind::Beyond, a, from, to}, polygon.id);
-        }
-      }
-      // The lines from the light's chord in this plane through the face fill
-      // the event between the two pencils above: a pencil through each vertex
-      // of the face, over the chord.
-      if (chordEnds.size() < 2 || chordEnds.front() == chordEnds.back()) continue;
-      castFacePlaneCrossings(lightId, polygon, face, chordEnds.front(), chordEnds.back(), f, faceMoved);
-      for (std::size_t i = 0; i < face.size() && faceMoved; ++i) {
-        // A vertex on the chord's line (a face touching the light's plane
-        // there) has no pencil: its lines stay in the light's plane.
-        // (So is every corner the clipping made.)
-        if (faceVertex[i] < 0 || CGAL::collinear(face[i], chordEnds.front(), chordEnds.back())) continue;
-        DiscontinuitySurface surface;
-        surface.lightId = lightId;
-        surface.type = EventType::EeeLightEdge;
-        for (int j = 0; j < topology.polygonSize(polygon.id); ++j)
-          surface.generators.edges.push_back(topology.polygonEdge(polygon.id, j));
-        surface.generators.vertices = {faceVertex[i]};
-        Pencil pencil;
-        pencil.apex = face[i];
-        pencil.from = chordEnds.front();
-        pencil.to = chordEnds.back();
-        pencil.light = Pencil::Light::AtParameter;
-        const Vec3 p = toVec3(face[i]), v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
-        cast(std::move(surface), pencil, {PencilSpan::Kind::Behind, p, v0, v1}, polygon.id);
+      if (si * sj == CGAL::NEGATIVE) {
+        clipped.push_back(lerp(face[i], face[j], gi / (gi - gj)));
+        clippedVertex.push_back(-1);
       }
     }
+    if (!front) return;
+    face = std::move(clipped);
+    faceVertex = std::move(clippedVertex);
+  }
+  std::vector<ExactPoint3> chordEnds;  // where the face's plane meets the light's boundary
+  for (int k = 0; k < n; ++k) {
+    const int k1 = (k + 1) % n;
+    const CGAL::Sign s0 = CGAL::sign(side[k]), s1 = CGAL::sign(side[k1]);
+    ExactPoint3 apex;
+    DiscontinuitySurface surface;
+    surface.lightId = lightId;
+    if (s0 == CGAL::ZERO) {  // a light vertex in the face's plane
+      apex = light.exactVertices[k];
+      surface.type = EventType::EvLightVertex;
+      surface.generators.lightVertex = k;
+    } else if (s0 * s1 == CGAL::NEGATIVE) {
+      apex = lerp(light.exactVertices[k], light.exactVertices[k1], side[k] / (side[k] - side[k1]));
+      surface.type = EventType::EeeLightEdge;
+      surface.generators.lightEdge = k;
+    } else {
+      continue;
+    }
+    surface.generators.edges = owner.edges;
+    // The face's extreme vertices as seen from the apex bound the pencil.
+    // The apex may lie on the face (a face touching the light's plane): at
+    // a vertex (a light vertex on it), or inside an edge, where the face
+    // spans half the plane around it: two pencils, split at a vertex off
+    // that edge.
+    const PlaneChart chart(f);
+    const ExactPoint2 o = chart.toChart(apex);
+    chordEnds.push_back(apex);
+    std::vector<std::pair<std::size_t, std::size_t>> fans;
+    for (std::size_t i = 0; i < face.size() && fans.empty(); ++i) {
+      const std::size_t j = (i + 1) % face.size();
+      if (face[i] == apex || face[j] == apex || !CGAL::collinear(face[i], face[j], apex) ||
+          !CGAL::collinear_are_strictly_ordered_along_line(face[i], apex, face[j]))
+        continue;
+      std::size_t w = (j + 1) % face.size();
+      while (CGAL::collinear(face[i], face[j], face[w])) w = (w + 1) % face.size();
+      fans = {{i, w}, {w, j}};
+    }
+    if (fans.empty()) {
+      std::size_t right = face[0] == apex ? 1 : 0, left = right;
+      for (std::size_t i = right + 1; i < face.size(); ++i) {
+        if (face[i] == apex) continue;
+        if (CGAL::orientation(o, chart.toChart(face[right]), chart.toChart(face[i])) == CGAL::RIGHT_TURN) right = i;
+        if (CGAL::orientation(o, chart.toChart(face[left]), chart.toChart(face[i])) == CGAL::LEFT_TURN) left = i;
+      }
+      if (right == left) continue;
+      fans = {{right, left}};
+    }
+    for (const auto& [right, left] : fans) {
+      if (!faceMoved) break;
+      Pencil pencil;
+      pencil.apex = apex;
+      pencil.from = face[right];
+      pencil.to = face[left];
+      pencil.light = Pencil::Light::AtApex;
+      pencil.inPlaneFace = face;
+      const Vec3 a = toVec3(apex), from = toVec3(face[right]), to = toVec3(face[left]);
+      cast(surface, pencil, {PencilSpan::Kind::Beyond, a, from, to}, owner.polygonId);
+    }
+  }
+  // The lines from the light's chord in this plane through the face fill
+  // the event between the two pencils above: a pencil through each vertex
+  // of the face, over the chord.
+  if (chordEnds.size() < 2 || chordEnds.front() == chordEnds.back()) return;
+  castFacePlaneCrossings(lightId, owner, face, chordEnds.front(), chordEnds.back(), f, faceMoved);
+  for (std::size_t i = 0; i < face.size() && faceMoved; ++i) {
+    // A vertex on the chord's line (a face touching the light's plane
+    // there) has no pencil: its lines stay in the light's plane.
+    // (So is every corner the clipping made.)
+    if (faceVertex[i] < 0 || CGAL::collinear(face[i], chordEnds.front(), chordEnds.back())) continue;
+    DiscontinuitySurface surface;
+    surface.lightId = lightId;
+    surface.type = EventType::EeeLightEdge;
+    surface.generators.edges = owner.edges;
+    surface.generators.vertices = {faceVertex[i]};
+    Pencil pencil;
+    pencil.apex = face[i];
+    pencil.from = chordEnds.front();
+    pencil.to = chordEnds.back();
+    pencil.light = Pencil::Light::AtParameter;
+    const Vec3 p = toVec3(face[i]), v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
+    cast(std::move(surface), pencil, {PencilSpan::Kind::Behind, p, v0, v1}, owner.polygonId);
   }
 }
 
-void DiscontinuityMesher::Impl::castFacePlaneCrossings(int lightId, const ScenePolygon& polygon,
+void DiscontinuityMesher::Impl::castFacePlaneCrossings(int lightId, const PlaneFace& owner,
                                                       const std::vector<ExactPoint3>& face, const ExactPoint3& chordFrom,
                                                       const ExactPoint3& chordTo, const ExactAffine& plane,
                                                       bool faceMoved) {
@@ -1574,8 +1644,7 @@ void DiscontinuityMesher::Impl::castFacePlaneCrossings(int lightId, const SceneP
       DiscontinuitySurface surface;
       surface.lightId = lightId;
       surface.type = EventType::EeeLightEdge;
-      for (int j = 0; j < topology.polygonSize(polygon.id); ++j)
-        surface.generators.edges.push_back(topology.polygonEdge(polygon.id, j));
+      surface.generators.edges = owner.edges;
       surface.generators.edges.push_back(e);
       Pencil pencil;
       pencil.apex = crossing;
@@ -1583,7 +1652,7 @@ void DiscontinuityMesher::Impl::castFacePlaneCrossings(int lightId, const SceneP
       pencil.to = lerp(chordFrom, chordTo, t1);
       pencil.light = Pencil::Light::AtParameter;
       const Vec3 apex = toVec3(crossing), v0 = toVec3(pencil.from), v1 = toVec3(pencil.to);
-      cast(std::move(surface), pencil, {PencilSpan::Kind::Behind, apex, v0, v1}, polygon.id);
+      cast(std::move(surface), pencil, {PencilSpan::Kind::Behind, apex, v0, v1}, owner.polygonId);
     }
   }
 }

@@ -368,6 +368,29 @@ SCENES["eee-island"] = scene(
     light=[[2.0, 2.5, 2.99], [3.0, 2.5, 2.99], [3.0, 1.5, 2.99], [2.0, 1.5, 2.99]])
 
 
+def open_box(lo, hi):
+    """A box without its side face at y = lo.y: an open surface."""
+    faces = box(lo, hi)
+    del faces[2]
+    return faces
+
+
+SCENES["open-box"] = scene(
+    "open-box",
+    "A box over the floor with its side face at y = -0.4 left out (session 27): seen from the plane of "
+    "the missing face, the rim's edges line up as a face's would, and those events were not cast "
+    "(session 25, an open surface's rim); two floor faces held two aspects.",
+    [("floor", [FLOOR]), ("open-box", open_box((0.3, -0.4, 0.3), (0.7, 0.2, 0.6)))])
+
+SCENES["open-box-moving"] = scene(
+    "open-box-moving",
+    "open-box moving over three frames (0.1 m along x, then turned 20 degrees about z): the rim's "
+    "events move with it, and the incremental update casts them as a full build does.",
+    [("floor", [FLOOR]),
+     ("open-box", {"polygons": open_box((0.3, -0.4, 0.3), (0.7, 0.2, 0.6)), "dynamic": True,
+                   "poses": [translation(0, 0, 0), translation(0.1, 0, 0),
+                             {"translate": [0.1, 0, 0], "rotate": {"axis": [0, 0, 1], "degrees": 20.0}}]})])
+
 def boxes_of(polygons):
     """The boxes of an object: its polygons joined by shared vertices, each a list of polygon
     indices, in the order of their first polygon."""

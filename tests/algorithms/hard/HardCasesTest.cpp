@@ -358,6 +358,10 @@ const HardCaseSpec kPassing[] = {
     // Two stacks of boxes (HardEeeIsland below): every receiver passes, its
     // low box's side (polygon 13) too, since session 25 or 26 (found in 27).
     {"eee-island"},
+    // Session 27: the rim of an open surface (a box without one side face)
+    // has the events of the missing face's plane.
+    {"open-box"},
+    {"open-box-moving"},
     // (clutter-dense-1500-gap, session 27, passes these too, in 27 s: its
     // fault is tested in DiscontinuityMesherTest instead.)
     // (clutter-1000-corner passes these too, in 95 s: its edits near the

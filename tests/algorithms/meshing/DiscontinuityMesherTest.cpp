@@ -309,6 +309,14 @@ TEST(DiscontinuityMesher, CastsThePencilOfTwoParallelEdgesWithAThird) {
   expectComplete(loadDataScene("hard/clutter-dense-1500-parallel.scene.json"), 0, 8, 3, 100);
 }
 
+// An open surface's rim: a box with one side face left out (hard case
+// open-box). Seen from the plane of the missing face the rim's edges line
+// up as a face's would; without those events two floor faces held two
+// aspects (session 25 found it, 27 casts them).
+TEST(DiscontinuityMesher, CastsThePlaneOfAnOpenSurfacesRim) {
+  expectComplete(loadDataScene("hard/open-box.scene.json"), 0, 16, 3, 30);
+}
+
 // An EEE family of three occluder edges visible over a stretch narrower than
 // the initial samples' step, between two lines blocked by different boxes
 // (hard case clutter-dense-1500-gap: a box stacked on the first edge's box
