@@ -1344,7 +1344,8 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
     for (int i = 0; i < topology.polygonSize(polygon.id); ++i) owner.edges.push_back(topology.polygonEdge(polygon.id, i));
     for (const auto& [candidateFace, candidateVertex] : candidates) castFacePlane(lightId, owner, candidateFace, candidateVertex);
   }
-  for (const OpenRim& rim : openRims(lightId)) castFacePlane(lightId, rim.owner, rim.corners, rim.vertices);
+  for (const OpenRim& rim : openRims(lightId))
+    for (const auto& [face, faceVertices] : rim.faces) castFacePlane(lightId, rim.owner, face, faceVertices);
 }
 
 std::vector<DiscontinuityMesher::Impl::OpenRim> DiscontinuityMesher::Impl::openRims(int lightId) const {
@@ -1366,7 +1367,7 @@ std::vector<DiscontinuityMesher::Impl::OpenRim> DiscontinuityMesher::Impl::openR
     rim.owner.object = start.object;
     bool closed = false, simple = true;
     int edge = first, at = start.v1;
-    rim.vertices.push_back(start.v0);
+    std::vector<int> vertices{start.v0};
     while (true) {
       walked[edge] = 1;
       rim.owner.edges.push_back(edge);
@@ -1375,7 +1376,7 @@ std::vector<DiscontinuityMesher::Impl::OpenRim> DiscontinuityMesher::Impl::openR
         closed = true;
         break;
       }
-      rim.vertices.push_back(at);
+      vertices.push_back(at);
       int next = -1;
       for (int e : topology.vertices()[at].edges)
         if (e != edge && !walked[e] && topology.edges()[e].polygons.size() == 1) next = e;
@@ -1384,24 +1385,48 @@ std::vector<DiscontinuityMesher::Impl::OpenRim> DiscontinuityMesher::Impl::openR
       at = n.v0 == at ? n.v1 : n.v0;
       edge = next;
     }
-    if (!closed || !simple || rim.vertices.size() < 3) continue;
+    if (!closed || !simple || vertices.size() < 3) continue;
     // One polygon's own outline (a lone polygon): its face-plane events.
     std::set<int> polygons;
     for (int e : rim.owner.edges) polygons.insert(topology.edges()[e].polygons.front());
     if (polygons.size() < 2) continue;
-    for (int v : rim.vertices) rim.corners.push_back(toExact(topology.vertices()[v].position));
-    if (!exactlyPlanarConvex(rim.corners)) continue;
+    // As for a polygon (castFacePlaneSurfaces): the rim whole when it is
+    // exactly planar and convex, each corner's triangle when it is convex
+    // and planar only to within rounding (1e-9 of the scene's size: a turned
+    // rim's corners round off its plane), else nothing.
+    ScenePolygon loop;
+    std::vector<ExactPoint3> corners;
+    for (int v : vertices) {
+      loop.vertices.push_back(topology.vertices()[v].position);
+      corners.push_back(toExact(loop.vertices.back()));
+    }
+    const PolygonPlane fit = polygonPlane(loop.vertices);
+    loop.normal = fit.normal;
+    const bool exact = exactlyPlanarConvex(corners);
+    double offPlane = 0.0;
+    for (const Vec3& v : loop.vertices) offPlane = std::fmax(offPlane, std::fabs(dot(fit.normal, v - fit.centroid)));
+    if (!exact && !(isConvex(loop) && offPlane <= 1e-9 * scene.size)) continue;
     // A rim in the plane of a polygon along it bounds a flat patch whose
     // polygons' planes are cast already.
-    const ExactPlane3 plane(rim.corners[0], rim.corners[1], rim.corners[2]);
     bool flat = false;
     for (int polygonId : polygons) {
-      const auto& q = frame.polygons[polygonId].vertices;
       bool inPlane = true;
-      for (const Vec3& v : q) inPlane = inPlane && plane.has_on(toExact(v));
+      for (const Vec3& v : frame.polygons[polygonId].vertices)
+        inPlane = inPlane && (exact ? ExactPlane3(corners[0], corners[1], corners[2]).has_on(toExact(v))
+                                    : std::fabs(dot(fit.normal, v - fit.centroid)) <= 1e-9 * scene.size);
       flat = flat || inPlane;
     }
     if (flat) continue;
+    if (exact) {
+      rim.faces.emplace_back(corners, vertices);
+    } else {
+      const std::size_t m = corners.size();
+      for (std::size_t i = 0; i < m; ++i) {
+        const std::size_t h = (i + m - 1) % m, j = (i + 1) % m;
+        if (CGAL::collinear(corners[h], corners[i], corners[j])) continue;
+        rim.faces.push_back({{corners[h], corners[i], corners[j]}, {vertices[h], vertices[i], vertices[j]}});
+      }
+    }
     // The rim's events cast for the light when some polygon along it casts.
     bool casts = false;
     for (int polygonId : polygons) casts = casts || (analysis.casts(lightId, polygonId) && !lights[lightId].polygonInPlane[polygonId]);

@@ -459,15 +459,17 @@ struct DiscontinuityMesher::Impl {
     std::vector<int> edges;  ///< the generators: the polygon's or the rim's edges
   };
   /// A closed loop of boundary edges (each of one polygon) of an object,
-  /// convex and exactly planar, not in the plane of a polygon along it: an
-  /// open surface's missing face. Seen from a point of its plane the rim's
+  /// convex and planar (to within rounding), not in the plane of a polygon
+  /// along it: an open surface's missing face. Seen from a point of its plane the rim's
   /// edges line up as a face's would (session 25: a box with one side face
   /// left out lacked those events). Only rims some polygon of which casts
   /// for the light.
   struct OpenRim {
     PlaneFace owner;
-    std::vector<ExactPoint3> corners;
-    std::vector<int> vertices;  ///< topology vertices of the corners
+    /// What castFacePlane casts: the rim whole, or each corner's triangle
+    /// when the rim is planar only to within rounding (corners, and their
+    /// topology vertices).
+    std::vector<std::pair<std::vector<ExactPoint3>, std::vector<int>>> faces;
   };
   std::vector<OpenRim> openRims(int lightId) const;
   /// The face-plane events of one face (whole, or a corner's triangle).

@@ -391,6 +391,30 @@ SCENES["open-box-moving"] = scene(
                    "poses": [translation(0, 0, 0), translation(0.1, 0, 0),
                              {"translate": [0.1, 0, 0], "rotate": {"axis": [0, 0, 1], "degrees": 20.0}}]})])
 
+def turned_about(polygons, axis, degrees, centre):
+    """The polygons turned by `degrees` about `axis` through `centre` (Rodrigues' formula)."""
+    length = math.sqrt(sum(a * a for a in axis))
+    k = [a / length for a in axis]
+    c, s_ = math.cos(math.radians(degrees)), math.sin(math.radians(degrees))
+
+    def turn(v):
+        p = [v[i] - centre[i] for i in range(3)]
+        d = sum(k[i] * p[i] for i in range(3))
+        cross = [k[1] * p[2] - k[2] * p[1], k[2] * p[0] - k[0] * p[2], k[0] * p[1] - k[1] * p[0]]
+        return [centre[i] + p[i] * c + cross[i] * s_ + k[i] * d * (1 - c) for i in range(3)]
+
+    return mapped(polygons, turn)
+
+
+SCENES["open-box-turned"] = scene(
+    "open-box-turned",
+    "open-box turned 15 degrees about the axis (1, 2, 3) through (0.5, -0.1, 0.45) (session 27): its "
+    "rim's corners, rounded, are coplanar only to within rounding; like a polygon's, the missing "
+    "face's events then come from each corner's triangle (without them three floor faces held two "
+    "aspects).",
+    [("floor", [FLOOR]),
+     ("open-box", turned_about(open_box((0.3, -0.4, 0.3), (0.7, 0.2, 0.6)), (1, 2, 3), 15.0, (0.5, -0.1, 0.45)))])
+
 def boxes_of(polygons):
     """The boxes of an object: its polygons joined by shared vertices, each a list of polygon
     indices, in the order of their first polygon."""

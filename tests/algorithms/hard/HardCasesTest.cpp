@@ -362,6 +362,7 @@ const HardCaseSpec kPassing[] = {
     // has the events of the missing face's plane.
     {"open-box"},
     {"open-box-moving"},
+    {"open-box-turned"},
     // (clutter-dense-1500-gap, session 27, passes these too, in 27 s: its
     // fault is tested in DiscontinuityMesherTest instead.)
     // (clutter-1000-corner passes these too, in 95 s: its edits near the

@@ -315,6 +315,9 @@ TEST(DiscontinuityMesher, CastsThePencilOfTwoParallelEdgesWithAThird) {
 // aspects (session 25 found it, 27 casts them).
 TEST(DiscontinuityMesher, CastsThePlaneOfAnOpenSurfacesRim) {
   expectComplete(loadDataScene("hard/open-box.scene.json"), 0, 16, 3, 30);
+  // Turned, the rim's corners are coplanar to within rounding only: each
+  // corner's triangle, as for a polygon.
+  expectComplete(loadDataScene("hard/open-box-turned.scene.json"), 0, 16, 3, 30);
 }
 
 // An EEE family of three occluder edges visible over a stretch narrower than
