@@ -1333,12 +1333,7 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
     if (exactlyPlanarConvex(whole)) {
       candidates.emplace_back(whole, wholeVertex);
     } else if (polygonConvex[polygon.id]) {
-      const std::size_t m = whole.size();
-      for (std::size_t i = 0; i < m; ++i) {
-        const std::size_t h = (i + m - 1) % m, j = (i + 1) % m;
-        if (CGAL::collinear(whole[h], whole[i], whole[j])) continue;
-        candidates.push_back({{whole[h], whole[i], whole[j]}, {wholeVertex[h], wholeVertex[i], wholeVertex[j]}});
-      }
+      candidates = cornerTriangles(whole, wholeVertex);
     }
     PlaneFace owner{polygon.objectIndex, polygon.id, {}};
     for (int i = 0; i < topology.polygonSize(polygon.id); ++i) owner.edges.push_back(topology.polygonEdge(polygon.id, i));
@@ -1346,6 +1341,18 @@ void DiscontinuityMesher::Impl::castFacePlaneSurfaces(int lightId) {
   }
   for (const OpenRim& rim : openRims(lightId))
     for (const auto& [face, faceVertices] : rim.faces) castFacePlane(lightId, rim.owner, face, faceVertices);
+}
+
+std::vector<std::pair<std::vector<ExactPoint3>, std::vector<int>>> DiscontinuityMesher::Impl::cornerTriangles(
+    const std::vector<ExactPoint3>& corners, const std::vector<int>& vertices) {
+  std::vector<std::pair<std::vector<ExactPoint3>, std::vector<int>>> triangles;
+  const std::size_t m = corners.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t h = (i + m - 1) % m, j = (i + 1) % m;
+    if (CGAL::collinear(corners[h], corners[i], corners[j])) continue;
+    triangles.push_back({{corners[h], corners[i], corners[j]}, {vertices[h], vertices[i], vertices[j]}});
+  }
+  return triangles;
 }
 
 std::vector<DiscontinuityMesher::Impl::OpenRim> DiscontinuityMesher::Impl::openRims(int lightId) const {
@@ -1420,12 +1427,7 @@ std::vector<DiscontinuityMesher::Impl::OpenRim> DiscontinuityMesher::Impl::openR
     if (exact) {
       rim.faces.emplace_back(corners, vertices);
     } else {
-      const std::size_t m = corners.size();
-      for (std::size_t i = 0; i < m; ++i) {
-        const std::size_t h = (i + m - 1) % m, j = (i + 1) % m;
-        if (CGAL::collinear(corners[h], corners[i], corners[j])) continue;
-        rim.faces.push_back({{corners[h], corners[i], corners[j]}, {vertices[h], vertices[i], vertices[j]}});
-      }
+      rim.faces = cornerTriangles(corners, vertices);
     }
     // The rim's events cast for the light when some polygon along it casts.
     bool casts = false;

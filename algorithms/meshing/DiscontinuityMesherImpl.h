@@ -472,6 +472,11 @@ struct DiscontinuityMesher::Impl {
     std::vector<std::pair<std::vector<ExactPoint3>, std::vector<int>>> faces;
   };
   std::vector<OpenRim> openRims(int lightId) const;
+  /// Each corner's triangle (previous, corner, next) of a convex face that is
+  /// planar only to within rounding, with the corners' topology vertices;
+  /// collinear corners left out.
+  static std::vector<std::pair<std::vector<ExactPoint3>, std::vector<int>>> cornerTriangles(
+      const std::vector<ExactPoint3>& corners, const std::vector<int>& vertices);
   /// The face-plane events of one face (whole, or a corner's triangle).
   void castFacePlane(int lightId, const PlaneFace& owner, const std::vector<ExactPoint3>& face,
                      const std::vector<int>& faceVertices);
