@@ -19,6 +19,39 @@ std::string aspectsAt(const ReferenceIrradiance& reference, int lights, const Ve
 
 namespace {
 
+/// The EEE edges of each face of a mesh, to tell points within `band` of
+/// one (in the mesh's chart) from the rest.
+class ChordBand {
+ public:
+  ChordBand(const ReceiverMesh& mesh, double band) : band_(band) {
+    if (!(band > 0)) return;
+    for (const MeshEdge& edge : mesh.edges()) {
+      bool eee = false;
+      for (const EdgeSource& source : edge.sources)
+        eee = eee || source.type == EventType::EeeLightEdge || source.type == EventType::EeeOccluders;
+      if (!eee) continue;
+      const std::array<double, 4> chord{CGAL::to_double(edge.a.x()), CGAL::to_double(edge.a.y()),
+                                        CGAL::to_double(edge.b.x()), CGAL::to_double(edge.b.y())};
+      for (int face : {edge.leftFaceId, edge.rightFaceId}) chords_[face].push_back(chord);
+    }
+  }
+  bool holds(int faceId, const ExactPoint2& q) const {
+    const auto it = chords_.find(faceId);
+    if (it == chords_.end()) return false;
+    const double x = CGAL::to_double(q.x()), y = CGAL::to_double(q.y());
+    for (const auto& [ax, ay, bx, by] : it->second) {
+      const double dx = bx - ax, dy = by - ay, length2 = dx * dx + dy * dy;
+      const double t = length2 > 0 ? std::clamp(((x - ax) * dx + (y - ay) * dy) / length2, 0.0, 1.0) : 0.0;
+      if (std::hypot(x - ax - t * dx, y - ay - t * dy) < band_) return true;
+    }
+    return false;
+  }
+
+ private:
+  double band_;
+  std::map<int, std::vector<std::array<double, 4>>> chords_;  // face → its EEE edges (chart doubles)
+};
+
 double triangleWidth(const MeshTriangle& t) {
   const double ax = CGAL::to_double(t.a.x()), ay = CGAL::to_double(t.a.y());
   const double bx = CGAL::to_double(t.b.x()), by = CGAL::to_double(t.b.y());
@@ -60,26 +93,7 @@ CompletenessCheck checkMeshCompleteness(const ReceiverMesh& mesh, const Referenc
     for (auto it = byFace.begin(); it != byFace.end();) it = inside.count(it->first) ? std::next(it) : byFace.erase(it);
   check.narrowFaces = static_cast<int>(seen.size() - byFace.size());
 
-  std::map<int, std::vector<std::array<double, 4>>> eeeEdges;  // face → its EEE edges (chart doubles)
-  if (chordBand > 0)
-    for (const MeshEdge& edge : mesh.edges()) {
-      bool eee = false;
-      for (const EdgeSource& source : edge.sources)
-        eee = eee || source.type == EventType::EeeLightEdge || source.type == EventType::EeeOccluders;
-      if (!eee) continue;
-      const std::array<double, 4> chord{CGAL::to_double(edge.a.x()), CGAL::to_double(edge.a.y()),
-                                        CGAL::to_double(edge.b.x()), CGAL::to_double(edge.b.y())};
-      for (int face : {edge.leftFaceId, edge.rightFaceId}) eeeEdges[face].push_back(chord);
-    }
-  auto inBand = [&](int faceId, const ExactPoint2& q) {
-    const double x = CGAL::to_double(q.x()), y = CGAL::to_double(q.y());
-    for (const auto& [ax, ay, bx, by] : eeeEdges[faceId]) {
-      const double dx = bx - ax, dy = by - ay, length2 = dx * dx + dy * dy;
-      const double t = length2 > 0 ? std::clamp(((x - ax) * dx + (y - ay) * dy) / length2, 0.0, 1.0) : 0.0;
-      if (std::hypot(x - ax - t * dx, y - ay - t * dy) < chordBand) return true;
-    }
-    return false;
-  };
+  const ChordBand band(mesh, chordBand);
 
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> unit(0.05, 0.95);
@@ -97,7 +111,7 @@ CompletenessCheck checkMeshCompleteness(const ReceiverMesh& mesh, const Referenc
       }
       const double w = 1.0 - u - v;
       const ExactPoint2 q(t.a.x() * w + t.b.x() * u + t.c.x() * v, t.a.y() * w + t.b.y() * u + t.c.y() * v);
-      if (chordBand > 0 && inBand(faceId, q)) {
+      if (band.holds(faceId, q)) {
         ++check.bandSamples;
         continue;
       }
@@ -117,14 +131,18 @@ CompletenessCheck checkMeshCompleteness(const ReceiverMesh& mesh, const Referenc
 }
 
 PropagationCheck checkAgainstWholeClipping(const Scene& scene, const ShadowSolution& solution,
-                                           const std::vector<int>* receivers) {
+                                           const std::vector<int>* receivers, double chordBand) {
   const ReferenceIrradiance reference(scene, solution.frame());
   const std::set<int> wanted = receivers ? std::set<int>(receivers->begin(), receivers->end()) : std::set<int>{};
-  std::map<std::pair<int, int>, Vec3> points;
-  for (const ReceiverMesh& mesh : solution.mesher().meshes())
-    if (!receivers || wanted.count(mesh.polygonId()))
-      for (const MeshFace& face : mesh.faces())
-        points[{mesh.polygonId(), face.faceId}] = mesh.solvePoint(face);  // where the solution solved it
+  std::map<std::pair<int, int>, std::pair<Vec3, bool>> points;  // where the solution solved it, near a chord
+  for (const ReceiverMesh& mesh : solution.mesher().meshes()) {
+    if (receivers && !wanted.count(mesh.polygonId())) continue;
+    const ChordBand band(mesh, chordBand);
+    for (const MeshFace& face : mesh.faces()) {
+      const Vec3 p = mesh.solvePoint(face);
+      points[{mesh.polygonId(), face.faceId}] = {p, band.holds(face.faceId, mesh.chart().toChart(toExact(p)))};
+    }
+  }
   double maximum = 0.0;
   for (const SolvedFace& face : solution.faces())
     for (const VisibleRegion& aspect : face.aspects) maximum = std::max(maximum, aspect.irradiance);
@@ -133,15 +151,17 @@ PropagationCheck checkAgainstWholeClipping(const Scene& scene, const ShadowSolut
     const auto at = points.find({face.polygonId, face.faceId});
     if (at == points.end()) continue;
     for (const VisibleRegion& aspect : face.aspects) {
-      const VisibleRegion whole = reference.visibleRegion(at->second, face.polygonId, aspect.lightIndex);
+      const auto& [point, nearChord] = at->second;
+      const VisibleRegion whole = reference.visibleRegion(point, face.polygonId, aspect.lightIndex);
       ++check.aspects;
       const bool sameKey = whole.aspectKey() == aspect.aspectKey();
       const bool sameValue = std::fabs(whole.irradiance - aspect.irradiance) <= 1e-9 * maximum;
       check.keyDifferences += !sameKey;
       check.valueDifferences += !sameValue;
-      if (!sameKey || !sameValue)
-        check.differences.push_back({face.polygonId, face.faceId, aspect.lightIndex, at->second, aspect.irradiance,
-                                     whole.irradiance, !sameKey, aspect.aspectKey(), whole.aspectKey()});
+      if (sameKey && sameValue) continue;
+      check.nearChord += nearChord;
+      check.differences.push_back({face.polygonId, face.faceId, aspect.lightIndex, point, aspect.irradiance,
+                                   whole.irradiance, !sameKey, nearChord, aspect.aspectKey(), whole.aspectKey()});
     }
   }
   return check;

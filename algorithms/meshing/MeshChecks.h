@@ -57,6 +57,7 @@ struct AspectDifference {
   Vec3 point;  ///< where the face was solved
   double propagated = 0.0, clipped = 0.0;  ///< irradiance of the light, W/m²
   bool keyDiffers = false;
+  bool nearChord = false;  ///< the point lies within the chord band of an EEE edge of the face
   std::string propagatedKey, clippedKey;
 };
 
@@ -64,12 +65,15 @@ struct PropagationCheck {
   int aspects = 0;
   int keyDifferences = 0;
   int valueDifferences = 0;  ///< more than 1e-9 of the largest aspect's value apart
+  int nearChord = 0;  ///< differences at points within the chord band (the clipping may see the neighbour's aspect)
   std::vector<AspectDifference> differences;
 };
 
 /// Every face's backprojections of `solution` against the whole clipping
-/// at the point it was solved at (only the faces of `receivers`, if given).
+/// at the point it was solved at (only the faces of `receivers`, if given);
+/// differences at points closer than `chordBand` to an EEE edge of their
+/// face are flagged (see checkMeshCompleteness).
 PropagationCheck checkAgainstWholeClipping(const Scene& scene, const ShadowSolution& solution,
-                                           const std::vector<int>* receivers = nullptr);
+                                           const std::vector<int>* receivers = nullptr, double chordBand = 0.0);
 
 }  // namespace penumbra

@@ -73,7 +73,7 @@ int runCheck(const CheckOptions& options) {
       std::cerr << "check: completeness, " << done << " of " << receivers.size() << " polygons\n";
   }
   const double completenessSeconds = seconds() - solveSeconds;
-  const PropagationCheck propagation = checkAgainstWholeClipping(scene, solution, &receivers);
+  const PropagationCheck propagation = checkAgainstWholeClipping(scene, solution, &receivers, chordBand);
   const double propagationSeconds = seconds() - solveSeconds - completenessSeconds;
 
   {
@@ -85,10 +85,11 @@ int runCheck(const CheckOptions& options) {
   }
   {
     AtomicFile csv(out.file("backprojection_differences.csv"));
-    csv.stream() << "polygon_id,face_id,light,x,y,z,propagated,whole_clipping,aspect_differs\n";
+    csv.stream() << "polygon_id,face_id,light,x,y,z,propagated,whole_clipping,aspect_differs,near_chord\n";
     for (const AspectDifference& d : propagation.differences)
       csv.stream() << d.polygonId << ',' << d.faceId << ',' << d.light << ',' << point(d.point) << ','
-                   << number(d.propagated) << ',' << number(d.clipped) << ',' << (d.keyDiffers ? 1 : 0) << '\n';
+                   << number(d.propagated) << ',' << number(d.clipped) << ',' << (d.keyDiffers ? 1 : 0) << ','
+                   << (d.nearChord ? 1 : 0) << '\n';
     csv.commit();
   }
   nlohmann::ordered_json summary;
@@ -106,6 +107,7 @@ int runCheck(const CheckOptions& options) {
   summary["backprojections"] = {{"aspects", propagation.aspects},
                                 {"aspect_differences", propagation.keyDifferences},
                                 {"value_differences", propagation.valueDifferences},
+                                {"differences_within_chord_band", propagation.nearChord},
                                 {"seconds", propagationSeconds}};
   nlohmann::ordered_json examples = nlohmann::ordered_json::array();
   for (const FaceWithTwoAspects& f : completeness.inconsistent) {
@@ -124,7 +126,7 @@ int runCheck(const CheckOptions& options) {
   std::cout << "check: " << completeness.inconsistent.size() << " of " << completeness.faces
             << " faces hold two aspects; " << propagation.keyDifferences << " of " << propagation.aspects
             << " backprojections differ from the whole clipping in aspect, " << propagation.valueDifferences
-            << " in value\n";
+            << " in value (" << propagation.nearChord << " of the differences within the chord band)\n";
   return 0;
 }
 

@@ -58,7 +58,7 @@ set(PENUMBRA_TINY_SCENE ${PENUMBRA_TEST_DATA_DIR}/scenes/tiny-box.scene.json)
 
 # check: the tiny scene's frame 1 is complete and its backprojections are the clipping.
 penumbra_batch_test(NAME check.tiny
-  STDOUT_REGEX "check: 0 of [1-9][0-9]* faces hold two aspects; 0 of [1-9][0-9]* backprojections differ from the whole clipping in aspect, 0 in value"
+  STDOUT_REGEX "check: 0 of [1-9][0-9]* faces hold two aspects; 0 of [1-9][0-9]* backprojections differ from the whole clipping in aspect, 0 in value \\(0 of the differences within the chord band\\)"
   ONLY_FILES out out/faces_with_two_aspects.csv out/backprojection_differences.csv out/summary.json
   ARGS check ${PENUMBRA_TINY_SCENE} --out out --frame 1)
 penumbra_batch_test(NAME check.bad-receiver EXPECT_EXIT 1 ONE_ERROR_LINE ONLY_FILES
