@@ -309,11 +309,17 @@ void UniformGrid::addSurface(const std::vector<int>& voxels, int surfaceId) {
                 fresh.end());
   }
   if (fresh.empty()) return;
-  for (int voxel : fresh) surfaces_[voxel].push_back(surfaceId);
+  for (int voxel : fresh) {
+    std::vector<int>& list = surfaces_[voxel];
+    const std::size_t capacity = list.capacity();
+    list.push_back(surfaceId);
+    surfaceListBytes_ += (list.capacity() - capacity) * sizeof(int);
+  }
   std::vector<int>& mine = surfaceVoxels_[surfaceId];
-  const std::size_t before = mine.size();
+  const std::size_t before = mine.size(), capacity = mine.capacity();
   mine.insert(mine.end(), fresh.begin(), fresh.end());
   std::inplace_merge(mine.begin(), mine.begin() + static_cast<std::ptrdiff_t>(before), mine.end());
+  surfaceListBytes_ += (mine.capacity() - capacity) * sizeof(int);
 }
 
 void UniformGrid::removeSurface(int surfaceId) { removeSurfaces({surfaceId}); }
@@ -327,6 +333,7 @@ void UniformGrid::removeSurfaces(const std::vector<int>& surfaceIds) {
     if (id >= static_cast<int>(gone.size())) gone.resize(id + 1, 0);
     gone[id] = 1;
     voxels.insert(voxels.end(), it->second.begin(), it->second.end());
+    surfaceListBytes_ -= it->second.capacity() * sizeof(int);
     surfaceVoxels_.erase(it);
   }
   std::sort(voxels.begin(), voxels.end());
@@ -368,6 +375,6 @@ std::vector<int> UniformGrid::surfacesNear(const std::vector<int>& voxels) const
 
 std::size_t UniformGrid::polygonListBytes() const { return listBytes(polygons_) + listBytes(polygonVoxels_); }
 
-std::size_t UniformGrid::surfaceListBytes() const { return listBytes(surfaces_) + listBytes(surfaceVoxels_); }
+std::size_t UniformGrid::surfaceListBytesRecounted() const { return listBytes(surfaces_) + listBytes(surfaceVoxels_); }
 
 }  // namespace penumbra

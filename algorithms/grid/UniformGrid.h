@@ -26,6 +26,10 @@ class UniformGrid {
   /// polygons on the boundary lie inside). Throws std::invalid_argument for
   /// empty or non-finite bounds or a resolution below 1.
   explicit UniformGrid(const Box3& bounds, std::array<int, 3> resolution = {15, 15, 15});
+  UniformGrid(const UniformGrid&) = delete;
+  UniformGrid& operator=(const UniformGrid&) = delete;
+  UniformGrid(UniformGrid&&) = default;
+  UniformGrid& operator=(UniformGrid&&) = default;
 
   /// The padded bounds the voxels tile.
   const Box3& bounds() const { return bounds_; }
@@ -89,7 +93,11 @@ class UniformGrid {
   /// Memory held by the lists (voxel lists and their reverse index), for the
   /// storage statistics the paper reports.
   std::size_t polygonListBytes() const;
-  std::size_t surfaceListBytes() const;
+  /// Kept up to date by addSurface and removeSurfaces: a recount walks every
+  /// voxel, a tenth of a second per update in a 10,000-polygon scene.
+  std::size_t surfaceListBytes() const { return surfaceListBytes_; }
+  /// The same by walking every list (the reference the running count is tested against).
+  std::size_t surfaceListBytesRecounted() const;
 
  private:
   /// Widening of every slab in grid-space tests: relative to the cell size
@@ -113,6 +121,7 @@ class UniformGrid {
   std::vector<std::vector<int>> surfaces_;
   std::unordered_map<int, std::vector<int>> polygonVoxels_;
   std::unordered_map<int, std::vector<int>> surfaceVoxels_;
+  std::size_t surfaceListBytes_ = 0;  ///< capacity of surfaces_ and surfaceVoxels_, in bytes
 };
 
 template <class F>

@@ -229,6 +229,7 @@ struct ReceiverMesh::Impl {
   std::unordered_set<const void*> pending;
   std::vector<std::pair<const void*, Vertex_handle>> pendingOrder;
   std::unique_ptr<Observer> observer;  // declared after arr: detaches first
+  std::size_t recordSweeps = 0;        // finishEdit's walks for leftover CCB records
 
   explicit Impl(const ScenePolygon& polygon);
 
@@ -295,11 +296,33 @@ class ReceiverMesh::Impl::Observer : public CGAL::Arr_observer<Arrangement::Base
   void before_merge_face(Face_handle f1, Face_handle f2, Halfedge_handle) override {
     impl_.forgetFace(f1);
     impl_.forgetFace(f2);
+    merging_ = {outerCcbOf(f1), outerCcbOf(f2)};
+    outerCcbsBefore_ = impl_.dcel().size_of_outer_ccbs();
   }
-  void after_merge_face(Face_handle f) override { impl_.renewFace(f); }
+  void after_merge_face(Face_handle f) override {
+    impl_.renewFace(f);
+    // Where CGAL left the merged-away face's outer-CCB record (Dcel), it
+    // goes now: no halfedge names it any more (they moved to the survivor's
+    // CCBs). Where CGAL deleted it, the count tells, and nothing is touched.
+    if (impl_.dcel().size_of_outer_ccbs() != outerCcbsBefore_) return;
+    const Dcel::Outer_ccb* live = outerCcbOf(f);
+    for (Dcel::Outer_ccb* record : merging_)
+      if (record && record != live) {
+        impl_.dcel().delete_outer_ccb(record);
+        return;
+      }
+  }
 
  private:
+  static Dcel::Outer_ccb* outerCcbOf(Face_handle f) {
+    if (f->number_of_outer_ccbs() == 0) return nullptr;
+    Dcel::Halfedge& h = *(*f->outer_ccbs_begin());
+    return h.is_on_inner_ccb() ? nullptr : h.outer_ccb();
+  }
+
   Impl& impl_;
+  std::array<Dcel::Outer_ccb*, 2> merging_{};
+  std::size_t outerCcbsBefore_ = 0;
 };
 
 namespace {
@@ -388,8 +411,12 @@ void ReceiverMesh::Impl::finishEdit() {
   pending.clear();
   pendingOrder.clear();
   // Bounded planar topology: one outer CCB per bounded face, none for the
-  // unbounded one. More records are CGAL's leftovers (Dcel explains).
-  if (dcel().size_of_outer_ccbs() + 1 > arr.number_of_faces()) dcel().deleteUnusedOuterCcbs();
+  // unbounded one. The observer deletes CGAL's leftovers (Dcel) as faces
+  // merge; should one escape it, every halfedge is walked.
+  if (dcel().size_of_outer_ccbs() + 1 > arr.number_of_faces()) {
+    dcel().deleteUnusedOuterCcbs();
+    ++recordSweeps;
+  }
 }
 
 Dcel& ReceiverMesh::Impl::dcel() {
@@ -457,6 +484,8 @@ void ReceiverMesh::removeSources(const std::vector<int>& surfaceIds) {
   for (Halfedge_handle e : emptied) arr.remove_edge(e);
   impl_->finishEdit();
 }
+
+std::size_t ReceiverMesh::recordSweeps() const { return impl_->recordSweeps; }
 
 bool ReceiverMesh::isValid() const {
   const Arrangement& arr = impl_->arr;

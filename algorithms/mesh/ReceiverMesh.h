@@ -137,6 +137,11 @@ class ReceiverMesh {
   /// form, non-empty sorted sources, unique face ids). Linear or worse: for
   /// tests and debugging.
   bool isValid() const;
+  /// How often an edit had to walk every halfedge to delete outer-CCB
+  /// records CGAL left behind (Dcel). The observer deletes them as faces
+  /// merge, so this stays 0; a walk costs a tenth of a second on a floor of
+  /// a 10,000-polygon scene.
+  std::size_t recordSweeps() const;
 
   /// Counts over the polygon (the outline and what is inside it).
   std::size_t vertexCount() const;

@@ -429,9 +429,9 @@ class IncrementalUpdate {
     auto crossings = [&](const ExactFT& t, std::vector<Vec3>& out) {
       const auto line = eeeLineAt(family, lightPlane, t);
       if (!line) return false;
-      out.push_back(toVec3(line->origin));
-      out.push_back(toVec3(lerp(family.a1, family.b1, line->u1)));
-      out.push_back(toVec3(lerp(family.a2, family.b2, line->u2)));
+      out.push_back(nearDoubles(line->origin));
+      out.push_back(nearDoubles(lerp(family.a1, family.b1, line->u1)));
+      out.push_back(nearDoubles(lerp(family.a2, family.b2, line->u2)));
       return true;
     };
     std::vector<EeeRun> runs;
@@ -444,9 +444,9 @@ class IncrementalUpdate {
         if (!run.crossingsKnown) {
           // A degenerate end (the line is undefined there): the run's lines
           // lie in the hull of the run of the light edge and both edges.
-          run.points = {toVec3(lerp(family.lightFrom, family.lightTo, ta)),
-                        toVec3(lerp(family.lightFrom, family.lightTo, tb)),
-                        toVec3(family.a1), toVec3(family.b1), toVec3(family.a2), toVec3(family.b2)};
+          run.points = {nearDoubles(lerp(family.lightFrom, family.lightTo, ta)),
+                        nearDoubles(lerp(family.lightFrom, family.lightTo, tb)),
+                        nearDoubles(family.a1), nearDoubles(family.b1), nearDoubles(family.a2), nearDoubles(family.b2)};
         }
         for (const Vec3& p : run.points) run.box.add(p);
         runs.push_back(std::move(run));
@@ -490,7 +490,7 @@ class IncrementalUpdate {
     // every moved box, no run needs to be made at all.
     const auto segment = m_.lightSegment(surface.lightId, Impl::eeeKeyOf(surface)[1]);
     if (!segment) return std::nullopt;
-    std::vector<Vec3> generators{toVec3(segment->first), toVec3(segment->second)};
+    std::vector<Vec3> generators{nearDoubles(segment->first), nearDoubles(segment->second)};
     std::vector<Vec3> edgeEnds;
     for (int e : surface.generators.edges)
       for (int v : {m_.topology.edges()[e].v0, m_.topology.edges()[e].v1})
@@ -503,8 +503,8 @@ class IncrementalUpdate {
     };
     std::vector<Vec3> beyond = edgeEnds;
     for (const ReceiverPiece& piece : surface.pieces) {
-      beyond.push_back(toVec3(piece.a));
-      beyond.push_back(toVec3(piece.b));
+      beyond.push_back(nearDoubles(piece.a));
+      beyond.push_back(nearDoubles(piece.b));
     }
     // Sampled lines that land on no lit front end at their dark ends.
     const std::vector<std::pair<int, Vec3>>& darkEnds = m_.frontiers[surface.id].darkEnds;
@@ -528,8 +528,8 @@ class IncrementalUpdate {
       std::vector<std::vector<Vec3>> piecesOfRun(meets.size());
       for (std::size_t i = 0; i < surface.pieces.size(); ++i) {
         const std::size_t r = static_cast<std::size_t>(surface.pieceRuns[i]);
-        piecesOfRun[r].push_back(toVec3(surface.pieces[i].a));
-        piecesOfRun[r].push_back(toVec3(surface.pieces[i].b));
+        piecesOfRun[r].push_back(nearDoubles(surface.pieces[i].a));
+        piecesOfRun[r].push_back(nearDoubles(surface.pieces[i].b));
       }
       for (const auto& end : darkEnds) piecesOfRun[static_cast<std::size_t>(end.first)].push_back(end.second);
       for (std::size_t r = 0; r < meets.size(); ++r) {
@@ -558,8 +558,8 @@ class IncrementalUpdate {
       points.push_back(m_.topology.vertices()[m_.topology.edges()[e].v1].position);
     }
     for (const ReceiverPiece& piece : surface.pieces) {
-      points.push_back(toVec3(piece.a));
-      points.push_back(toVec3(piece.b));
+      points.push_back(nearDoubles(piece.a));
+      points.push_back(nearDoubles(piece.b));
     }
     for (const auto& end : m_.frontiers[surface.id].darkEnds) points.push_back(end.second);
     Box3 bounds;
@@ -625,7 +625,7 @@ class IncrementalUpdate {
       const DiscontinuitySurface& surface = m_.surfaces[id];
       for (const ReceiverPiece& piece : surface.pieces) {
         list.emplace_back(piece.receiverId, id);
-        if (dynamic) checkInsideVolume(surface.type, surface.lightId, piece.receiverId, toVec3(piece.a), toVec3(piece.b));
+        if (dynamic) checkInsideVolume(surface.type, surface.lightId, piece.receiverId, nearDoubles(piece.a), nearDoubles(piece.b));
       }
     };
     for (int id : dsDynamic_) collect(id, dynEdgeDelList_, true);
@@ -730,8 +730,8 @@ class IncrementalUpdate {
         const DiscontinuitySurface& surface = m_.surfaces[segment.source.surfaceId];
         if (!involvesMoved(surface)) continue;
         const PlaneChart& chart = m_.meshes[r].chart();
-        checkInsideVolume(surface.type, surface.lightId, static_cast<int>(r), toVec3(chart.lift(segment.a)),
-                          toVec3(chart.lift(segment.b)));
+        checkInsideVolume(surface.type, surface.lightId, static_cast<int>(r), nearDoubles(chart.lift(segment.a)),
+                          nearDoubles(chart.lift(segment.b)));
       }
   }
 

@@ -353,6 +353,21 @@ TEST(UniformGrid, MemoryCountersGrowWithTheLists) {
   EXPECT_GT(grid.surfaceListBytes(), surfaces0);
 }
 
+TEST(UniformGrid, RunningSurfaceListBytesEqualARecountThroughAddsAndRemovals) {
+  UniformGrid grid = tenCube();
+  for (int id = 0; id < 40; ++id) {
+    const double z = 0.25 * id;
+    grid.addSurface(grid.voxelsOfConvexPolygon({{0, 0, z}, {10, 0, z}, {10, 10, 10 - z}}), id);
+    if (id % 3 == 0) grid.addSurface(grid.voxelsOfConvexPolygon({{0, 5, 0}, {5, 5, 10}, {0, 10, 10}}), id);  // grows its own list
+    ASSERT_EQ(grid.surfaceListBytes(), grid.surfaceListBytesRecounted()) << "after adding " << id;
+  }
+  EXPECT_GT(grid.surfaceListBytes(), 0u);
+  grid.removeSurfaces({1, 4, 5, 17, 39, 99});  // 99: never added
+  EXPECT_EQ(grid.surfaceListBytes(), grid.surfaceListBytesRecounted());
+  for (int id = 0; id < 40; ++id) grid.removeSurface(id);
+  EXPECT_EQ(grid.surfaceListBytes(), grid.surfaceListBytesRecounted());
+}
+
 TEST(UniformGrid, CastingAWedgeAndWalkingASegmentAreFast) {
   const UniformGrid grid = tenCube();
   const std::vector<Vec3> wedge{{-1, -1, 2}, {11, -1, 3}, {11, 11, 8}, {-1, 11, 7}};

@@ -314,6 +314,8 @@ TEST(ReceiverMesh, RemovingEdgesBetweenFacesLeavesNoRecordsBehind) {
     ASSERT_TRUE(mesh.isValid()) << "after removal " << k;
   }
   EXPECT_EQ(mesh.faceCount(), 1u);
+  // Deleted as the faces merged, not found by walking the halfedges after.
+  EXPECT_EQ(mesh.recordSweeps(), 0u);
 }
 
 TEST(ReceiverMesh, CollinearPiecesOfOneSurfaceAreOneEdge) {
