@@ -1859,9 +1859,18 @@ std::optional<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLine(
     if (CGAL::sign(s) == CGAL::POSITIVE && s < 1) return std::nullopt;  // blocked between the light and the generators
     if (s > 1 && (!end || s < *end)) end = s;
   }
-  // Beyond the last generator up to the first trace, or far past the receiver.
-  const ExactFT reachFactor =
-      end ? *end : ExactFT(1 + 4 * receiver.bounds.diagonal() / std::sqrt(CGAL::to_double(d * d)));
+  // Beyond the last generator up to the first trace, or past the whole
+  // receiver (its farthest corner along the line, and four diagonals more):
+  // the generators may lie far from a small receiver, and a line stopped
+  // short of it left its event out of the mesh.
+  double farthest = 1.0;
+  const double dx = CGAL::to_double(d.x()), dy = CGAL::to_double(d.y()), dd = dx * dx + dy * dy;
+  for (const ExactPoint2& corner : meshes[receiver.id].outline()) {
+    const double along = ((CGAL::to_double(corner.x()) - CGAL::to_double(apex.x())) * dx +
+                          (CGAL::to_double(corner.y()) - CGAL::to_double(apex.y())) * dy) / dd;
+    farthest = std::fmax(farthest, along);
+  }
+  const ExactFT reachFactor = end ? *end : ExactFT(farthest + 4 * receiver.bounds.diagonal() / std::sqrt(dd));
   const ExactPoint2 stop = apex + d * reachFactor;
   DiscontinuitySurface surface;
   surface.type = type;

@@ -547,6 +547,31 @@ SCENES["clutter-dense-1500-gap"] = cut_out(
     "clutter-dense-1500.scene.json", 3.55, 3.85, 0.47, 0.78, leave_out=[(3.575, 0.49, 0.3), (3.81, 0.70, 0.1)])
 
 
+# A small wall far from the light, in a vertical plane through it, and a turned rod near the
+# light crossing that plane: the lines in the wall's plane from where its plane meets the light
+# past the rod's edges (horizon events) reach the wall only 2.8 m past the rod.
+FAR_WALL = [[2.5, 0, 0.0], [2.9, 0, 0.0], [2.9, 0, 0.2], [2.5, 0, 0.2]]
+HIGH_LIGHT = rect(-0.5, -0.5, 0.5, 0.5, 3.0, False)
+TURNED_ROD = rotated_z(box((1.0, -0.1, 2.35), (1.1, 0.1, 2.45)), math.radians(30), (1.05, 0.0))
+
+SCENES["far-horizon"] = scene(
+    "far-horizon",
+    "A 0.4 x 0.2 m wall in the plane y = 0, which cuts the light, and a rod turned 30 degrees "
+    "about z crossing that plane 2.8 m from the wall, near the light (session 28): the horizon "
+    "line from where the plane meets the light's edge past the rod's edge was cast only four "
+    "wall diagonals (1.8 m) past the rod, short of the wall, and one wall face held two aspects.",
+    [("wall", [FAR_WALL]), ("rod", TURNED_ROD)], light=HIGH_LIGHT)
+
+SCENES["far-horizon-moving"] = scene(
+    "far-horizon-moving",
+    "far-horizon with the rod moving over three frames (5 cm along x, then 3 cm down): the "
+    "wall's horizon lines are recast from where the rod stands, as a full build casts them.",
+    [("wall", [FAR_WALL]),
+     ("rod", {"polygons": TURNED_ROD, "dynamic": True,
+              "poses": [translation(0, 0, 0), translation(0.05, 0, 0), translation(0.05, 0, -0.03)]})],
+    light=HIGH_LIGHT)
+
+
 def main():
     for name, s in SCENES.items():
         path = os.path.join(HERE, name + ".scene.json")

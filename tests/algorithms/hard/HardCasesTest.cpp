@@ -363,6 +363,11 @@ const HardCaseSpec kPassing[] = {
     {"open-box"},
     {"open-box-moving"},
     {"open-box-turned"},
+    // Session 28: a small wall far below a rod crossing its plane near the
+    // light; the horizon line past the rod was cast four wall diagonals
+    // long, short of the wall.
+    {"far-horizon"},
+    {"far-horizon-moving"},
     // (clutter-dense-1500-gap, session 27, passes these too, in 27 s: its
     // fault is tested in DiscontinuityMesherTest instead.)
     // (clutter-1000-corner passes these too, in 95 s: its edits near the

@@ -320,6 +320,14 @@ TEST(DiscontinuityMesher, CastsThePlaneOfAnOpenSurfacesRim) {
   expectComplete(loadDataScene("hard/open-box-turned.scene.json"), 0, 16, 3, 30);
 }
 
+// A horizon line (in a receiver's plane, from where that plane meets the
+// light, past an occluder edge piercing it) that ends on no trace runs on
+// past the receiver. It ran four receiver diagonals past the edge: a small
+// wall 2.8 m below a rod near the light lacked the event (session 28).
+TEST(DiscontinuityMesher, CastsHorizonLinesAllTheWayToAFarReceiver) {
+  expectComplete(loadDataScene("hard/far-horizon.scene.json"), 0, 32, 3, 2);
+}
+
 // An EEE family of three occluder edges visible over a stretch narrower than
 // the initial samples' step, between two lines blocked by different boxes
 // (hard case clutter-dense-1500-gap: a box stacked on the first edge's box
