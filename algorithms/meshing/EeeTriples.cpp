@@ -3,6 +3,8 @@
 // lines of type 4 families, by dense sampling), cast along one of the edges.
 
 #include <algorithm>
+#include <array>
+#include <optional>
 #include <cmath>
 #include <functional>
 
@@ -18,6 +20,76 @@ namespace {
 ExactFT valueAt(const ExactPlane3& plane, const ExactPoint3& p) {
   return plane.a() * p.x() + plane.b() * p.y() + plane.c() * p.z() + plane.d();
 }
+
+/// collectEevTriples' tests in doubles, for an edge F = pq crossing the
+/// plane of W and E: true only where the crossing x of the exact test would
+/// clearly fail one of them (behind the light, outside the double wedge of W
+/// over E, or the line W–x missing the light's chord), each by a margin of
+/// 1e-6 of the scene's size, a thousand times what x can be off (edges
+/// crossing the plane at a grazing angle, where x is ill-conditioned, are
+/// left to the exact tests).
+class ClearlyNoEevTriple {
+ public:
+  ClearlyNoEevTriple(const ExactPlane3& plane, const ExactAffine& lightPlane, const Vec3& w, const Vec3& a, const Vec3& b,
+                     const std::vector<ExactPoint3>& chord, double sceneSize)
+      : plane_{approx(plane.a()), approx(plane.b()), approx(plane.c()), approx(plane.d())},
+        light_{approx(lightPlane.a), approx(lightPlane.b), approx(lightPlane.c), approx(lightPlane.d)},
+        w_(w), a_(a), b_(b), normal_(cross(a - w, b - w)), size_(sceneSize) {
+    for (const ExactPoint3& c : chord) chord_.push_back(nearDoubles(c));
+  }
+
+  bool operator()(const Vec3& p, const Vec3& q) const {
+    const double vp = value(plane_, p), vq = value(plane_, q);
+    if (!((vp > 0) != (vq > 0)) || vp == 0 || vq == 0) return false;
+    // The values' rounding (plane coefficients and products), and the
+    // crossing off by at most that over their difference (|vp| + |vq|).
+    const double planeNorm = norm(Vec3{plane_[0], plane_[1], plane_[2]});
+    const double slack = 1e-12 * (planeNorm * (size_ + std::fmax(maxAbs(p), maxAbs(q))) + std::fabs(plane_[3]));
+    const double offBy = norm(q - p) * (4 * slack / std::fabs(vp - vq) + 1e-15);
+    if (!(offBy <= 1e-9 * size_)) return false;  // grazing: ill-conditioned
+    const Vec3 x = p + (q - p) * (vp / (vp - vq));
+    const double margin = 1e-6 * size_;
+    // Behind the light's plane.
+    const double lightNorm = norm(Vec3{light_[0], light_[1], light_[2]});
+    if (value(light_, x) < -margin * lightNorm) return true;
+    // Outside the double wedge of W over E: on one side of both lines W–A and W–B.
+    const auto sa = distanceFromLine(a_, x), sb = distanceFromLine(b_, x);
+    if (sa && sb && ((*sa > margin && *sb > margin) || (*sa < -margin && *sb < -margin))) return true;
+    // The line W–x misses the light's chord: all of it on one side. Its
+    // direction is off by offBy / |x - W|: only tested with x a hundredth of
+    // the scene away (the chord is within the scene: off by 1e-7 of it).
+    if (chord_.empty() || !(norm(x - w_) > 1e-2 * size_)) return false;
+    bool allLeft = true, allRight = true;
+    for (const Vec3& c : chord_) {
+      const auto s = distanceFromLine(x, c);
+      if (!s) return false;
+      allLeft = allLeft && *s > margin;
+      allRight = allRight && *s < -margin;
+    }
+    return allLeft || allRight;
+  }
+
+ private:
+  static double approx(const ExactFT& v) {
+    const std::pair<double, double> i = CGAL::to_interval(v);
+    return 0.5 * i.first + 0.5 * i.second;
+  }
+  static double value(const std::array<double, 4>& f, const Vec3& p) { return f[0] * p.x + f[1] * p.y + f[2] * p.z + f[3]; }
+  /// The signed distance of y from the line through W and `through`, in the
+  /// plane (the sign of the exact sideOf); nothing where the line's direction
+  /// is too short to trust.
+  std::optional<double> distanceFromLine(const Vec3& through, const Vec3& y) const {
+    const Vec3 t = through - w_;
+    const double length = norm(t), nn = norm(normal_);
+    if (!(length > 1e-3 * size_) || !(nn > 0)) return std::nullopt;
+    return dot(cross(t, y - w_), normal_) / (nn * length);
+  }
+
+  std::array<double, 4> plane_, light_;
+  Vec3 w_, a_, b_, normal_;
+  std::vector<Vec3> chord_;
+  double size_;
+};
 
 /// The parts of the runs where the family's lines are events: they cross
 /// the light and all three edges are outline edges seen along them. E1's
@@ -145,6 +217,8 @@ void DiscontinuityMesher::Impl::collectEevTriples(int lightId, int w, int e, con
     return CGAL::sign(CGAL::cross_product(through - pw, x - pw) * normal);
   };
   const PlaneSignFilter planeSign(plane);
+  const ClearlyNoEevTriple clearlyNot(plane, light.chart.plane(), vertex.position, nearDoubles(a), nearDoubles(b),
+                                      chord, scene.size);
   for (int f : candidates) {
     const TopologyEdge& third = topology.edges()[f];
     if (f == e || third.v0 == w || third.v1 == w || sharesVertex(f, e)) continue;
@@ -154,6 +228,8 @@ void DiscontinuityMesher::Impl::collectEevTriples(int lightId, int w, int e, con
     const auto sp = planeSign.at(topology.vertices()[third.v0].position);
     const auto sq = planeSign.at(topology.vertices()[third.v1].position);
     if (sp && sq && *sp * *sq != CGAL::NEGATIVE) continue;
+    // Of those crossing it, most fail a test below by far: doubles tell.
+    if (clearlyNot(topology.vertices()[third.v0].position, topology.vertices()[third.v1].position)) continue;
     const ExactPoint3 p = toExact(topology.vertices()[third.v0].position);
     const ExactPoint3 q = toExact(topology.vertices()[third.v1].position);
     const ExactFT vp = valueAt(plane, p), vq = valueAt(plane, q);
