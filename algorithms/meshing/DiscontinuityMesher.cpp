@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/convex_hull_2.h>
 
 #include "events/EeeCasting.h"
 #include "events/Tangency.h"
@@ -1712,15 +1713,11 @@ bool strictlyOnOneSide(const ExactPoint2& p, const ExactPoint2& q, const ExactPo
 
 }  // namespace
 
-std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int lightId, const ScenePolygon& receiver,
-                                                                          std::vector<int>& voxels) const {
-  voxels.clear();
+std::optional<std::array<ExactPoint3, 2>> DiscontinuityMesher::Impl::horizonEnds(int lightId,
+                                                                              const ScenePolygon& receiver) const {
   const LightFrame& light = lights[lightId];
   const int n = static_cast<int>(light.exactVertices.size());
-  const std::optional<Box3> region = horizonRegion(lightId, receiver);
-  if (!region) return {};
-  const PlaneChart& chart = meshes[receiver.id].chart();
-  const ExactAffine& f = chart.plane();
+  const ExactAffine& f = meshes[receiver.id].chart().plane();
   std::vector<ExactFT> side;
   for (const ExactPoint3& v : light.exactVertices) side.push_back(f(v));
   std::vector<ExactPoint3> ends;
@@ -1730,8 +1727,40 @@ std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int li
     else if (CGAL::sign(side[k]) * CGAL::sign(side[k1]) == CGAL::NEGATIVE)
       ends.push_back(lerp(light.exactVertices[k], light.exactVertices[k1], side[k] / (side[k] - side[k1])));
   }
-  if (ends.size() != 2) return {};
-  const ExactPoint2 h0 = chart.toChart(ends[0]), h1 = chart.toChart(ends[1]);
+  if (ends.size() != 2) return std::nullopt;
+  return std::array<ExactPoint3, 2>{ends[0], ends[1]};
+}
+
+std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int lightId, const ScenePolygon& receiver,
+                                                                          std::vector<int>& voxels) const {
+  voxels.clear();
+  const LightFrame& light = lights[lightId];
+  const std::optional<Box3> region = horizonRegion(lightId, receiver);
+  if (!region) return {};
+  const PlaneChart& chart = meshes[receiver.id].chart();
+  const ExactAffine& f = chart.plane();
+  const std::optional<std::array<ExactPoint3, 2>> ends = horizonEnds(lightId, receiver);
+  if (!ends) return {};
+  const ExactPoint2 h0 = chart.toChart((*ends)[0]), h1 = chart.toChart((*ends)[1]);
+  // Every line that reaches the receiver runs from H to it, in the hull of
+  // both: an edge piercing the plane outside it generates none (its lines'
+  // pieces would miss the receiver). In doubles, kept where near the hull.
+  std::vector<FilteredKernel::Point_2> corners2, hull2;
+  for (const ExactPoint2* h : {&h0, &h1}) corners2.emplace_back(CGAL::to_double(h->x()), CGAL::to_double(h->y()));
+  for (const ExactPoint2& c : meshes[receiver.id].outline()) corners2.emplace_back(CGAL::to_double(c.x()), CGAL::to_double(c.y()));
+  CGAL::convex_hull_2(corners2.begin(), corners2.end(), std::back_inserter(hull2));
+  const double hullMargin = 1e-9 * scene.size;
+  auto outsideHull = [&](const ExactPoint2& q) {
+    if (hull2.size() < 3) return false;
+    const double x = CGAL::to_double(q.x()), y = CGAL::to_double(q.y());
+    for (std::size_t i = 0; i < hull2.size(); ++i) {
+      const auto& a = hull2[i];
+      const auto& b = hull2[(i + 1) % hull2.size()];
+      const double ex = b.x() - a.x(), ey = b.y() - a.y(), length = std::hypot(ex, ey);
+      if (length > 0 && (ex * (y - a.y()) - ey * (x - a.x())) / length < -hullMargin) return true;  // right of a CCW edge
+    }
+    return false;
+  };
   std::vector<HorizonPierce> pierces;
   std::vector<ExactSegment2> traces;
   std::vector<int> tracePolygons;  // whose trace each is
@@ -1793,7 +1822,8 @@ std::vector<DiscontinuitySurface> DiscontinuityMesher::Impl::horizonLines(int li
       const ExactPoint3 b = toExact(topology.vertices()[topology.edges()[e].v1].position);
       const ExactFT fa = f(a), fb = f(b);
       if (CGAL::sign(fa) * CGAL::sign(fb) != CGAL::NEGATIVE) continue;
-      pierces.push_back({chart.toChart(lerp(a, b, fa / (fa - fb))), e});
+      ExactPoint2 q = chart.toChart(lerp(a, b, fa / (fa - fb)));
+      if (!outsideHull(q)) pierces.push_back({std::move(q), e});
     }
   }
   // Candidate critical lines: (apex on H, generators in order).

@@ -500,6 +500,9 @@ struct DiscontinuityMesher::Impl {
                                                   EventType type, const std::vector<HorizonPierce>& pierces,
                                                   const std::vector<ExactSegment2>& traces,
                                                   const std::vector<int>& tracePolygons) const;
+  /// Where the receiver's plane cuts the light's outline: the ends of H
+  /// (nothing unless the plane cuts the light in a segment).
+  std::optional<std::array<ExactPoint3, 2>> horizonEnds(int lightId, const ScenePolygon& receiver) const;
   /// The box the horizon lines of a receiver search for occluders; empty
   /// when the receiver's plane does not cut the light.
   std::optional<Box3> horizonRegion(int lightId, const ScenePolygon& receiver) const;

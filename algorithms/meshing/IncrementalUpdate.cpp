@@ -586,24 +586,40 @@ class IncrementalUpdate {
         const std::optional<Box3> region = m_.horizonRegion(static_cast<int>(l), receiver);
         if (!region) continue;
         const bool receiverMoved = movedPolygon_[receiver.id];
+        const auto linesOfReceiver = storedLines.find(receiver.id);
+        const std::vector<int> stored =
+            linesOfReceiver == storedLines.end() ? std::vector<int>{} : linesOfReceiver->second;
         // A line in the receiver's plane changes only through edges piercing
         // that plane or triangles cut by it: an object wholly on one side of
-        // it (at both poses) changes none.
+        // it (at both poses) changes none. Nor does one that misses both the
+        // hull of H and the receiver (where every line reaching the receiver
+        // runs, blockers and generators too: horizonLines keeps no pierce
+        // outside it) and the stored lines' pieces (whose far ends its traces
+        // could move).
         const ExactAffine& plane = m_.meshes[receiver.id].chart().plane();
         bool near = receiverMoved && lightTouched_[l];
-        if (lightTouched_[l])
+        if (lightTouched_[l] && !near) {
+          std::vector<Vec3> hull(receiver.vertices.begin(), receiver.vertices.end());
+          if (const auto ends = m_.horizonEnds(static_cast<int>(l), receiver))
+            for (const ExactPoint3& end : *ends) hull.push_back(nearDoubles(end));
+          const double margin = 1e-7 * m_.scene.size;
+          auto meets = [&](const Box3& box) {
+            if (!region->overlaps(box) || !boxMayStraddlePlane(plane, box)) return false;
+            if (hullMayMeetBox(hull, box, margin)) return true;
+            for (int id : stored)
+              for (const ReceiverPiece& piece : m_.surfaces[id].pieces)
+                if (hullMayMeetBox({nearDoubles(piece.a), nearDoubles(piece.b)}, box, margin)) return true;
+            return false;
+          };
           for (int o : movedObjects_)
-            for (const Box3* box : {&oldBoxes_[o], &newBoxes_[o]})
-              near = near || (region->overlaps(*box) && boxMayStraddlePlane(plane, *box));
+            for (const Box3* box : {&oldBoxes_[o], &newBoxes_[o]}) near = near || meets(*box);
+        }
         // Receivers whose lines the analysis now asks for, or no longer.
         near = near || m_.wantsHorizon(static_cast<int>(l), receiver.id) !=
                            m_.wantsHorizon(static_cast<int>(l), receiver.id, m_.previousAnalysis);
         if (!near) continue;
         ++report_.horizonReceiversRecomputed;
         std::vector<DiscontinuitySurface> fresh = m_.horizonLines(static_cast<int>(l), receiver, voxels);
-        const auto linesOfReceiver = storedLines.find(receiver.id);
-        const std::vector<int> stored =
-            linesOfReceiver == storedLines.end() ? std::vector<int>{} : linesOfReceiver->second;
         std::vector<char> kept(stored.size(), 0);
         for (DiscontinuitySurface& line : fresh) {
           bool found = false;
