@@ -614,24 +614,29 @@ void DiscontinuityMesher::Impl::castNonEmitterSurfaces(int lightId, std::set<Eee
     castAllNonEmitterPairs(lightId, eee);
     return;
   }
-  std::set<std::pair<int, int>> pairs;
+  // Sorted and unique as a set would keep them; a vector sorted once costs
+  // a fraction of the set's node per pair (a moved box's frusta in a
+  // crowded scene hold a hundred thousand).
+  std::vector<std::pair<int, int>> pairs;
   for (int w = 0; w < topology.vertexCount(); ++w) {
     const TopologyVertex& vertex = topology.vertices()[w];
     if (vertex.polygons.empty() || !scope.wants(vertex.object)) continue;
     if (CGAL::sign(light.chart.plane()(toExact(vertex.position))) != CGAL::POSITIVE) continue;
-    for (int e : edgesNear(grid.voxelsOfBox(shaftBox({vertex.position})))) pairs.insert({w, e});
+    for (int e : edgesNear(grid.voxelsOfBox(shaftBox({vertex.position})))) pairs.emplace_back(w, e);
     if (!scope.everything())
-      for (int e : edgesNear(grid.voxelsOfBox(frustumBox({vertex.position})))) pairs.insert({w, e});
+      for (int e : edgesNear(grid.voxelsOfBox(frustumBox({vertex.position})))) pairs.emplace_back(w, e);
   }
   for (int e = 0; e < topology.edgeCount(); ++e) {
     const TopologyEdge& edge = topology.edges()[e];
     if (!scope.wants(edge.object)) continue;
     const Vec3& a = topology.vertices()[edge.v0].position;
     const Vec3& b = topology.vertices()[edge.v1].position;
-    for (int w : verticesNear(grid.voxelsOfBox(shaftBox({a, b})))) pairs.insert({w, e});
+    for (int w : verticesNear(grid.voxelsOfBox(shaftBox({a, b})))) pairs.emplace_back(w, e);
     if (!scope.everything())
-      for (int w : verticesNear(grid.voxelsOfBox(frustumBox({a, b})))) pairs.insert({w, e});
+      for (int w : verticesNear(grid.voxelsOfBox(frustumBox({a, b})))) pairs.emplace_back(w, e);
   }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   // As in a full build, E must meet W's light cone (the pyramid or beyond):
   // a pair that meets neither has no critical line, and W behind the light
   // has no cone.
