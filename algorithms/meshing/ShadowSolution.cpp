@@ -150,10 +150,11 @@ struct ShadowSolution::Impl {
       const ReceiverMesh& mesh = mesher.mesh(r);
       const std::vector<int> modifiedList = mesh.modifiedFaces();
       const std::set<int> modified(modifiedList.begin(), modifiedList.end());
-      std::set<int> alive;
+      std::vector<int> alive;  // sorted below: a set's node per face cost more than the rest at 10k polygons
+      alive.reserve(mesh.faceCount());
       std::vector<int> fresh;
       mesh.forEachFaceBounds([&](const ReceiverMesh::FaceBounds& face) {
-        alive.insert(face.faceId);
+        alive.push_back(face.faceId);
         const auto it = rebuilt.count(r) ? faceIndex.end() : faceIndex.find({r, face.faceId});
         bool isFresh = it == faceIndex.end() || modified.count(face.faceId);
         if (!isFresh) {
@@ -170,6 +171,7 @@ struct ShadowSolution::Impl {
         fresh.push_back(face.faceId);
       });
       std::sort(fresh.begin(), fresh.end());
+      std::sort(alive.begin(), alive.end());
       if (!fresh.empty()) {
         // Boundaries and interior points (about as costly as a
         // triangulation) only where propagation reads them: the fresh faces
@@ -198,7 +200,7 @@ struct ShadowSolution::Impl {
       // Faces gone from the mesh (merged, split, or the whole mesh rebuilt).
       for (auto it = faceIndex.lower_bound({r, std::numeric_limits<int>::min()});
            it != faceIndex.end() && it->first.first == r; ++it)
-        if (rebuilt.count(r) || !alive.count(it->first.second)) drop[it->second] = 1;
+        if (rebuilt.count(r) || !std::binary_search(alive.begin(), alive.end(), it->first.second)) drop[it->second] = 1;
     }
     std::vector<SolvedFace> kept;
     kept.reserve(faces.size() + added.size());
