@@ -362,8 +362,11 @@ ReceiverMesh::Impl::Impl(const ScenePolygon& polygon)
 void ReceiverMesh::Impl::insertCurves(const std::vector<XCurve>& curves) {
   // A sweep visits the whole arrangement, a zone insertion only what the
   // curve crosses: sweep when the new curves are many next to the edges
-  // already there (1/32 is about where both cost the same here).
-  if (curves.size() >= 2 && curves.size() * 32 >= arr.number_of_edges())
+  // already there. On office-475 (frames 0-3, session 28) insertion took
+  // 0.72-0.81 s in frame 0 and 0.09-0.11 s per update with a sweep from 1/4,
+  // 1/8 or 1/16 of the edges on, 1.10-1.22 s and 0.14-0.16 s from 1/32;
+  // from 1/2, 0.76-1.11 s (the same meshes every time).
+  if (curves.size() >= 2 && curves.size() * 8 >= arr.number_of_edges())
     CGAL::insert(arr, curves.begin(), curves.end());
   else
     for (const XCurve& c : curves) CGAL::insert(arr, c);
