@@ -306,6 +306,7 @@ class ReceiverMesh::Impl::Observer : public CGAL::Arr_observer<Arrangement::Base
     // CCBs). Where CGAL deleted it, the count tells, and nothing is touched.
     if (impl_.dcel().size_of_outer_ccbs() != outerCcbsBefore_) return;
     const Dcel::Outer_ccb* live = outerCcbOf(f);
+    if (!live) return;  // merged into the unbounded face: left to finishEdit's walk
     for (Dcel::Outer_ccb* record : merging_)
       if (record && record != live) {
         impl_.dcel().delete_outer_ccb(record);
